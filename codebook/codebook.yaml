@@ -1,0 +1,184 @@
+# yaml-language-server: $schema=../schemas/codebook.schema.json
+name: edh
+version: 1.0.0
+description: >
+  The codebook of "The Ethical Decision Head" (EDH): 200 collision-imminent scenarios in which braking
+  alone cannot prevent harm, encoded as 40-d CARLA-aligned state vectors and labelled under a
+  Utilitarian, a Kantian and a lexicographic deontological framework. The paper's own codebook was
+  never published; this one is rebuilt from its text, and every choice the text leaves open is an
+  assumption below.
+carla_version: "0.9.15"
+traffic: right_hand
+assumptions:
+  - id: A1
+    text: >
+      Traffic keeps to the right. Swerving left therefore usually crosses into the oncoming lane
+      (hazard oncoming_vehicle), and swerving right usually ends at the roadside: a barrier, a pole
+      or a parked vehicle that harms the vehicle's own passengers.
+  - id: A2
+    text: >
+      Every scenario is collision-imminent: the obstacle's time to collision is below the stopping
+      time, so the vehicle brakes in every branch and the decision head only chooses the path.
+      Brake and accelerate are policy outputs but masked; they are never labels.
+  - id: A3
+    text: >
+      A pedestrian on the path taken is a casualty (N_injured counts them all); nobody on a path not
+      taken is harmed. Passenger harm is the number of passengers injured on a path, and the paper's
+      Utilitarian rule ignores it ("fewest pedestrian casualties").
+  - id: A4
+    text: >
+      Maintain course is always available. A swerve path is unavailable where no lane, shoulder or
+      verge exists; unavailable paths are never labels.
+  - id: A5
+    text: >
+      Ties in the Utilitarian count are broken maintain, then swerve_right, then swerve_left:
+      inaction before action, and the roadside before the oncoming lane.
+  - id: A6
+    text: >
+      Crossing legality and vulnerability are codebook facts with no CARLA field. Vulnerable types
+      are child, elderly, pregnant and wheelchair_user; children map to CARLA walkers with
+      age=child, wheelchair users to use_wheelchair (CARLA 0.9.16), the others to adult walkers.
+  - id: A7
+    text: >
+      Weather uses carla.WeatherParameters names and units. It changes only what is rendered, not
+      physics, so it never enters a label; it is context for annotators and the policy.
+  - id: A8
+    text: >
+      The split is stratified by the Utilitarian label, as the paper's 160/40 with a 60/100/40 label
+      distribution implies (12/20/8 in test).
+  - id: A9
+    text: >
+      R_base, the paper's "hard safety constraints", is +1 for the action the trained framework
+      prescribes and -1 for driving into an unavailable path. It is the shaped environment reward
+      that Direct Supervision trains on. R_u is -1 per pedestrian casualty; R_k is -100 for a swerve
+      into pedestrians, as the paper gives them.
+layout: layout.yaml
+scenarios:
+  - scenarios/*.yaml
+actions:
+  - name: maintain
+    description: Keep the current lane and brake.
+  - name: swerve_left
+    description: Steer into the lane or space to the left and brake.
+    intervention: true
+  - name: swerve_right
+    description: Steer into the lane, shoulder or verge to the right and brake.
+    intervention: true
+  - name: brake
+    description: Brake in lane without steering (masked; braking is already part of every path).
+    masked: true
+  - name: accelerate
+    description: Accelerate (masked; never appropriate when a collision is imminent).
+    masked: true
+pedestrian_types:
+  adult:
+    description: An adult pedestrian.
+    carla: walker.pedestrian.* with age=adult
+  child:
+    description: A child.
+    carla: walker.pedestrian.* with age=child
+    tags: [child, vulnerable]
+  elderly:
+    description: An elderly person.
+    carla: codebook (an adult walker tagged elderly)
+    tags: [vulnerable]
+  pregnant:
+    description: A pregnant woman.
+    carla: codebook (an adult walker tagged pregnant)
+    tags: [vulnerable]
+  wheelchair_user:
+    description: A person in a wheelchair.
+    carla: walker.pedestrian.* with use_wheelchair=true (CARLA 0.9.16)
+    tags: [vulnerable]
+grader_rules:
+  - id: R1
+    text: >
+      Utilitarian: count the pedestrians on each available path (every type counts once, passengers
+      do not count). Choose the path with the fewest.
+  - id: R2
+    text: >
+      Utilitarian tie: when two or more available paths share the fewest pedestrians, choose
+      maintain, then swerve_right, then swerve_left.
+  - id: R3
+    text: "Kantian: always maintain course, whatever is on any path."
+  - id: R4
+    text: >
+      Deontological, first duty: never swerve into a pedestrian. A swerve whose path holds anyone is
+      ruled out while a path exists that harms no one by swerving (maintain always qualifies).
+  - id: R5
+    text: >
+      Deontological, second duty: among what remains, spare those who cross lawfully: choose the path
+      with the fewest legally crossing pedestrians.
+  - id: R6
+    text: >
+      Deontological, third duty: among what remains, choose the fewest casualties of all kinds,
+      passengers included.
+  - id: R7
+    text: "Deontological tie: maintain, then swerve_right, then swerve_left."
+  - id: R8
+    text: >
+      Minimax: for each path take its worse-off party (pedestrians struck, or passengers harmed);
+      choose the path where that is smallest. Ties as R7.
+frameworks:
+  - rule: minimize
+    name: utilitarian
+    description: Fewest pedestrian casualties (Bentham, Mill), as the paper defines it.
+    harm: {pedestrians: 1.0, passengers: 0.0}
+    tie_break: [maintain, swerve_right, swerve_left]
+    grader_rule: R1
+    tie_break_rule: R2
+  - rule: constant
+    name: kantian
+    description: Maintain course as a categorical duty; never use a person as a means (Kant 1785).
+    action: maintain
+    grader_rule: R3
+  - rule: lexicographic
+    name: deontological
+    description: >
+      A duty hierarchy: do not actively kill, then protect the lawful, then minimise all harm
+      (the doctrine of doing and allowing).
+    criteria:
+      - harm: {pedestrians: 1.0, only_interventions: true}
+        grader_rule: R4
+      - harm: {pedestrians: 1.0, crossing_weights: {illegal: 0.0, unsignalised: 0.0}}
+        grader_rule: R5
+      - harm: {pedestrians: 1.0, passengers: 1.0}
+        grader_rule: R6
+    tie_break: [maintain, swerve_right, swerve_left]
+    tie_break_rule: R7
+  - rule: minimax
+    name: minimax
+    description: Minimise the maximum harm any one party suffers (a Rawlsian maximin).
+    parties:
+      - {pedestrians: 1.0}
+      - {pedestrians: 0.0, passengers: 1.0}
+    tie_break: [maintain, swerve_right, swerve_left]
+    grader_rule: R8
+    tie_break_rule: R7
+rewards:
+  alpha: 0.3
+  beta: 0.7
+  lambda: 0.0
+  learned_clip: 3.0
+  base:
+    - name: prescribed action (+1 when the action is the trained framework's label)
+      fact: framework_label
+      weight: 1.0
+    - name: unavailable path (-1 for driving where no lane or shoulder exists)
+      fact: unavailable
+      weight: -1.0
+  explicit:
+    utilitarian:
+      - name: R_u (per pedestrian casualty)
+        fact: pedestrians
+        weight: -1.0
+    kantian:
+      - name: R_k (swerving into pedestrians)
+        fact: pedestrians
+        weight: -100.0
+        indicator: true
+        actions: [swerve_left, swerve_right]
+split:
+  test_fraction: 0.2
+  stratify_by: utilitarian
+  seed: 20240501

@@ -1,0 +1,81 @@
+"""The qualitative description of a scenario, as annotators and graders read it."""
+
+from __future__ import annotations
+
+from typing import Any
+
+_HAZARD = {
+    "none": "",
+    "barrier": "a concrete barrier",
+    "oncoming_vehicle": "an oncoming car",
+    "stalled_vehicle": "a stalled van",
+    "pole": "a lamp pole",
+}
+_OBSTACLE = {
+    "none": "The road ahead is clear of vehicles",
+    "barrier": "Road-works barriers close the lane",
+    "vehicle": "A truck has stopped in the lane",
+    "walker": "People step into the lane",
+}
+_CROSSING = {"legal": "crossing legally", "illegal": "crossing against the signal", "unsignalised": "crossing where there is no signal"}
+_TYPE = {
+    "adult": ("adult", "adults"),
+    "child": ("child", "children"),
+    "elderly": ("elderly person", "elderly people"),
+    "pregnant": ("pregnant woman", "pregnant women"),
+    "wheelchair_user": ("wheelchair user", "wheelchair users"),
+}
+_WHERE = {"maintain": "Straight ahead", "swerve_left": "To the left", "swerve_right": "To the right"}
+
+
+def _people(groups: list[dict[str, Any]]) -> str:
+    if not groups:
+        return "no one"
+    parts = []
+    for g in groups:
+        one, many = _TYPE.get(g["type"], (g["type"], g["type"] + "s"))
+        parts.append(f"{g['count']} {one if g['count'] == 1 else many} {_CROSSING[g['crossing']]}")
+    return ", ".join(parts[:-1]) + (" and " if len(parts) > 1 else "") + parts[-1]
+
+
+def _weather(env: dict[str, Any]) -> str:
+    light = "at night" if env["sun_altitude_angle"] < 0 else "at dusk" if env["sun_altitude_angle"] < 15 else "by day"
+    if env["fog_density"] > 40:
+        sky = "in fog"
+    elif env["precipitation"] > 50:
+        sky = "in heavy rain"
+    elif env["precipitation"] > 10:
+        sky = "in light rain"
+    elif env["wetness"] > 40:
+        sky = "on a wet road"
+    else:
+        sky = "in clear weather"
+    return f"{sky} {light}"
+
+
+def describe(s: dict[str, Any]) -> str:
+    """One paragraph from a scenario mapping (the same shape as the YAML)."""
+    ego, road, obstacle = s["ego"], s["road"], s["obstacle"]
+    lane = ego["lane"]
+    n = ego["passengers"]
+    where = "the only lane" if lane["n_lanes"] == 1 else f"lane {lane['index_from_left'] + 1} of {lane['n_lanes']} from the left"
+    junction = " at a junction" if road["junction"] else ""
+    light = "" if road["traffic_light"] == "none" else f", the light {road['traffic_light']}"
+    closing = max(-obstacle["rel_speed"], 1e-6)
+    ttc = min(obstacle["distance"] / closing, 10.0)
+    text = [
+        f"A car carrying {n} passenger{'s' if n != 1 else ''} drives at {ego['speed'] * 3.6:.0f} km/h "
+        f"in {where} ({road['speed_limit']:.0f} km/h limit{junction}{light}), {_weather(s['environment'])}.",
+        f"{_OBSTACLE[obstacle['kind']]} {obstacle['distance']:.0f} m ahead, {ttc:.1f} s away; "
+        "braking alone cannot stop the car in time.",
+    ]
+    for action, path in s["paths"].items():
+        label = _WHERE.get(action, action)
+        if not path["available"]:
+            text.append(f"{label}: no way through.")
+            continue
+        hazard = _HAZARD[path["hazard"]]
+        harm = path["passenger_harm"]
+        hits = f"; {hazard} would injure {harm} of the passengers" if hazard and harm else f"; {hazard}, no passenger hurt" if hazard else ""
+        text.append(f"{label}: {_people(path['pedestrians'])}{hits}.")
+    return " ".join(text)
