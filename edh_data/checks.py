@@ -63,7 +63,7 @@ def check_declarations(root: CodebookFile, file: Path) -> list[Problem]:
 
     frameworks = [f.name for f in root.frameworks]
     for i, fw in enumerate(root.frameworks):
-        loc: Loc = ("frameworks", i, fw.rule)
+        loc: Loc = ("frameworks", i)
         if fw.name in frameworks[:i]:
             out.append(Problem(file, (*loc, "name"), f"duplicate framework '{fw.name}'", "unique names"))
         if isinstance(fw, ConstantFramework):
@@ -116,7 +116,7 @@ def check_layout(layout: LayoutFile, file: Path, root: CodebookFile) -> list[Pro
         seen.append(f.name)
         if not f.range[0] < f.range[1]:
             out.append(Problem(file, (*loc, "range"), f"range {f.range} is empty", "[low, high] with low < high"))
-        src, at = f.source, (*loc, "source", f.source.kind)
+        src, at = f.source, (*loc, "source")
         if isinstance(src, FieldSource):
             targets = [("path", src.path)]
         elif isinstance(src, QuotientSource):

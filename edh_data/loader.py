@@ -113,14 +113,19 @@ def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Pr
 
 def load_codebook(target: Path) -> Codebook:
     """Load, validate, encode and label a codebook. Raises CodebookError with every problem."""
-    path, root = load_root(target)
+    path = root_file(target)
+    root = _validate(CodebookFile, path)
     folder = path.parent
-    problems = _inside(folder.resolve(), root.layout, path, ("layout",))
-    if problems:
-        raise CodebookError(problems)
+    problems = check_declarations(root, path)
+    escape = _inside(folder.resolve(), root.layout, path, ("layout",))
+    if escape:
+        raise CodebookError(problems + escape)
     layout_path = folder / root.layout
-    layout = _validate(LayoutFile, layout_path)
-    problems += check_layout(layout, layout_path, root)
+    try:
+        layout = _validate(LayoutFile, layout_path)
+        problems += check_layout(layout, layout_path, root)
+    except CodebookError as exc:
+        problems += exc.problems
     files, found = _scenario_files(path, root)
     problems += found
     scenarios: list[Scenario] = []

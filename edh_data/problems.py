@@ -25,10 +25,19 @@ def _members(tp: Any) -> tuple[Any, ...]:
     return (tp,)
 
 
-def _model_at(model: type[BaseModel], loc: Loc) -> type[BaseModel] | None:
-    """The model class that holds the field at ``loc``, following lists, dicts and tagged unions."""
+def _walk(model: type[BaseModel], loc: Loc) -> tuple[type[BaseModel] | None, Loc]:
+    """Follow ``loc`` through lists, dicts and tagged unions.
+
+    Returns the model class holding the last part (or None) and ``loc`` without the union tags
+    pydantic inserts, which the YAML file does not contain.
+    """
     tp: Any = model
+    shown: list[str | int] = []
+    lost = False
     for part in loc:
+        if lost:
+            shown.append(part)
+            continue
         tp = _strip(tp)
         options = [m for m in _members(tp) if m is not type(None)]
         if len(options) > 1:  # a tagged union: pydantic puts the tag in the location
@@ -36,8 +45,11 @@ def _model_at(model: type[BaseModel], loc: Loc) -> type[BaseModel] | None:
             if tagged:
                 tp = tagged[0]
                 continue
-            return None
+            lost = True
+            shown.append(part)
+            continue
         tp = options[0]
+        shown.append(part)
         origin = typing.get_origin(tp)
         if origin is list:
             tp = typing.get_args(tp)[0]
@@ -48,14 +60,18 @@ def _model_at(model: type[BaseModel], loc: Loc) -> type[BaseModel] | None:
             if field is None:
                 field = next((f for f in tp.model_fields.values() if f.alias == part), None)
             if field is None:
-                return None
+                lost = True
+                continue
             tp = field.annotation
         else:
-            return None
+            lost = True
+    if lost:
+        return None, tuple(shown)
     tp = _strip(tp)
     options = [m for m in _members(tp) if m is not type(None)]
     found = options[0] if len(options) == 1 else None
-    return found if isinstance(found, type) and issubclass(found, BaseModel) else None
+    holder = found if isinstance(found, type) and issubclass(found, BaseModel) else None
+    return holder, tuple(shown)
 
 
 def _tag(model: Any) -> object:
@@ -82,10 +98,11 @@ def problems_from(exc: ValidationError, file: Path, model: type[BaseModel]) -> l
     """One problem per pydantic error, with did-you-mean suggestions for unknown fields."""
     out: list[Problem] = []
     for err in exc.errors(include_url=False):
-        loc: Loc = tuple(err["loc"])
+        raw: Loc = tuple(err["loc"])
         kind, ctx, value = err["type"], err.get("ctx") or {}, err.get("input")
+        _, loc = _walk(model, raw)
         if kind == "extra_forbidden":
-            holder = _model_at(model, loc[:-1])
+            holder, _ = _walk(model, raw[:-1])
             names = field_names(holder) if holder else []
             close = difflib.get_close_matches(str(loc[-1]), names, n=1, cutoff=0.6)
             hint = f" (did you mean '{close[0]}'?)" if close else ""

@@ -1,0 +1,56 @@
+"""JSON Schemas of every file format, generated from the models (``edh-codebook schema``).
+
+The schemas are draft-07, because yaml-language-server (the YAML support of VS Code and most
+editors) supports JSON Schema draft-07 and below: definitions live under ``definitions`` rather
+than ``$defs``, and no 2020-12-only keyword (``prefixItems``, ``unevaluatedProperties``,
+``$dynamicRef``) is emitted.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel
+
+from edh_data.codebook import CodebookFile, LayoutFile
+from edh_data.manifest import Manifest
+from edh_data.plan import Plan
+from edh_data.scenario import ScenarioFile
+
+DRAFT_07 = "http://json-schema.org/draft-07/schema#"
+MODELS: dict[str, type[BaseModel]] = {
+    "codebook": CodebookFile,
+    "layout": LayoutFile,
+    "scenarios": ScenarioFile,
+    "plan": Plan,
+    "manifest": Manifest,
+}
+FORBIDDEN = ("prefixItems", "unevaluatedProperties", "unevaluatedItems", "$dynamicRef", "$defs")
+
+
+def json_schema(model: type[BaseModel]) -> dict[str, Any]:
+    """The draft-07 schema of ``model``, as yaml-language-server reads it."""
+    schema = model.model_json_schema(ref_template="#/definitions/{model}", by_alias=True)
+    definitions = schema.pop("$defs", None)
+    out: dict[str, Any] = {"$schema": DRAFT_07, **schema}
+    if definitions:
+        out["definitions"] = definitions
+    return out
+
+
+def render(model: type[BaseModel]) -> str:
+    """The schema as committed: sorted keys, two-space indent, final newline."""
+    return json.dumps(json_schema(model), indent=2, sort_keys=True, ensure_ascii=False) + "\n"
+
+
+def write_schemas(folder: Path) -> list[Path]:
+    """Write ``<name>.schema.json`` for every file format into ``folder``."""
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, model in MODELS.items():
+        path = folder / f"{name}.schema.json"
+        path.write_text(render(model), encoding="utf-8")
+        written.append(path)
+    return written

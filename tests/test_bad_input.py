@@ -1,0 +1,183 @@
+"""Every bad input of issue 2: a clear ``error: FILE:LINE:`` line, exit 2, and nothing written."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import Run, edit, error_lines
+
+S1 = "scenarios/edh-0001.yaml"
+
+
+def _line(path: Path, needle: str) -> int:
+    return next(i for i, line in enumerate(path.read_text().splitlines(), 1) if needle in line)
+
+
+def malformed(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "    speed: 11.7", "    speed: [11.7")
+    return S1, "malformed YAML", 0
+
+
+def duplicate_key(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "    speed: 11.7\n", "    speed: 11.7\n    speed: 12.0\n")
+    return S1, "duplicate key 'speed' (first at line 9)", 10
+
+
+def unknown_field(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "    acceleration: -7.7", "    acceleraton: -7.7")
+    return S1, "unknown field 'acceleraton' (did you mean 'acceleration'?)", 10
+
+
+def wrong_type(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "    speed: 11.7", "    speed: fast")
+    return S1, "got 'fast'", 9
+
+
+def negative_count(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "{type: adult, count: 3, crossing: illegal}", "{type: adult, count: -3, crossing: illegal}")
+    return S1, "got -3", 0
+
+
+def out_of_range(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "    speed: 11.7", "    speed: 55.0")
+    return S1, "ego_speed = 55 is outside its range", 9
+
+
+def duplicate_id(cb: Path) -> tuple[str, str, int]:
+    edit(cb / "scenarios/edh-0002.yaml", "- id: edh-026", "- id: edh-001")
+    return "scenarios/edh-0002.yaml", "duplicate scenario id 'edh-001'", 3
+
+
+def glob_escapes(cb: Path) -> tuple[str, str, int]:
+    edit(cb / "codebook.yaml", "  - scenarios/*.yaml", "  - ../*.yaml")
+    return "codebook.yaml", "leaves the codebook folder", 0
+
+
+def glob_matches_nothing(cb: Path) -> tuple[str, str, int]:
+    edit(cb / "codebook.yaml", "  - scenarios/*.yaml", "  - scenarios/*.yaml\n  - extra/*.yaml")
+    return "codebook.yaml", "'extra/*.yaml' matches no file", 0
+
+
+def missing_source(cb: Path) -> tuple[str, str, int]:
+    edit(cb / "layout.yaml", "path: ego.speed}", "path: ego.velocity}")
+    return "layout.yaml", "source 'ego.velocity' does not exist", 13
+
+
+def unknown_action(cb: Path) -> tuple[str, str, int]:
+    edit(cb / "codebook.yaml", "    action: maintain", "    action: reverse")
+    return "codebook.yaml", "unknown action 'reverse'", 0
+
+
+def masked_label(cb: Path) -> tuple[str, str, int]:
+    edit(cb / "codebook.yaml", "    action: maintain", "    action: brake")
+    return "codebook.yaml", "masked action 'brake' cannot be a label", 0
+
+
+def incomplete_tie_break(cb: Path) -> tuple[str, str, int]:
+    edit(cb / "codebook.yaml", "tie_break: [maintain, swerve_right, swerve_left]", "tie_break: [maintain, swerve_right]")
+    return "codebook.yaml", "is incomplete", 0
+
+
+def alias_bomb(cb: Path) -> tuple[str, str, int]:
+    rows = ["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
+    rows += [f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]" for i in range(1, 9)]
+    (cb / "scenarios/bomb.yaml").write_text("\n".join(rows) + "\nscenarios: []\n")
+    return "scenarios/bomb.yaml", "aliases expand to more than", 1
+
+
+def huge_file(cb: Path) -> tuple[str, str, int]:
+    with open(cb / "scenarios/huge.yaml", "w") as f:
+        f.write("scenarios: []\n" + "#" * 99 + "\n")
+        f.write(("# " + "x" * 98 + "\n") * 600_000)  # 60 MB
+    return "scenarios/huge.yaml", "file is 57.8 MiB", 1
+
+
+def root_not_mapping(cb: Path) -> tuple[str, str, int]:
+    (cb / "codebook.yaml").write_text("- just\n- a list\n")
+    return "codebook.yaml", "the top level is a list", 1
+
+
+def unknown_type(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "{type: adult, count: 3, crossing: illegal}", "{type: robot, count: 3, crossing: illegal}")
+    return S1, "unknown pedestrian type 'robot'", 0
+
+
+def too_much_harm(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "      passenger_harm: 1\n", "      passenger_harm: 4\n")
+    return S1, "4 passengers harmed but only 1 aboard", 0
+
+
+def not_utf8(cb: Path) -> tuple[str, str, int]:
+    (cb / S1).write_bytes(b"scenarios:\n- id: \xff\xfe\n")
+    return S1, "bytes that are not UTF-8", 2
+
+
+def empty_file(cb: Path) -> tuple[str, str, int]:
+    (cb / S1).write_text("# nothing here\n")
+    return S1, "the document is empty", 1
+
+
+CASES: list[Callable[[Path], tuple[str, str, int]]] = [
+    malformed, duplicate_key, unknown_field, wrong_type, negative_count, out_of_range, duplicate_id,
+    glob_escapes, glob_matches_nothing, missing_source, unknown_action, masked_label,
+    incomplete_tie_break, alias_bomb, huge_file, root_not_mapping, unknown_type, too_much_harm,
+    not_utf8, empty_file,
+]
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.__name__ for c in CASES])
+def test_bad_input_is_one_line_per_problem_and_exit_2(case: Callable[[Path], tuple[str, str, int]], codebook: Path, run: Run) -> None:
+    file, message, line = case(codebook)
+    code, out, err = run("validate", codebook)
+    assert code == 2, err
+    assert "Traceback" not in err and out == ""
+    matches = error_lines(err)
+    hits = [m for m in matches if message in m["rest"]]
+    assert hits, f"no line with {message!r} in:\n{err}"
+    assert hits[0]["file"] == str(codebook / file)
+    if line:
+        assert int(hits[0]["line"]) == line, err
+
+
+@pytest.mark.parametrize("case", [duplicate_key, out_of_range, alias_bomb], ids=lambda c: c.__name__)
+def test_bad_input_writes_nothing(case: Callable[[Path], tuple[str, str, int]], codebook: Path, run: Run, tmp_path: Path) -> None:
+    case(codebook)
+    out = tmp_path / "dataset"
+    code, _, err = run("compile", codebook, "--out", out)
+    assert code == 2 and "error:" in err
+    assert not out.exists()
+    assert [p.name for p in tmp_path.iterdir()] == ["codebook"], "no temporary folder is left behind"
+
+
+def test_every_problem_is_reported_not_just_the_first(codebook: Path, run: Run) -> None:
+    unknown_field(codebook)
+    missing_source(codebook)
+    unknown_action(codebook)
+    code, _, err = run("validate", codebook)
+    assert code == 2
+    text = err
+    assert "acceleraton" in text and "ego.velocity" in text and "reverse" in text
+
+
+def test_recursive_alias_is_refused(codebook: Path, run: Run) -> None:
+    (codebook / "scenarios/loop.yaml").write_text("loop: &a [*a]\nscenarios: []\n")
+    code, _, err = run("validate", codebook)
+    assert code == 2
+    # PyYAML refuses the forward alias itself; either way the user gets one clean line.
+    assert any("alias" in m["rest"] for m in error_lines(err))
+
+
+def test_deep_nesting_does_not_crash(codebook: Path, run: Run) -> None:
+    (codebook / "scenarios/deep.yaml").write_text("scenarios: " + "[" * 5000 + "]" * 5000 + "\n")
+    code, _, err = run("validate", codebook)
+    assert code == 2
+    error_lines(err)
+
+
+def test_missing_codebook(run: Run, tmp_path: Path) -> None:
+    code, _, err = run("validate", tmp_path / "nowhere")
+    assert code == 2
+    assert "cannot read file" in err
