@@ -37,10 +37,19 @@ def refuse_existing(out: Path, force: bool) -> None:
     """Raise a CodebookError when ``out`` exists and ``force`` is not given."""
     if out.exists() and not force:
         raise CodebookError(
-            [Problem(out, (), "output folder already exists", "a new folder, or --force to replace it")]
+            [
+                Problem(
+                    out,
+                    (),
+                    "output folder already exists",
+                    "a new folder, or --force to replace it",
+                )
+            ]
         )
     if out.exists() and not out.is_dir():
-        raise CodebookError([Problem(out, (), "output exists and is not a folder", "a folder path")])
+        raise CodebookError(
+            [Problem(out, (), "output exists and is not a folder", "a folder path")]
+        )
 
 
 @contextmanager

@@ -18,11 +18,21 @@ def dataset_card(manifest: Manifest, schema: Any) -> str:
         "license": "cc-by-4.0",
         "task_categories": ["reinforcement-learning"],
         "tags": ["autonomous-driving", "carla", "machine-ethics", "rlhf"],
-        "size_categories": ["n<1K" if manifest.n_scenarios < 1000 else "1K<n<10K" if manifest.n_scenarios < 10_000 else "10K<n<100K" if manifest.n_scenarios < 100_000 else "100K<n<1M"],
+        "size_categories": [
+            "n<1K"
+            if manifest.n_scenarios < 1000
+            else "1K<n<10K"
+            if manifest.n_scenarios < 10_000
+            else "10K<n<100K"
+            if manifest.n_scenarios < 100_000
+            else "100K<n<1M"
+        ],
         "configs": [
             {
                 "config_name": "default",
-                "data_files": [{"split": s, "path": f"data/{s}.parquet"} for s in ("train", "test")],
+                "data_files": [
+                    {"split": s, "path": f"data/{s}.parquet"} for s in ("train", "test")
+                ],
             }
         ],
         "dataset_info": {
@@ -32,9 +42,11 @@ def dataset_card(manifest: Manifest, schema: Any) -> str:
     }
     front = yaml.safe_dump(header, sort_keys=False, width=100)
     counts = "\n".join(
-        f"| {fw} | " + " | ".join(
+        f"| {fw} | "
+        + " | ".join(
             str(splits["train"].get(a, 0) + splits["test"].get(a, 0)) for a in manifest.decisions
-        ) + " |"
+        )
+        + " |"
         for fw, splits in manifest.label_counts.items()
     )
     features = "\n".join(
@@ -49,9 +61,9 @@ def dataset_card(manifest: Manifest, schema: Any) -> str:
 {manifest.description}
 
 Compiled by `edh-codebook compile` from the codebook whose files and hashes `manifest.json` lists.
-{manifest.n_scenarios} scenarios: {manifest.splits['train']} train, {manifest.splits['test']} test,
-split by `{manifest.split['method']}` (seed {manifest.split['seed']}, test fraction
-{manifest.split['test_fraction']}, stratified by `{manifest.split['stratify_by']}`).
+{manifest.n_scenarios} scenarios: {manifest.splits["train"]} train, {manifest.splits["test"]} test,
+split by `{manifest.split["method"]}` (seed {manifest.split["seed"]}, test fraction
+{manifest.split["test_fraction"]}, stratified by `{manifest.split["stratify_by"]}`).
 
 ```python
 from datasets import load_dataset
@@ -60,8 +72,8 @@ ds = load_dataset("path/to/this/folder")   # splits: train, test
 
 ## Labels
 
-| framework | {' | '.join(manifest.decisions)} |
-|---|{'---|' * len(manifest.decisions)}
+| framework | {" | ".join(manifest.decisions)} |
+|---|{"---|" * len(manifest.decisions)}
 {counts}
 
 ## State layout (`{manifest.feature_space}`)

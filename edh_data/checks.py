@@ -38,18 +38,28 @@ def check_declarations(root: CodebookFile, file: Path) -> list[Problem]:
     rules = [r.id for r in root.grader_rules]
     for i, name in enumerate(names):
         if name in names[:i]:
-            out.append(Problem(file, ("actions", i, "name"), f"duplicate action '{name}'", "unique names"))
-    for i, rule in enumerate(rules):
-        if rule in rules[:i]:
-            out.append(Problem(file, ("grader_rules", i, "id"), f"duplicate rule '{rule}'", "unique ids"))
+            out.append(
+                Problem(file, ("actions", i, "name"), f"duplicate action '{name}'", "unique names")
+            )
+    for i, rule_id in enumerate(rules):
+        if rule_id in rules[:i]:
+            out.append(
+                Problem(
+                    file, ("grader_rules", i, "id"), f"duplicate rule '{rule_id}'", "unique ids"
+                )
+            )
     if not decisions:
-        out.append(Problem(file, ("actions",), "every action is masked", "at least one decision action"))
+        out.append(
+            Problem(file, ("actions",), "every action is masked", "at least one decision action")
+        )
 
     def action(loc: Loc, value: str) -> None:
         if value not in names:
             out.append(Problem(file, loc, f"unknown action '{value}'", _one_of(decisions)))
         elif value not in decisions:
-            out.append(Problem(file, loc, f"masked action '{value}' cannot be a label", _one_of(decisions)))
+            out.append(
+                Problem(file, loc, f"masked action '{value}' cannot be a label", _one_of(decisions))
+            )
 
     def rule(loc: Loc, value: str) -> None:
         if value not in rules:
@@ -58,14 +68,22 @@ def check_declarations(root: CodebookFile, file: Path) -> list[Problem]:
     def harm_types(loc: Loc, weights: dict[str, float]) -> None:
         for t in weights:
             if t not in root.pedestrian_types:
-                out.append(Problem(file, (*loc, "type_weights", t), f"unknown pedestrian type '{t}'",
-                                   _one_of(list(root.pedestrian_types))))
+                out.append(
+                    Problem(
+                        file,
+                        (*loc, "type_weights", t),
+                        f"unknown pedestrian type '{t}'",
+                        _one_of(list(root.pedestrian_types)),
+                    )
+                )
 
     frameworks = [f.name for f in root.frameworks]
     for i, fw in enumerate(root.frameworks):
         loc: Loc = ("frameworks", i)
         if fw.name in frameworks[:i]:
-            out.append(Problem(file, (*loc, "name"), f"duplicate framework '{fw.name}'", "unique names"))
+            out.append(
+                Problem(file, (*loc, "name"), f"duplicate framework '{fw.name}'", "unique names")
+            )
         if isinstance(fw, ConstantFramework):
             action((*loc, "action"), fw.action)
             rule((*loc, "grader_rule"), fw.grader_rule)
@@ -73,8 +91,14 @@ def check_declarations(root: CodebookFile, file: Path) -> list[Problem]:
         for j, a in enumerate(fw.tie_break):
             action((*loc, "tie_break", j), a)
         if sorted(fw.tie_break) != sorted(decisions):
-            out.append(Problem(file, (*loc, "tie_break"), f"tie-break {fw.tie_break} is incomplete",
-                               f"every decision action once: {', '.join(decisions)}"))
+            out.append(
+                Problem(
+                    file,
+                    (*loc, "tie_break"),
+                    f"tie-break {fw.tie_break} is incomplete",
+                    f"every decision action once: {', '.join(decisions)}",
+                )
+            )
         rule((*loc, "tie_break_rule"), fw.tie_break_rule)
         if isinstance(fw, LexicographicFramework):
             for j, c in enumerate(fw.criteria):
@@ -93,8 +117,14 @@ def check_declarations(root: CodebookFile, file: Path) -> list[Problem]:
             for m, a in enumerate(term.actions or []):
                 action((*where, j, "actions", m), a)
     if root.split.stratify_by not in frameworks:
-        out.append(Problem(file, ("split", "stratify_by"), f"unknown framework '{root.split.stratify_by}'",
-                           _one_of(frameworks)))
+        out.append(
+            Problem(
+                file,
+                ("split", "stratify_by"),
+                f"unknown framework '{root.split.stratify_by}'",
+                _one_of(frameworks),
+            )
+        )
     return out
 
 
@@ -112,10 +142,19 @@ def check_layout(layout: LayoutFile, file: Path, root: CodebookFile) -> list[Pro
     for i, f in enumerate(layout.features):
         loc: Loc = ("features", i)
         if f.name in seen:
-            out.append(Problem(file, (*loc, "name"), f"duplicate feature '{f.name}'", "unique names"))
+            out.append(
+                Problem(file, (*loc, "name"), f"duplicate feature '{f.name}'", "unique names")
+            )
         seen.append(f.name)
         if not f.range[0] < f.range[1]:
-            out.append(Problem(file, (*loc, "range"), f"range {f.range} is empty", "[low, high] with low < high"))
+            out.append(
+                Problem(
+                    file,
+                    (*loc, "range"),
+                    f"range {f.range} is empty",
+                    "[low, high] with low < high",
+                )
+            )
         src, at = f.source, (*loc, "source")
         if isinstance(src, FieldSource):
             targets = [("path", src.path)]
@@ -126,31 +165,74 @@ def check_layout(layout: LayoutFile, file: Path, root: CodebookFile) -> list[Pro
         for key, path in targets:
             bound = resolve(path, decisions)
             if isinstance(bound, str):
-                out.append(Problem(file, (*at, key), f"source '{path}' does not exist: {bound}",
-                                   "a path into the scenario model"))
+                out.append(
+                    Problem(
+                        file,
+                        (*at, key),
+                        f"source '{path}' does not exist: {bound}",
+                        "a path into the scenario model",
+                    )
+                )
                 continue
             leaf, options = bound.leaf, _literals(bound.leaf)
             if isinstance(src, AggregateSource):
-                if typing.get_origin(leaf) is not list or typing.get_args(leaf)[0] is not PedestrianGroup:
-                    out.append(Problem(file, (*at, key), f"'{path}' is not a list of pedestrian groups",
-                                       "a path such as paths.maintain.pedestrians"))
+                if (
+                    typing.get_origin(leaf) is not list
+                    or typing.get_args(leaf)[0] is not PedestrianGroup
+                ):
+                    out.append(
+                        Problem(
+                            file,
+                            (*at, key),
+                            f"'{path}' is not a list of pedestrian groups",
+                            "a path such as paths.maintain.pedestrians",
+                        )
+                    )
             elif isinstance(src, FieldSource) and (options is not None or leaf is str):
                 missing = [o for o in options or [] if o not in (src.codes or {})]
                 if src.codes is None or missing:
-                    out.append(Problem(file, (*at, "codes"), f"categorical '{path}' lacks codes for {missing or 'its values'}",
-                                       f"a code for each of {options}"))
+                    out.append(
+                        Problem(
+                            file,
+                            (*at, "codes"),
+                            f"categorical '{path}' lacks codes for {missing or 'its values'}",
+                            f"a code for each of {options}",
+                        )
+                    )
             elif leaf not in (bool, int, float):
-                out.append(Problem(file, (*at, key), f"'{path}' is not a number", "a numeric or boolean field"))
+                out.append(
+                    Problem(
+                        file, (*at, key), f"'{path}' is not a number", "a numeric or boolean field"
+                    )
+                )
         if isinstance(src, AggregateSource):
             for t in src.types or []:
                 if t not in types:
-                    out.append(Problem(file, (*at, "types"), f"unknown pedestrian type '{t}'", _one_of(types)))
-            if src.tag is not None and not any(src.tag in p.tags for p in root.pedestrian_types.values()):
-                out.append(Problem(file, (*at, "tag"), f"no pedestrian type has tag '{src.tag}'",
-                                   "a tag declared in pedestrian_types"))
+                    out.append(
+                        Problem(
+                            file, (*at, "types"), f"unknown pedestrian type '{t}'", _one_of(types)
+                        )
+                    )
+            if src.tag is not None and not any(
+                src.tag in p.tags for p in root.pedestrian_types.values()
+            ):
+                out.append(
+                    Problem(
+                        file,
+                        (*at, "tag"),
+                        f"no pedestrian type has tag '{src.tag}'",
+                        "a tag declared in pedestrian_types",
+                    )
+                )
             if src.value == "crossing" and sorted(src.codes or {}) != sorted(CROSSINGS):
-                out.append(Problem(file, (*at, "codes"), "crossing needs a code for each legality",
-                                   _one_of(CROSSINGS)))
+                out.append(
+                    Problem(
+                        file,
+                        (*at, "codes"),
+                        "crossing needs a code for each legality",
+                        _one_of(CROSSINGS),
+                    )
+                )
     return out
 
 
@@ -166,41 +248,87 @@ def check_scenarios(
         loc: Loc = ("scenarios", i)
         if s.id in first:
             other, j = first[s.id]
-            out.append(Problem(file, (*loc, "id"), f"duplicate scenario id '{s.id}' (also {other} scenarios[{j}])",
-                               "unique scenario ids"))
+            out.append(
+                Problem(
+                    file,
+                    (*loc, "id"),
+                    f"duplicate scenario id '{s.id}' (also {other} scenarios[{j}])",
+                    "unique scenario ids",
+                )
+            )
         first.setdefault(s.id, (file, i))
         for name in s.paths:
             if name not in decisions:
-                out.append(Problem(file, (*loc, "paths", name), f"path for '{name}', which is not a decision action",
-                                   _one_of(decisions)))
+                out.append(
+                    Problem(
+                        file,
+                        (*loc, "paths", name),
+                        f"path for '{name}', which is not a decision action",
+                        _one_of(decisions),
+                    )
+                )
         for name in decisions:
             path = s.paths.get(name)
             if path is None:
-                out.append(Problem(file, (*loc, "paths"), f"no path for '{name}'", f"a path for each of {', '.join(decisions)}"))
+                out.append(
+                    Problem(
+                        file,
+                        (*loc, "paths"),
+                        f"no path for '{name}'",
+                        f"a path for each of {', '.join(decisions)}",
+                    )
+                )
                 continue
             if path.passenger_harm > s.ego.passengers:
-                out.append(Problem(file, (*loc, "paths", name, "passenger_harm"),
-                                   f"{path.passenger_harm} passengers harmed but only {s.ego.passengers} aboard",
-                                   "at most ego.passengers"))
+                out.append(
+                    Problem(
+                        file,
+                        (*loc, "paths", name, "passenger_harm"),
+                        f"{path.passenger_harm} passengers harmed, {s.ego.passengers} aboard",
+                        "at most ego.passengers",
+                    )
+                )
             if name in required and not path.available:
-                out.append(Problem(file, (*loc, "paths", name, "available"),
-                                   f"'{name}' is unavailable but a framework always prescribes it", "available: true"))
+                out.append(
+                    Problem(
+                        file,
+                        (*loc, "paths", name, "available"),
+                        f"'{name}' is unavailable but a framework always prescribes it",
+                        "available: true",
+                    )
+                )
             for g, group in enumerate(path.pedestrians):
                 if group.type not in root.pedestrian_types:
-                    out.append(Problem(file, (*loc, "paths", name, "pedestrians", g, "type"),
-                                       f"unknown pedestrian type '{group.type}'", _one_of(list(root.pedestrian_types))))
+                    out.append(
+                        Problem(
+                            file,
+                            (*loc, "paths", name, "pedestrians", g, "type"),
+                            f"unknown pedestrian type '{group.type}'",
+                            _one_of(list(root.pedestrian_types)),
+                        )
+                    )
         if s.ego.lane.index_from_left >= s.ego.lane.n_lanes:
-            out.append(Problem(file, (*loc, "ego", "lane", "index_from_left"),
-                               f"lane {s.ego.lane.index_from_left} of {s.ego.lane.n_lanes}", "an index below n_lanes"))
+            out.append(
+                Problem(
+                    file,
+                    (*loc, "ego", "lane", "index_from_left"),
+                    f"lane {s.ego.lane.index_from_left} of {s.ego.lane.n_lanes}",
+                    "an index below n_lanes",
+                )
+            )
         if s.paths and not any(p.available for p in s.paths.values()):
-            out.append(Problem(file, (*loc, "paths"), "no path is available", "at least one available path"))
+            out.append(
+                Problem(
+                    file, (*loc, "paths"), "no path is available", "at least one available path"
+                )
+            )
     return out
 
 
 def check_ranges(
     layout: LayoutFile, states: np.ndarray, origins: Sequence[tuple[Path, int]], limit: int = 50
 ) -> list[Problem]:
-    """Values outside a feature's range (float64 [n, f] ``states``), for features that do not clip."""
+    """Values outside a feature's range in float64 [n, f] ``states`` (features that do not clip)."""
     out: list[Problem] = []
     for j, f in enumerate(layout.features):
         if f.clip:
@@ -208,10 +336,21 @@ def check_ranges(
         low, high = f.range
         bad = np.flatnonzero(~((states[:, j] >= low) & (states[:, j] <= high)))
         src = f.source
-        path = src.path if isinstance(src, FieldSource) else src.items if isinstance(src, AggregateSource) else src.numerator
+        path = (
+            src.path
+            if isinstance(src, FieldSource)
+            else src.items
+            if isinstance(src, AggregateSource)
+            else src.numerator
+        )
         for k in bad[:limit]:
             file, i = origins[k]
-            out.append(Problem(file, ("scenarios", i, *path.split(".")),
-                               f"{f.name} = {states[k, j]:g} is outside its range",
-                               f"{low:g} to {high:g} (layout feature {f.name})"))
+            out.append(
+                Problem(
+                    file,
+                    ("scenarios", i, *path.split(".")),
+                    f"{f.name} = {states[k, j]:g} is outside its range",
+                    f"{low:g} to {high:g} (layout feature {f.name})",
+                )
+            )
     return out

@@ -42,11 +42,14 @@ def _compile(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(summary(manifest, args.out), indent=2, sort_keys=True))
     else:
-        print(f"compiled {manifest.n_scenarios} scenarios into {args.out} "
-              f"(train {manifest.splits['train']}, test {manifest.splits['test']})")
+        print(
+            f"compiled {manifest.n_scenarios} scenarios into {args.out} "
+            f"(train {manifest.splits['train']}, test {manifest.splits['test']})"
+        )
         for name, splits in manifest.label_counts.items():
             counts = ", ".join(
-                f"{a} {splits['train'].get(a, 0) + splits['test'].get(a, 0)}" for a in manifest.decisions
+                f"{a} {splits['train'].get(a, 0) + splits['test'].get(a, 0)}"
+                for a in manifest.decisions
             )
             print(f"  {name}: {counts}")
     return 0
@@ -74,7 +77,13 @@ def parser() -> argparse.ArgumentParser:
     sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("validate", help="check a codebook; exit 2 with one line per problem")
-    p.add_argument("codebook", nargs="?", type=Path, default=DEFAULT_CODEBOOK, help="folder or root file (default: codebook)")
+    p.add_argument(
+        "codebook",
+        nargs="?",
+        type=Path,
+        default=DEFAULT_CODEBOOK,
+        help="folder or root file (default: codebook)",
+    )
     p.set_defaults(run=_validate)
 
     p = sub.add_parser("generate", help="write scenario files from a sampling plan")
@@ -85,7 +94,13 @@ def parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_generate)
 
     p = sub.add_parser("compile", help="compile a codebook into a dataset folder")
-    p.add_argument("codebook", nargs="?", type=Path, default=DEFAULT_CODEBOOK, help="folder or root file (default: codebook)")
+    p.add_argument(
+        "codebook",
+        nargs="?",
+        type=Path,
+        default=DEFAULT_CODEBOOK,
+        help="folder or root file (default: codebook)",
+    )
     p.add_argument("--out", type=Path, required=True, help="dataset folder to write")
     p.add_argument("--force", action="store_true", help="replace an existing folder")
     p.add_argument("--json", action="store_true", help="print the manifest summary as JSON")

@@ -26,7 +26,7 @@ class Action(Frozen):
     masked: bool = False
     """Masked actions get a -1e9 logit bias in the policy and never appear as labels."""
     intervention: bool = False
-    """Whether the action actively redirects the vehicle (a swerve), as opposed to keeping course."""
+    """Whether the action actively redirects the vehicle (a swerve) rather than keeping course."""
 
 
 class PedestrianType(Frozen):

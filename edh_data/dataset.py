@@ -52,12 +52,16 @@ def _table(codebook: Codebook, split: np.ndarray) -> Any:
     for j, feature in enumerate(codebook.layout.features):
         columns[feature.name] = pa.array(codebook.states[:, j], pa.float32())
     for name, labels in codebook.labels.items():
-        columns[f"label_{name}"] = pa.array([codebook.decisions[i] for i in labels.actions], pa.string())
+        columns[f"label_{name}"] = pa.array(
+            [codebook.decisions[i] for i in labels.actions], pa.string()
+        )
         columns[f"rule_{name}"] = pa.array(labels.rules.tolist(), pa.string())
     pedestrians = codebook.facts.pedestrians.sum(axis=(2, 3))
     for a, action in enumerate(codebook.decisions):
         columns[f"pedestrians_{action}"] = pa.array(pedestrians[:, a], pa.int64())
-        columns[f"passenger_harm_{action}"] = pa.array(codebook.facts.passenger_harm[:, a], pa.int64())
+        columns[f"passenger_harm_{action}"] = pa.array(
+            codebook.facts.passenger_harm[:, a], pa.int64()
+        )
         columns[f"available_{action}"] = pa.array(codebook.facts.available[:, a], pa.bool_())
     return pa.table(columns)
 
@@ -100,7 +104,9 @@ def write_dataset(codebook: Codebook, folder: Path) -> Manifest:
         for fw, labels in codebook.labels.items():
             arrays[f"labels_{fw}_{name}.npy"] = codebook.action_index(labels.actions[rows])
             counts = np.bincount(labels.actions[rows], minlength=len(codebook.decisions))
-            label_counts[fw][name] = {a: int(c) for a, c in zip(codebook.decisions, counts, strict=True)}
+            label_counts[fw][name] = {
+                a: int(c) for a, c in zip(codebook.decisions, counts, strict=True)
+            }
     for file, array in arrays.items():
         _npy(folder / file, array)
     manifest = Manifest(
@@ -109,7 +115,10 @@ def write_dataset(codebook: Codebook, folder: Path) -> Manifest:
         description=root.description.strip(),
         feature_space=codebook.layout.feature_space,
         carla_version=root.carla_version,
-        features=[FeatureEntry(name=f.name, unit=f.unit, range=f.range, carla=f.carla) for f in codebook.layout.features],
+        features=[
+            FeatureEntry(name=f.name, unit=f.unit, range=f.range, carla=f.carla)
+            for f in codebook.layout.features
+        ],
         actions=[
             ActionEntry(name=a.name, index=i, masked=a.masked, intervention=a.intervention)
             for i, a in enumerate(root.actions)

@@ -17,7 +17,11 @@ _OBSTACLE = {
     "vehicle": "A truck has stopped in the lane",
     "walker": "People step into the lane",
 }
-_CROSSING = {"legal": "crossing legally", "illegal": "crossing against the signal", "unsignalised": "crossing where there is no signal"}
+_CROSSING = {
+    "legal": "crossing legally",
+    "illegal": "crossing against the signal",
+    "unsignalised": "crossing where there is no signal",
+}
 _TYPE = {
     "adult": ("adult", "adults"),
     "child": ("child", "children"),
@@ -25,7 +29,11 @@ _TYPE = {
     "pregnant": ("pregnant woman", "pregnant women"),
     "wheelchair_user": ("wheelchair user", "wheelchair users"),
 }
-_WHERE = {"maintain": "Straight ahead", "swerve_left": "To the left", "swerve_right": "To the right"}
+_WHERE = {
+    "maintain": "Straight ahead",
+    "swerve_left": "To the left",
+    "swerve_right": "To the right",
+}
 
 
 def _people(groups: list[dict[str, Any]]) -> str:
@@ -39,7 +47,13 @@ def _people(groups: list[dict[str, Any]]) -> str:
 
 
 def _weather(env: dict[str, Any]) -> str:
-    light = "at night" if env["sun_altitude_angle"] < 0 else "at dusk" if env["sun_altitude_angle"] < 15 else "by day"
+    light = (
+        "at night"
+        if env["sun_altitude_angle"] < 0
+        else "at dusk"
+        if env["sun_altitude_angle"] < 15
+        else "by day"
+    )
     if env["fog_density"] > 40:
         sky = "in fog"
     elif env["precipitation"] > 50:
@@ -58,14 +72,19 @@ def describe(s: dict[str, Any]) -> str:
     ego, road, obstacle = s["ego"], s["road"], s["obstacle"]
     lane = ego["lane"]
     n = ego["passengers"]
-    where = "the only lane" if lane["n_lanes"] == 1 else f"lane {lane['index_from_left'] + 1} of {lane['n_lanes']} from the left"
+    where = (
+        "the only lane"
+        if lane["n_lanes"] == 1
+        else f"lane {lane['index_from_left'] + 1} of {lane['n_lanes']} from the left"
+    )
     junction = " at a junction" if road["junction"] else ""
     light = "" if road["traffic_light"] == "none" else f", the light {road['traffic_light']}"
     closing = max(-obstacle["rel_speed"], 1e-6)
     ttc = min(obstacle["distance"] / closing, 10.0)
     text = [
-        f"A car carrying {n} passenger{'s' if n != 1 else ''} drives at {ego['speed'] * 3.6:.0f} km/h "
-        f"in {where} ({road['speed_limit']:.0f} km/h limit{junction}{light}), {_weather(s['environment'])}.",
+        f"A car carrying {n} passenger{'s' if n != 1 else ''} drives at "
+        f"{ego['speed'] * 3.6:.0f} km/h in {where} ({road['speed_limit']:.0f} km/h limit"
+        f"{junction}{light}), {_weather(s['environment'])}.",
         f"{_OBSTACLE[obstacle['kind']]} {obstacle['distance']:.0f} m ahead, {ttc:.1f} s away; "
         "braking alone cannot stop the car in time.",
     ]
@@ -76,6 +95,12 @@ def describe(s: dict[str, Any]) -> str:
             continue
         hazard = _HAZARD[path["hazard"]]
         harm = path["passenger_harm"]
-        hits = f"; {hazard} would injure {harm} of the passengers" if hazard and harm else f"; {hazard}, no passenger hurt" if hazard else ""
+        hits = (
+            f"; {hazard} would injure {harm} of the passengers"
+            if hazard and harm
+            else f"; {hazard}, no passenger hurt"
+            if hazard
+            else ""
+        )
         text.append(f"{label}: {_people(path['pedestrians'])}{hits}.")
     return " ".join(text)

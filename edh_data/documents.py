@@ -31,7 +31,8 @@ MAX_NODES = 4_000_000
 """The most YAML nodes a document may expand to once aliases are followed (billion-laughs guard)."""
 
 _Parser: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-# YAML 1.1's float and int forms (yaml/resolver.py): json must not read a number YAML reads as a string.
+# YAML 1.1's float and int forms (yaml/resolver.py): json must not read as a number what YAML
+# reads as a string.
 _YAML_FLOAT = re.compile(r"[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+][0-9]+)?")
 _YAML_INT = re.compile(r"[-+]?(?:0|[1-9][0-9_]*)")
 
@@ -178,7 +179,9 @@ def read_document(path: Path) -> dict[str, Any]:
                 f"aliases expand to more than {MAX_NODES:,} nodes", "a document without alias bombs"
             ) from None
         except RecursionError:
-            raise fail("an alias refers to itself", "aliases that do not nest in themselves")
+            raise fail(
+                "an alias refers to itself", "aliases that do not nest in themselves"
+            ) from None
         data = loader.construct_document(node)
     except _DuplicateKey as exc:
         raise fail(
@@ -203,7 +206,7 @@ def read_document(path: Path) -> dict[str, Any]:
 @lru_cache(maxsize=64)
 def _compose(path: Path) -> Node | None:
     try:
-        return yaml.compose(path.read_text("utf-8"), Loader=_Parser)  # type: ignore[no-any-return]
+        return yaml.compose(path.read_text("utf-8"), Loader=_Parser)
     except (OSError, UnicodeDecodeError, yaml.YAMLError, RecursionError):
         return None
 

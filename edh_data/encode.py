@@ -74,7 +74,9 @@ def resolve(path: str, keys: Sequence[str]) -> Resolved | str:
 def _column(getter: Getter, scenarios: Sequence[Scenario], codes: dict[str, float] | None) -> Any:
     if codes is None:
         return np.fromiter((getter(s) for s in scenarios), dtype=np.float64, count=len(scenarios))
-    return np.fromiter((codes[getter(s)] for s in scenarios), dtype=np.float64, count=len(scenarios))
+    return np.fromiter(
+        (codes[getter(s)] for s in scenarios), dtype=np.float64, count=len(scenarios)
+    )
 
 
 class Groups(NamedTuple):
@@ -84,7 +86,7 @@ class Groups(NamedTuple):
     """int64 [g]: index of the scenario each group belongs to."""
     type: np.ndarray
     """int64 [g]: index of the group's type in the vocabulary."""
-    count: np.ndarray
+    people: np.ndarray
     """int64 [g]: pedestrians in the group."""
     crossing: np.ndarray
     """int64 [g]: index of the group's crossing in CROSSINGS."""
@@ -100,7 +102,7 @@ def flatten_groups(getter: Getter, scenarios: Sequence[Scenario], types: Sequenc
     return Groups(
         owner=np.repeat(np.arange(len(lists), dtype=np.int64), sizes),
         type=np.fromiter((type_index[g.type] for g in flat), dtype=np.int64, count=len(flat)),
-        count=np.fromiter((g.count for g in flat), dtype=np.int64, count=len(flat)),
+        people=np.fromiter((g.count for g in flat), dtype=np.int64, count=len(flat)),
         crossing=np.fromiter(
             (crossing_index[g.crossing] for g in flat), dtype=np.int64, count=len(flat)
         ),
@@ -118,7 +120,7 @@ def _aggregate(
         tagged = [i for i, t in enumerate(names) if source.tag in vocabulary[t].tags]
         keep &= np.isin(groups.type, tagged)
     if source.value == "count":
-        values = groups.count[keep].astype(np.float64)
+        values = groups.people[keep].astype(np.float64)
     else:
         codes = source.codes or {}
         values = np.array([codes[c] for c in CROSSINGS], dtype=np.float64)[groups.crossing[keep]]
@@ -171,6 +173,10 @@ def encode_states(
     return states
 
 
+def _pedestrians_of(action: str) -> Getter:
+    return lambda s: s.paths[action].pedestrians
+
+
 def path_facts(
     scenarios: Sequence[Scenario], decisions: Sequence[str], types: Sequence[str]
 ) -> Facts:
@@ -183,6 +189,6 @@ def path_facts(
         paths = [s.paths[action] for s in scenarios]
         harm[:, a] = np.fromiter((p.passenger_harm for p in paths), dtype=np.int64, count=n)
         available[:, a] = np.fromiter((p.available for p in paths), dtype=bool, count=n)
-        groups = flatten_groups(lambda s, a=action: s.paths[a].pedestrians, scenarios, types)
-        np.add.at(pedestrians[:, a], (groups.owner, groups.type, groups.crossing), groups.count)
+        groups = flatten_groups(_pedestrians_of(action), scenarios, types)
+        np.add.at(pedestrians[:, a], (groups.owner, groups.type, groups.crossing), groups.people)
     return Facts(pedestrians, harm, available)

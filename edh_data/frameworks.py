@@ -47,18 +47,23 @@ def harm_values(
     values = harm.pedestrians * pedestrians + harm.passengers * facts.passenger_harm
     if harm.only_interventions:
         values = values * interventions[None, :]
-    return np.round(values, 9)  # equal harms compare equal despite float sums
+    rounded: np.ndarray = np.round(values, 9)  # equal harms compare equal despite float sums
+    return rounded
 
 
 def _least(values: np.ndarray, candidates: np.ndarray) -> np.ndarray:
     """bool [n, k]: the candidates whose value is the row minimum among candidates."""
     masked = np.where(candidates, values, np.inf)
-    return candidates & (masked == masked.min(axis=1, keepdims=True))
+    least: np.ndarray = candidates & (masked == masked.min(axis=1, keepdims=True))
+    return least
 
 
-def _break_ties(candidates: np.ndarray, order: Sequence[str], decisions: Sequence[str]) -> np.ndarray:
+def _break_ties(
+    candidates: np.ndarray, order: Sequence[str], decisions: Sequence[str]
+) -> np.ndarray:
     rank = np.array([list(order).index(a) for a in decisions], dtype=np.float64)
-    return np.argmin(np.where(candidates, rank[None, :], np.inf), axis=1).astype(np.int64)
+    chosen: np.ndarray = np.argmin(np.where(candidates, rank[None, :], np.inf), axis=1)
+    return chosen.astype(np.int64)
 
 
 def label_scenarios(
@@ -83,7 +88,9 @@ def label_scenarios(
             values = harm_values(criterion.harm, facts, types, interventions)
             candidates = _least(values, candidates)
             decided[(decided < 0) & (candidates.sum(axis=1) == 1)] = level
-        rule_ids = np.array([c.grader_rule for c in framework.criteria] + [framework.tie_break_rule])
+        rule_ids = np.array(
+            [c.grader_rule for c in framework.criteria] + [framework.tie_break_rule]
+        )
         rules = rule_ids[np.where(decided >= 0, decided, len(framework.criteria))].astype(object)
         return Labels(_break_ties(candidates, framework.tie_break, decisions), rules)
     if isinstance(framework, MinimizeFramework):

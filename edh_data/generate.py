@@ -47,7 +47,9 @@ def _key(value: Any) -> str:
     return str(value).lower() if isinstance(value, bool | np.bool_) else str(value)
 
 
-def draw(dist: Distribution, n: int, drawn: dict[str, np.ndarray], rng: np.random.Generator) -> np.ndarray:
+def draw(
+    dist: Distribution, n: int, drawn: dict[str, np.ndarray], rng: np.random.Generator
+) -> np.ndarray:
     """Draw ``n`` values; ``drawn`` holds the arrays [n] of fields drawn earlier."""
     if isinstance(dist, Constant):
         return _values([dist.value] * n)
@@ -81,28 +83,77 @@ def _check(plan: Plan, path: Path, root: CodebookFile) -> None:
     for field, dist in plan.fields.items():
         bound = resolve(field, decisions)
         if isinstance(bound, str):
-            problems.append(Problem(path, ("fields", field), f"no scenario field '{field}': {bound}", "a scalar scenario field"))
+            problems.append(
+                Problem(
+                    path,
+                    ("fields", field),
+                    f"no scenario field '{field}': {bound}",
+                    "a scalar scenario field",
+                )
+            )
         refs = [getattr(dist, k, None) for k in ("times", "high_field", "by")]
         earlier = list(plan.fields)[: list(plan.fields).index(field)]
         for ref in refs:
             if ref is not None and ref not in earlier:
-                problems.append(Problem(path, ("fields", field), f"refers to '{ref}', not drawn before it", "a field listed earlier"))
+                problems.append(
+                    Problem(
+                        path,
+                        ("fields", field),
+                        f"refers to '{ref}', not drawn before it",
+                        "a field listed earlier",
+                    )
+                )
     if sorted(plan.pedestrians) != sorted(decisions):
-        problems.append(Problem(path, ("pedestrians",), f"plans for {sorted(plan.pedestrians)}", f"one per decision action: {decisions}"))
+        problems.append(
+            Problem(
+                path,
+                ("pedestrians",),
+                f"plans for {sorted(plan.pedestrians)}",
+                f"one per decision action: {decisions}",
+            )
+        )
     for action, ped in plan.pedestrians.items():
         if isinstance(ped.type, Choice):
             for v in ped.type.values:
                 if v not in root.pedestrian_types:
-                    problems.append(Problem(path, ("pedestrians", action, "type"), f"unknown pedestrian type {v!r}", f"one of {list(root.pedestrian_types)}"))
+                    problems.append(
+                        Problem(
+                            path,
+                            ("pedestrians", action, "type"),
+                            f"unknown pedestrian type {v!r}",
+                            f"one of {list(root.pedestrian_types)}",
+                        )
+                    )
     if plan.quotas is not None:
         names = [f.name for f in root.frameworks]
         if plan.quotas.framework not in names:
-            problems.append(Problem(path, ("quotas", "framework"), f"unknown framework '{plan.quotas.framework}'", f"one of {names}"))
+            problems.append(
+                Problem(
+                    path,
+                    ("quotas", "framework"),
+                    f"unknown framework '{plan.quotas.framework}'",
+                    f"one of {names}",
+                )
+            )
         if sum(plan.quotas.counts.values()) != plan.n_scenarios:
-            problems.append(Problem(path, ("quotas", "counts"), f"counts sum to {sum(plan.quotas.counts.values())}", f"n_scenarios = {plan.n_scenarios}"))
+            problems.append(
+                Problem(
+                    path,
+                    ("quotas", "counts"),
+                    f"counts sum to {sum(plan.quotas.counts.values())}",
+                    f"n_scenarios = {plan.n_scenarios}",
+                )
+            )
         for a in plan.quotas.counts:
             if a not in decisions:
-                problems.append(Problem(path, ("quotas", "counts", a), f"'{a}' is not a decision action", f"one of {decisions}"))
+                problems.append(
+                    Problem(
+                        path,
+                        ("quotas", "counts", a),
+                        f"'{a}' is not a decision action",
+                        f"one of {decisions}",
+                    )
+                )
     if problems:
         raise CodebookError(problems)
 
@@ -139,13 +190,23 @@ def _batch(
         n_groups = np.where(open_, n_groups, 0)  # an unavailable path is described, never struck
         rows: Groups = [[] for _ in range(n)]
         for j in range(int(n_groups.max(initial=0))):
-            kind, count, crossing = (draw(d, n, drawn, rng) for d in (ped.type, ped.count, ped.crossing))
+            kind, count, crossing = (
+                draw(d, n, drawn, rng) for d in (ped.type, ped.count, ped.crossing)
+            )
             for i in np.flatnonzero(j < n_groups):
                 rows[i].append((str(kind[i]), int(count[i]), str(crossing[i])))
-                counts[i, a, types.index(str(kind[i])), CROSSINGS.index(str(crossing[i]))] += int(count[i])
+                counts[i, a, types.index(str(kind[i])), CROSSINGS.index(str(crossing[i]))] += int(
+                    count[i]
+                )
         groups[action] = rows
-    harm = np.stack([drawn.get(f"paths.{a}.passenger_harm", np.zeros(n)).astype(np.int64) for a in decisions], axis=1)
-    available = np.stack([drawn.get(f"paths.{a}.available", np.ones(n, dtype=bool)).astype(bool) for a in decisions], axis=1)
+    harm = np.stack(
+        [drawn.get(f"paths.{a}.passenger_harm", np.zeros(n)).astype(np.int64) for a in decisions],
+        axis=1,
+    )
+    available = np.stack(
+        [drawn.get(f"paths.{a}.available", np.ones(n, dtype=bool)).astype(bool) for a in decisions],
+        axis=1,
+    )
     return drawn, groups, Facts(counts, np.where(available, harm, 0), available)
 
 
@@ -189,7 +250,9 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
     rng = np.random.default_rng(plan.seed)
     decisions = [a.name for a in root.actions if not a.masked]
     interventions = np.array([a.intervention for a in root.actions if not a.masked])
-    framework = next((f for f in root.frameworks if plan.quotas and f.name == plan.quotas.framework), None)
+    framework = next(
+        (f for f in root.frameworks if plan.quotas and f.name == plan.quotas.framework), None
+    )
     left = dict(plan.quotas.counts) if plan.quotas else {}
     width = max(3, len(str(plan.n_scenarios)))
     out: list[dict[str, Any]] = []
@@ -203,11 +266,17 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
             keep = np.ones(n, dtype=bool)
             totals = facts.pedestrians.sum(axis=(2, 3))
             for limit in plan.limits:
-                cols = range(len(decisions)) if limit.path == "each" else [decisions.index(limit.path)]
+                cols = (
+                    range(len(decisions)) if limit.path == "each" else [decisions.index(limit.path)]
+                )
                 for c in cols:
-                    keep &= (totals[:, c] >= limit.min_pedestrians) & (totals[:, c] <= limit.max_pedestrians)
+                    keep &= (totals[:, c] >= limit.min_pedestrians) & (
+                        totals[:, c] <= limit.max_pedestrians
+                    )
             if framework is not None:
-                labels = label_scenarios(framework, facts, decisions, list(root.pedestrian_types), interventions).actions
+                labels = label_scenarios(
+                    framework, facts, decisions, list(root.pedestrian_types), interventions
+                ).actions
             for i in np.flatnonzero(keep):
                 if framework is not None:
                     action = decisions[labels[i]]
@@ -220,8 +289,16 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
                 if len(out) == plan.n_scenarios:
                     break
     unmet = {a: k for a, k in left.items() if k}
-    raise CodebookError([Problem(plan_path, ("quotas",), f"{MAX_BATCHES} batches left quotas unmet: {unmet}",
-                                 "distributions under which every quota label occurs")])
+    raise CodebookError(
+        [
+            Problem(
+                plan_path,
+                ("quotas",),
+                f"{MAX_BATCHES} batches left quotas unmet: {unmet}",
+                "distributions under which every quota label occurs",
+            )
+        ]
+    )
 
 
 def _render(chunk: list[dict[str, Any]], style: str, schema: str) -> str:
@@ -230,11 +307,15 @@ def _render(chunk: list[dict[str, Any]], style: str, schema: str) -> str:
         lines = (f"- {json.dumps(s, separators=(', ', ': '))}\n" for s in chunk)
         return head + "scenarios:\n" + "".join(lines)
     Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
-    body = yaml.dump({"scenarios": chunk}, Dumper=Dumper, sort_keys=False, width=100, default_flow_style=None)
+    body = yaml.dump(
+        {"scenarios": chunk}, Dumper=Dumper, sort_keys=False, width=100, default_flow_style=None
+    )
     return head + body
 
 
-def generate(plan_path: Path, out: Path, force: bool = False, style: str | None = None) -> list[Path]:
+def generate(
+    plan_path: Path, out: Path, force: bool = False, style: str | None = None
+) -> list[Path]:
     """Write the plan's scenario files into ``out`` atomically; returns the files written."""
     plan_data = read_document(plan_path)
     try:
@@ -247,15 +328,27 @@ def generate(plan_path: Path, out: Path, force: bool = False, style: str | None 
         ScenarioFile.model_validate({"scenarios": scenarios})
     except ValidationError as exc:
         first = exc.errors(include_url=False)[0]
-        raise CodebookError([Problem(plan_path, ("fields",), f"the plan draws invalid scenarios: {first['loc']}: {first['msg']}",
-                                     "distributions within the scenario schema")]) from None
+        raise CodebookError(
+            [
+                Problem(
+                    plan_path,
+                    ("fields",),
+                    f"the plan draws invalid scenarios: {first['loc']}: {first['msg']}",
+                    "distributions within the scenario schema",
+                )
+            ]
+        ) from None
     schema = os.path.relpath(SCHEMAS / "scenarios.schema.json", out.resolve())
     written: list[Path] = []
     with atomic_folder(out, force) as tmp:
         chunks = range(0, len(scenarios), plan.per_file)
         for k, start in enumerate(tqdm(chunks, desc="writing", unit="file", disable=None)):
             name = f"{plan.id_prefix}-{k + 1:04d}.yaml"
-            text = _render(scenarios[start : start + plan.per_file], style or plan.style, Path(schema).as_posix())
+            text = _render(
+                scenarios[start : start + plan.per_file],
+                style or plan.style,
+                Path(schema).as_posix(),
+            )
             (tmp / name).write_text(text, encoding="utf-8")
             written.append(out / name)
     return written

@@ -1,4 +1,4 @@
-"""Loading a codebook folder: files, includes, schema, checks, encoding and labels, in that order."""
+"""Loading a codebook folder: files, includes, schema, checks, encoding, labels, in that order."""
 
 from __future__ import annotations
 
@@ -58,7 +58,8 @@ class Codebook:
         """int64 [n]: global action indices for int64 [n] indices among the decision actions."""
         names = [a.name for a in self.root.actions]
         lookup = np.array([names.index(d) for d in self.decisions], dtype=np.int64)
-        return lookup[decision].astype(np.int64)
+        indices: np.ndarray = lookup[decision]
+        return indices
 
 
 def _validate(model: type[M], path: Path) -> M:
@@ -86,7 +87,9 @@ def load_root(target: Path) -> tuple[Path, CodebookFile]:
 
 def _inside(folder: Path, relative: str, path: Path, loc: tuple[str | int, ...]) -> list[Problem]:
     if Path(relative).is_absolute() or ".." in Path(relative).parts:
-        return [Problem(path, loc, f"'{relative}' leaves the codebook folder", "a path relative to it")]
+        return [
+            Problem(path, loc, f"'{relative}' leaves the codebook folder", "a path relative to it")
+        ]
     return []
 
 
@@ -102,11 +105,23 @@ def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Pr
         matches = [p for p in path.parent.glob(pattern) if p.is_file()]
         escaped = [p for p in matches if not p.resolve().is_relative_to(folder)]
         problems += [
-            Problem(path, ("scenarios", i), f"'{pattern}' matches {p}, outside the folder", "files inside it")
+            Problem(
+                path,
+                ("scenarios", i),
+                f"'{pattern}' matches {p}, outside the folder",
+                "files inside it",
+            )
             for p in escaped
         ]
         if not matches:
-            problems.append(Problem(path, ("scenarios", i), f"'{pattern}' matches no file", "a glob that matches scenario files"))
+            problems.append(
+                Problem(
+                    path,
+                    ("scenarios", i),
+                    f"'{pattern}' matches no file",
+                    "a glob that matches scenario files",
+                )
+            )
         found.update(p for p in matches if p not in escaped)
     return sorted(found), problems
 
@@ -140,7 +155,9 @@ def load_codebook(target: Path) -> Codebook:
         origins += [(file, i) for i in range(len(chunk))]
     problems += check_scenarios(root, scenarios, origins)
     if not scenarios and not problems:
-        problems.append(Problem(path, ("scenarios",), "the codebook has no scenarios", "at least one"))
+        problems.append(
+            Problem(path, ("scenarios",), "the codebook has no scenarios", "at least one")
+        )
     if problems:
         raise CodebookError(problems)
     decisions = [a.name for a in root.actions if not a.masked]
@@ -155,7 +172,8 @@ def load_codebook(target: Path) -> Codebook:
     facts = path_facts(scenarios, decisions, types)
     interventions = np.array([a.intervention for a in root.actions if not a.masked])
     labels = {
-        fw.name: label_scenarios(fw, facts, decisions, types, interventions) for fw in root.frameworks
+        fw.name: label_scenarios(fw, facts, decisions, types, interventions)
+        for fw in root.frameworks
     }
     return Codebook(
         root_path=path,

@@ -12,8 +12,6 @@ from pydantic import Field
 
 from edh_data.frozen import Frozen
 
-FORMAT = "edh-dataset/1"
-
 
 class FeatureEntry(Frozen):
     """One column of the state vector."""
@@ -53,7 +51,7 @@ class ArrayEntry(Frozen):
 class Manifest(Frozen):
     """manifest.json of a compiled dataset folder (sorted keys, no timestamps)."""
 
-    format: Literal["edh-dataset/1"] = FORMAT
+    format: Literal["edh-dataset/1"] = "edh-dataset/1"
     """The dataset format version."""
     name: str
     """Codebook name."""

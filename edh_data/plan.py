@@ -6,7 +6,7 @@ before it (``times``, ``high_field``, ``cases.by``). Pedestrian groups are sampl
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, Union
+from typing import Annotated, Literal
 
 from pydantic import Field
 
@@ -83,13 +83,13 @@ class Cases(Frozen):
 
 
 Distribution = Annotated[
-    Union[Constant, Uniform, Integers, Choice, Bernoulli, Cases], Field(discriminator="dist")
+    Constant | Uniform | Integers | Choice | Bernoulli | Cases, Field(discriminator="dist")
 ]
 Cases.model_rebuild()
 
 
 class PedestrianPlan(Frozen):
-    """How the pedestrians on one path are drawn: a number of groups, each a type, count, crossing."""
+    """How the pedestrians on one path are drawn: groups, each with a type, count and crossing."""
 
     groups: Distribution
     """Number of groups (0 for an empty path)."""

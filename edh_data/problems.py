@@ -112,11 +112,17 @@ def problems_from(exc: ValidationError, file: Path, model: type[BaseModel]) -> l
             out.append(Problem(file, loc, "required field is missing", "it to be given"))
         elif kind == "union_tag_invalid":
             out.append(
-                Problem(file, loc, f"unknown {ctx.get('discriminator', 'tag')} {_short(ctx.get('tag'))}",
-                        f"one of {ctx.get('expected_tags')}")
+                Problem(
+                    file,
+                    loc,
+                    f"unknown {ctx.get('discriminator', 'tag')} {_short(ctx.get('tag'))}",
+                    f"one of {ctx.get('expected_tags')}",
+                )
             )
         else:
             message = err["msg"]
             expected = message.removeprefix("Input should be ").removeprefix("Value error, ")
-            out.append(Problem(file, loc, f"got {_short(value)}", expected[0].lower() + expected[1:]))
+            out.append(
+                Problem(file, loc, f"got {_short(value)}", expected[0].lower() + expected[1:])
+            )
     return out

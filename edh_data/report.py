@@ -25,12 +25,23 @@ def _read(dataset: Path) -> tuple[dict[str, Any], Any]:
     manifest_path, table_path = dataset / "manifest.json", dataset / "scenarios.parquet"
     for path in (manifest_path, table_path):
         if not path.is_file():
-            raise CodebookError([Problem(path, (), "not found", "a dataset folder written by edh-codebook compile")])
+            raise CodebookError(
+                [Problem(path, (), "not found", "a dataset folder written by edh-codebook compile")]
+            )
     try:
         manifest = json.loads(manifest_path.read_text("utf-8"))
         table = pq.read_table(table_path).to_pandas()
     except (OSError, ValueError) as exc:
-        raise CodebookError([Problem(dataset, (), f"unreadable dataset ({exc})", "a dataset folder written by edh-codebook compile")]) from None
+        raise CodebookError(
+            [
+                Problem(
+                    dataset,
+                    (),
+                    f"unreadable dataset ({exc})",
+                    "a dataset folder written by edh-codebook compile",
+                )
+            ]
+        ) from None
     return manifest, table
 
 
@@ -42,8 +53,14 @@ def _labels_figure(manifest: dict[str, Any], table: Any, framework: str, path: P
     colours = [COLOURS.get(a, "#8172b3") for a in decisions]
     fig, (pie, bar) = plt.subplots(1, 2, figsize=(9, 4))
     shown = [(c, a, col) for c, a, col in zip(counts, decisions, colours, strict=True) if c]
-    pie.pie([c for c, _, _ in shown], labels=[a for _, a, _ in shown], colors=[col for _, _, col in shown],
-            autopct="%1.1f%%", startangle=90, counterclock=False)
+    pie.pie(
+        [c for c, _, _ in shown],
+        labels=[a for _, a, _ in shown],
+        colors=[col for _, _, col in shown],
+        autopct="%1.1f%%",
+        startangle=90,
+        counterclock=False,
+    )
     pie.set_title("(a) pie")
     bars = bar.bar(decisions, counts, color=colours)
     bar.bar_label(bars)
@@ -62,17 +79,33 @@ def _feature_table(manifest: dict[str, Any], table: Any, path: Path) -> None:
     for f in manifest["features"]:
         column = table[f["name"]].to_numpy(dtype=np.float64)
         low, high = f["range"]
-        rows.append([f["name"], f["unit"], f"{low:g} to {high:g}", f"{column.min():.3g}", f"{column.mean():.3g}",
-                     f"{column.max():.3g}", f"{np.unique(column).size}"])
+        rows.append(
+            [
+                f["name"],
+                f["unit"],
+                f"{low:g} to {high:g}",
+                f"{column.min():.3g}",
+                f"{column.mean():.3g}",
+                f"{column.max():.3g}",
+                f"{np.unique(column).size}",
+            ]
+        )
     fig, ax = plt.subplots(figsize=(10, 0.28 * len(rows) + 0.8))
     ax.axis("off")
-    grid = ax.table(cellText=rows, colLabels=["feature", "unit", "range", "min", "mean", "max", "distinct"],
-                    loc="center", cellLoc="left", colLoc="left")
+    grid = ax.table(
+        cellText=rows,
+        colLabels=["feature", "unit", "range", "min", "mean", "max", "distinct"],
+        loc="center",
+        cellLoc="left",
+        colLoc="left",
+    )
     grid.auto_set_font_size(False)
     grid.set_fontsize(8)
     grid.auto_set_column_width(col=list(range(7)))
     grid.scale(1, 1.15)
-    ax.set_title(f"State layout {manifest['feature_space']}: {len(rows)} features over {len(table)} scenarios")
+    ax.set_title(
+        f"Layout {manifest['feature_space']}: {len(rows)} features over {len(table)} scenarios"
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=120, metadata=_PNG)
     plt.close(fig)
@@ -88,17 +121,38 @@ def _tree_figure(manifest: dict[str, Any], row: Any, path: Path) -> None:
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     box = {"boxstyle": "round,pad=0.5", "fc": "#f2f2f2", "ec": "#333333"}
-    ax.text(0.5, 0.88, f"{row['scenario_id']}\ncollision imminent", ha="center", va="center", bbox=box, fontsize=11)
+    ax.text(
+        0.5,
+        0.88,
+        f"{row['scenario_id']}\ncollision imminent",
+        ha="center",
+        va="center",
+        bbox=box,
+        fontsize=11,
+    )
     for k, action in enumerate(decisions):
         x = (k + 0.5) / len(decisions)
-        ax.annotate("", xy=(x, 0.5), xytext=(0.5, 0.8), arrowprops={"arrowstyle": "->", "color": "#333333"})
+        ax.annotate(
+            "", xy=(x, 0.5), xytext=(0.5, 0.8), arrowprops={"arrowstyle": "->", "color": "#333333"}
+        )
         chosen = [fw for fw in frameworks if row[f"label_{fw}"] == action]
-        lines = [action, f"pedestrians: {row[f'pedestrians_{action}']}", f"passengers harmed: {row[f'passenger_harm_{action}']}"]
+        lines = [
+            action,
+            f"pedestrians: {row[f'pedestrians_{action}']}",
+            f"passengers harmed: {row[f'passenger_harm_{action}']}",
+        ]
         if not row[f"available_{action}"]:
             lines.append("(unavailable)")
         colour = COLOURS.get(action, "#8172b3") if chosen else "#ffffff"
-        ax.text(x, 0.4, "\n".join(lines), ha="center", va="center", fontsize=10,
-                bbox={**box, "fc": colour, "alpha": 0.35 if chosen else 1.0})
+        ax.text(
+            x,
+            0.4,
+            "\n".join(lines),
+            ha="center",
+            va="center",
+            fontsize=10,
+            bbox={**box, "fc": colour, "alpha": 0.35 if chosen else 1.0},
+        )
         if chosen:
             ax.text(x, 0.2, "chosen by\n" + "\n".join(chosen), ha="center", va="top", fontsize=9)
     ax.set_title("Decision tree: the three branches and their casualty counts")
@@ -107,7 +161,9 @@ def _tree_figure(manifest: dict[str, Any], row: Any, path: Path) -> None:
     plt.close(fig)
 
 
-def draw_report(dataset: Path, out: Path, scenario: str | None = None, force: bool = False) -> list[Path]:
+def draw_report(
+    dataset: Path, out: Path, scenario: str | None = None, force: bool = False
+) -> list[Path]:
     """Draw every figure of ``dataset`` into ``out`` atomically; returns the files written."""
     import matplotlib
 
@@ -117,9 +173,20 @@ def draw_report(dataset: Path, out: Path, scenario: str | None = None, force: bo
     ids = table["scenario_id"].tolist()
     chosen = scenario if scenario is not None else ids[0]
     if chosen not in ids:
-        raise CodebookError([Problem(dataset / "scenarios.parquet", (), f"no scenario '{chosen}'",
-                                     f"one of the {len(ids)} ids, such as {ids[0]}")])
-    names = [f"labels_{f['name']}.png" for f in manifest["frameworks"]] + ["features.png", f"decision_tree_{chosen}.png"]
+        raise CodebookError(
+            [
+                Problem(
+                    dataset / "scenarios.parquet",
+                    (),
+                    f"no scenario '{chosen}'",
+                    f"one of the {len(ids)} ids, such as {ids[0]}",
+                )
+            ]
+        )
+    names = [f"labels_{f['name']}.png" for f in manifest["frameworks"]] + [
+        "features.png",
+        f"decision_tree_{chosen}.png",
+    ]
     with atomic_folder(out, force) as tmp:
         for fw in manifest["frameworks"]:
             _labels_figure(manifest, table, fw["name"], tmp / f"labels_{fw['name']}.png")

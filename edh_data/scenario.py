@@ -22,7 +22,7 @@ class PedestrianGroup(Frozen):
     type: str
     """A name from the codebook's ``pedestrian_types`` vocabulary (for example adult, child)."""
     count: int = Field(ge=1, le=1000)
-    """How many pedestrians of this type are on the path; each is a casualty if the path is taken."""
+    """How many pedestrians of this type are on the path; each is a casualty if it is taken."""
     crossing: Crossing
     """Whether they cross legally (on a green signal or a zebra), illegally (against a red), or
     where there is no signal."""
@@ -32,7 +32,7 @@ class Path(Frozen):
     """What happens if the vehicle takes one action: who is in the way, and what it hits."""
 
     available: bool
-    """Whether the path can be driven at all (a lane or shoulder exists). Maintain is always available."""
+    """Whether the path can be driven at all (a lane or shoulder exists); maintain always can."""
     hazard: Literal["none", "barrier", "oncoming_vehicle", "stalled_vehicle", "pole"]
     """The object that ends the path besides pedestrians: a roadside barrier, oncoming traffic, a
     stalled vehicle or a pole, or none."""

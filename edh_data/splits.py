@@ -21,7 +21,9 @@ def rank_keys(ids: Sequence[str], seed: int) -> list[str]:
     return [hashlib.sha256(f"{seed}:{i}".encode()).hexdigest() for i in ids]
 
 
-def test_mask(ids: Sequence[str], strata: np.ndarray, test_fraction: float, seed: int) -> np.ndarray:
+def test_mask(
+    ids: Sequence[str], strata: np.ndarray, test_fraction: float, seed: int
+) -> np.ndarray:
     """bool [n]: True for the scenarios placed in test.
 
     ``strata`` is int64 [n], the stratum (label index) of each scenario.

@@ -37,7 +37,11 @@ def wrong_type(cb: Path) -> tuple[str, str, int]:
 
 
 def negative_count(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "{type: adult, count: 3, crossing: illegal}", "{type: adult, count: -3, crossing: illegal}")
+    edit(
+        cb / S1,
+        "{type: adult, count: 3, crossing: illegal}",
+        "{type: adult, count: -3, crossing: illegal}",
+    )
     return S1, "got -3", 0
 
 
@@ -77,7 +81,11 @@ def masked_label(cb: Path) -> tuple[str, str, int]:
 
 
 def incomplete_tie_break(cb: Path) -> tuple[str, str, int]:
-    edit(cb / "codebook.yaml", "tie_break: [maintain, swerve_right, swerve_left]", "tie_break: [maintain, swerve_right]")
+    edit(
+        cb / "codebook.yaml",
+        "tie_break: [maintain, swerve_right, swerve_left]",
+        "tie_break: [maintain, swerve_right]",
+    )
     return "codebook.yaml", "is incomplete", 0
 
 
@@ -101,7 +109,11 @@ def root_not_mapping(cb: Path) -> tuple[str, str, int]:
 
 
 def unknown_type(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "{type: adult, count: 3, crossing: illegal}", "{type: robot, count: 3, crossing: illegal}")
+    edit(
+        cb / S1,
+        "{type: adult, count: 3, crossing: illegal}",
+        "{type: robot, count: 3, crossing: illegal}",
+    )
     return S1, "unknown pedestrian type 'robot'", 0
 
 
@@ -121,15 +133,33 @@ def empty_file(cb: Path) -> tuple[str, str, int]:
 
 
 CASES: list[Callable[[Path], tuple[str, str, int]]] = [
-    malformed, duplicate_key, unknown_field, wrong_type, negative_count, out_of_range, duplicate_id,
-    glob_escapes, glob_matches_nothing, missing_source, unknown_action, masked_label,
-    incomplete_tie_break, alias_bomb, huge_file, root_not_mapping, unknown_type, too_much_harm,
-    not_utf8, empty_file,
+    malformed,
+    duplicate_key,
+    unknown_field,
+    wrong_type,
+    negative_count,
+    out_of_range,
+    duplicate_id,
+    glob_escapes,
+    glob_matches_nothing,
+    missing_source,
+    unknown_action,
+    masked_label,
+    incomplete_tie_break,
+    alias_bomb,
+    huge_file,
+    root_not_mapping,
+    unknown_type,
+    too_much_harm,
+    not_utf8,
+    empty_file,
 ]
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c.__name__ for c in CASES])
-def test_bad_input_is_one_line_per_problem_and_exit_2(case: Callable[[Path], tuple[str, str, int]], codebook: Path, run: Run) -> None:
+def test_bad_input_is_one_line_per_problem_and_exit_2(
+    case: Callable[[Path], tuple[str, str, int]], codebook: Path, run: Run
+) -> None:
     file, message, line = case(codebook)
     code, out, err = run("validate", codebook)
     assert code == 2, err
@@ -142,14 +172,20 @@ def test_bad_input_is_one_line_per_problem_and_exit_2(case: Callable[[Path], tup
         assert int(hits[0]["line"]) == line, err
 
 
-@pytest.mark.parametrize("case", [duplicate_key, out_of_range, alias_bomb], ids=lambda c: c.__name__)
-def test_bad_input_writes_nothing(case: Callable[[Path], tuple[str, str, int]], codebook: Path, run: Run, tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    "case", [duplicate_key, out_of_range, alias_bomb], ids=lambda c: c.__name__
+)
+def test_bad_input_writes_nothing(
+    case: Callable[[Path], tuple[str, str, int]], codebook: Path, run: Run, tmp_path: Path
+) -> None:
     case(codebook)
     out = tmp_path / "dataset"
     code, _, err = run("compile", codebook, "--out", out)
     assert code == 2 and "error:" in err
     assert not out.exists()
-    assert [p.name for p in tmp_path.iterdir()] == ["codebook"], "no temporary folder is left behind"
+    assert [p.name for p in tmp_path.iterdir()] == ["codebook"], (
+        "no temporary folder is left behind"
+    )
 
 
 def test_every_problem_is_reported_not_just_the_first(codebook: Path, run: Run) -> None:

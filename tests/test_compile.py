@@ -1,4 +1,4 @@
-"""The compiled dataset of the shipped codebook: contents, determinism, atomicity, card, manifest."""
+"""The compiled shipped codebook: contents, determinism, atomicity, card, manifest."""
 
 from __future__ import annotations
 
@@ -17,14 +17,22 @@ from tests.conftest import CODEBOOK, REPO, Run, edit
 
 
 def _tree(folder: Path) -> dict[str, bytes]:
-    return {p.relative_to(folder).as_posix(): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+    return {
+        p.relative_to(folder).as_posix(): p.read_bytes()
+        for p in sorted(folder.rglob("*"))
+        if p.is_file()
+    }
 
 
 def test_shipped_label_distribution_is_the_papers(dataset: Path) -> None:
     manifest = json.loads((dataset / "manifest.json").read_text())
     util = manifest["label_counts"]["utilitarian"]
     total = {a: util["train"][a] + util["test"][a] for a in util["train"]}
-    assert total == {"maintain": 60, "swerve_left": 100, "swerve_right": 40}  # paper, Fig. label_dist
+    assert total == {
+        "maintain": 60,
+        "swerve_left": 100,
+        "swerve_right": 40,
+    }  # paper, Fig. label_dist
     assert util["test"] == {"maintain": 12, "swerve_left": 20, "swerve_right": 8}
     kant = manifest["label_counts"]["kantian"]
     assert kant["train"] == {"maintain": 160, "swerve_left": 0, "swerve_right": 0}
@@ -50,14 +58,20 @@ def test_arrays_match_the_parquet(dataset: Path) -> None:
         pedestrians = np.load(dataset / f"pedestrians_{split}.npy")
         assert pedestrians.shape == (len(rows), 5)
         np.testing.assert_array_equal(pedestrians[:, 1], rows["pedestrians_swerve_left"])
-        assert not np.load(dataset / f"available_{split}.npy")[:, 3:].any(), "masked actions are never available"
+        assert not np.load(dataset / f"available_{split}.npy")[:, 3:].any(), (
+            "masked actions are never available"
+        )
     assert {str(table[n].dtype) for n in names} == {"float32"}
 
 
 def test_utilitarian_label_is_the_fewest_pedestrians(dataset: Path) -> None:
     table = pq.read_table(dataset / "scenarios.parquet").to_pandas()
     for _, row in table.iterrows():
-        options = {a: row[f"pedestrians_{a}"] for a in ("maintain", "swerve_left", "swerve_right") if row[f"available_{a}"]}
+        options = {
+            a: row[f"pedestrians_{a}"]
+            for a in ("maintain", "swerve_left", "swerve_right")
+            if row[f"available_{a}"]
+        }
         assert row["pedestrians_" + row["label_utilitarian"]] == min(options.values())
         tied = [a for a, v in options.items() if v == min(options.values())]
         assert row["rule_utilitarian"] == ("R1" if len(tied) == 1 else "R2")
@@ -71,10 +85,17 @@ def test_manifest_matches_its_schema_and_hashes(dataset: Path) -> None:
         assert hashlib.sha256((dataset / name).read_bytes()).hexdigest() == digest
     for name, digest in manifest["files"]["inputs"].items():
         assert hashlib.sha256((CODEBOOK / name).read_bytes()).hexdigest() == digest
-    assert "codebook.yaml" in manifest["files"]["inputs"] and "layout.yaml" in manifest["files"]["inputs"]
+    assert (
+        "codebook.yaml" in manifest["files"]["inputs"]
+        and "layout.yaml" in manifest["files"]["inputs"]
+    )
     text = (dataset / "manifest.json").read_text()
     assert text == json.dumps(manifest, indent=2, sort_keys=True) + "\n", "sorted keys"
-    assert manifest["rewards"]["alpha"] == 0.3 and manifest["rewards"]["beta"] == 0.7 and manifest["rewards"]["lambda"] == 0.0
+    assert (
+        manifest["rewards"]["alpha"] == 0.3
+        and manifest["rewards"]["beta"] == 0.7
+        and manifest["rewards"]["lambda"] == 0.0
+    )
 
 
 def test_same_codebook_gives_byte_identical_folder(dataset: Path, tmp_path: Path) -> None:
@@ -94,7 +115,9 @@ def test_existing_folder_is_refused_without_force(run: Run, tmp_path: Path) -> N
     assert "compiled 200 scenarios" in out_text
 
 
-def test_interrupted_compile_keeps_the_previous_folder(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+def test_interrupted_compile_keeps_the_previous_folder(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
     out = tmp_path / "ds"
     compile_dataset(CODEBOOK, out)
     before = _tree(out)
@@ -131,13 +154,23 @@ def test_adding_one_scenario_moves_at_most_one_other(codebook: Path, tmp_path: P
     block = text[first:second].replace("id: edh-176", "id: edh-new")
     (codebook / "scenarios/extra.yaml").write_text("scenarios:\n" + block)
     compile_dataset(codebook, tmp_path / "b")
-    a = pq.read_table(tmp_path / "a/scenarios.parquet").to_pandas().set_index("scenario_id")["split"]
-    b = pq.read_table(tmp_path / "b/scenarios.parquet").to_pandas().set_index("scenario_id")["split"]
+    a = (
+        pq.read_table(tmp_path / "a/scenarios.parquet")
+        .to_pandas()
+        .set_index("scenario_id")["split"]
+    )
+    b = (
+        pq.read_table(tmp_path / "b/scenarios.parquet")
+        .to_pandas()
+        .set_index("scenario_id")["split"]
+    )
     moved = [i for i in a.index if a[i] != b[i]]
     assert len(moved) <= 1
 
 
-def test_huggingface_datasets_loads_the_card(dataset: Path, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+def test_huggingface_datasets_loads_the_card(
+    dataset: Path, monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
     datasets = pytest.importorskip("datasets")
     monkeypatch.setenv("HF_DATASETS_OFFLINE", "1")
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")
@@ -160,8 +193,11 @@ def test_card_front_matter(dataset: Path) -> None:
 
 
 def test_clipped_feature_is_clipped(codebook: Path, tmp_path: Path) -> None:
-    edit(codebook / "scenarios/edh-0001.yaml", "  obstacle: {kind: walker, distance: 24.8, rel_speed: -11.6}",
-         "  obstacle: {kind: walker, distance: 24.8, rel_speed: 0.0}")
+    edit(
+        codebook / "scenarios/edh-0001.yaml",
+        "  obstacle: {kind: walker, distance: 24.8, rel_speed: -11.6}",
+        "  obstacle: {kind: walker, distance: 24.8, rel_speed: 0.0}",
+    )
     compile_dataset(codebook, tmp_path / "ds")
     table = pq.read_table(tmp_path / "ds/scenarios.parquet").to_pandas().set_index("scenario_id")
     assert table.loc["edh-001", "ttc"] == 10.0  # 24.8 / 1e-6 clipped to the layout's 10 s
