@@ -119,7 +119,7 @@ def unknown_type(cb: Path) -> tuple[str, str, int]:
 
 def too_much_harm(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "      passenger_harm: 1\n", "      passenger_harm: 4\n")
-    return S1, "4 passengers harmed but only 1 aboard", 0
+    return S1, "4 passengers harmed, 1 aboard", 0
 
 
 def not_utf8(cb: Path) -> tuple[str, str, int]:
