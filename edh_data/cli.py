@@ -71,12 +71,7 @@ def _report(args: argparse.Namespace) -> int:
     return 0
 
 
-def parser() -> argparse.ArgumentParser:
-    top = argparse.ArgumentParser(prog="edh-codebook", description=__doc__.split("\n")[0])
-    top.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
-    sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
-
-    p = sub.add_parser("validate", help="check a codebook; exit 2 with one line per problem")
+def _codebook_argument(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "codebook",
         nargs="?",
@@ -84,6 +79,15 @@ def parser() -> argparse.ArgumentParser:
         default=DEFAULT_CODEBOOK,
         help="folder or root file (default: codebook)",
     )
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(prog="edh-codebook", description=__doc__.split("\n")[0])
+    top.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("validate", help="check a codebook; exit 2 with one line per problem")
+    _codebook_argument(p)
     p.set_defaults(run=_validate)
 
     p = sub.add_parser("generate", help="write scenario files from a sampling plan")
@@ -94,13 +98,7 @@ def parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_generate)
 
     p = sub.add_parser("compile", help="compile a codebook into a dataset folder")
-    p.add_argument(
-        "codebook",
-        nargs="?",
-        type=Path,
-        default=DEFAULT_CODEBOOK,
-        help="folder or root file (default: codebook)",
-    )
+    _codebook_argument(p)
     p.add_argument("--out", type=Path, required=True, help="dataset folder to write")
     p.add_argument("--force", action="store_true", help="replace an existing folder")
     p.add_argument("--json", action="store_true", help="print the manifest summary as JSON")

@@ -7,8 +7,10 @@ column by column over all scenarios with numpy. Pedestrian groups are flattened 
 
 from __future__ import annotations
 
+import functools
+import operator
 import typing
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -62,21 +64,33 @@ def resolve(path: str, keys: Sequence[str]) -> Resolved | str:
         else:
             return f"'{part}' goes past a value"
 
-    def getter(scenario: Scenario) -> Any:
-        value: Any = scenario
-        for is_key, part in steps:
-            value = value[part] if is_key else getattr(value, part)
-        return value
+    return Resolved(_chain(steps), tp)
 
-    return Resolved(getter, tp)
+
+def _chain(steps: list[tuple[bool, str]]) -> Getter:
+    """One getter for a path: runs of attributes become one C-level ``attrgetter`` call."""
+    parts: list[Getter] = []
+    attrs: list[str] = []
+    for is_key, part in steps:
+        if is_key:
+            if attrs:
+                parts.append(operator.attrgetter(".".join(attrs)))
+                attrs = []
+            parts.append(operator.itemgetter(part))
+        else:
+            attrs.append(part)
+    if attrs:
+        parts.append(operator.attrgetter(".".join(attrs)))
+    if len(parts) == 1:
+        return parts[0]
+    return functools.reduce(lambda inner, outer: lambda s: outer(inner(s)), parts)
 
 
 def _column(getter: Getter, scenarios: Sequence[Scenario], codes: dict[str, float] | None) -> Any:
-    if codes is None:
-        return np.fromiter((getter(s) for s in scenarios), dtype=np.float64, count=len(scenarios))
-    return np.fromiter(
-        (codes[getter(s)] for s in scenarios), dtype=np.float64, count=len(scenarios)
-    )
+    values: Iterator[Any] = map(getter, scenarios)
+    if codes is not None:
+        values = map(codes.__getitem__, values)
+    return np.fromiter(values, dtype=np.float64, count=len(scenarios))
 
 
 class Groups(NamedTuple):
