@@ -69,7 +69,7 @@ def resolve(path: str, keys: Sequence[str]) -> Resolved | str:
 
 def _chain(steps: list[tuple[bool, str]]) -> Getter:
     """One getter for a path: runs of attributes become one C-level ``attrgetter`` call."""
-    parts: list[Getter] = []
+    parts: list[Callable[[Any], Any]] = []
     attrs: list[str] = []
     for is_key, part in steps:
         if is_key:
