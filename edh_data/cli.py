@@ -38,7 +38,7 @@ def _generate(args: argparse.Namespace) -> int:
 def _compile(args: argparse.Namespace) -> int:
     from edh_data.dataset import compile_dataset, summary
 
-    manifest = compile_dataset(args.codebook, args.out, force=args.force)
+    manifest = compile_dataset(args.codebook, args.out, force=args.force, grades=args.grades)
     if args.json:
         print(json.dumps(summary(manifest, args.out), indent=2, sort_keys=True))
     else:
@@ -52,6 +52,24 @@ def _compile(args: argparse.Namespace) -> int:
                 for a in manifest.decisions
             )
             print(f"  {name}: {counts}")
+    return 0
+
+
+def _agreement(args: argparse.Namespace) -> int:
+    from edh_data.reliability import analyse, reference_from
+    from edh_data.reliability_report import render_text, write_reliability
+
+    reference, actions = None, None
+    if args.codebook is not None:
+        reference, actions = reference_from(args.codebook, args.framework)
+    order = args.order.split(",") if args.order else None
+    report = analyse(args.files, args.level, order, args.bootstrap, args.seed, reference, actions)
+    if args.out is not None:
+        write_reliability(report, args.out, force=args.force)
+    if args.json:
+        print(json.dumps(report, indent=2, sort_keys=True))
+    else:
+        print(render_text(report), end="")
     return 0
 
 
@@ -102,7 +120,27 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, required=True, help="dataset folder to write")
     p.add_argument("--force", action="store_true", help="replace an existing folder")
     p.add_argument("--json", action="store_true", help="print the manifest summary as JSON")
+    p.add_argument(
+        "--grades", help="glob of grading-round CSVs; the last round goes in the manifest"
+    )
     p.set_defaults(run=_compile)
+
+    p = sub.add_parser("agreement", help="reliability of grading rounds (one CSV per round)")
+    p.add_argument("files", nargs="+", type=Path, help="round CSVs, in round order")
+    p.add_argument("--codebook", type=Path, help="check ids and labels against this codebook")
+    p.add_argument("--framework", help="framework graders apply (default: the split's)")
+    p.add_argument(
+        "--level", choices=["nominal", "ordinal", "interval", "ratio"], default="nominal"
+    )
+    p.add_argument("--order", help="comma-separated category order, for the ordinal level")
+    p.add_argument(
+        "--bootstrap", type=int, default=1000, help="bootstrap replicates (default 1000)"
+    )
+    p.add_argument("--seed", type=int, default=0, help="bootstrap seed (default 0)")
+    p.add_argument("--json", action="store_true", help="print the report as JSON")
+    p.add_argument("--out", type=Path, help="folder for JSON, CSV, Markdown and PNG")
+    p.add_argument("--force", action="store_true", help="replace an existing --out folder")
+    p.set_defaults(run=_agreement)
 
     p = sub.add_parser("schema", help="write the JSON Schemas of every file format")
     p.add_argument("--out", type=Path, default=Path("schemas"), help="folder (default: schemas)")

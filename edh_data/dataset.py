@@ -14,6 +14,7 @@ Contents (every file byte-deterministic):
 
 from __future__ import annotations
 
+import glob
 import hashlib
 import io
 import json
@@ -24,6 +25,7 @@ import numpy as np
 
 from edh_data.atomic import atomic_folder, refuse_existing
 from edh_data.card import dataset_card
+from edh_data.errors import CodebookError, Problem
 from edh_data.loader import Codebook, load_codebook
 from edh_data.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.splits import test_mask
@@ -80,7 +82,9 @@ def _per_action(codebook: Codebook, values: np.ndarray, fill: Any) -> np.ndarray
     return out
 
 
-def write_dataset(codebook: Codebook, folder: Path) -> Manifest:
+def write_dataset(
+    codebook: Codebook, folder: Path, reliability: dict[str, Any] | None = None
+) -> Manifest:
     """Write every dataset file of ``codebook`` into the empty ``folder``; return the manifest."""
     root = codebook.root
     strata = codebook.labels[root.split.stratify_by].actions
@@ -132,6 +136,7 @@ def write_dataset(codebook: Codebook, folder: Path) -> Manifest:
         label_counts=label_counts,
         arrays={f: ArrayEntry(dtype=a.dtype.name, shape=list(a.shape)) for f, a in arrays.items()},
         files={},
+        reliability=reliability,
     )
     (folder / "README.md").write_text(dataset_card(manifest, table.schema), encoding="utf-8")
     outputs = sorted(p for p in folder.rglob("*") if p.is_file())
@@ -145,12 +150,56 @@ def write_dataset(codebook: Codebook, folder: Path) -> Manifest:
     return manifest
 
 
-def compile_dataset(target: Path, out: Path, force: bool = False) -> Manifest:
-    """Validate the codebook at ``target`` and write its dataset to ``out`` atomically."""
+def last_round_reliability(codebook: Codebook, pattern: str) -> dict[str, Any]:
+    """The last grading round's agreement (files sorted by name are rounds in order)."""
+    from edh_data.reliability import analyse, reference_from
+
+    files = sorted(Path(p) for p in glob.glob(pattern))
+    if not files:
+        raise CodebookError(
+            [
+                Problem(
+                    Path(pattern), (), "the --grades glob matches no file", "a glob of round CSVs"
+                )
+            ]
+        )
+    reference, actions = reference_from(codebook.root_path, None)
+    report = analyse(files, reference=reference, actions=actions)
+    last = report["rounds"][-1]
+    keys = (
+        "round",
+        "n_scenarios",
+        "n_graders",
+        "n_ratings",
+        "krippendorff_alpha",
+        "krippendorff_alpha_ci95",
+        "percent_agreement",
+        "fleiss_kappa",
+        "gwet_ac1",
+        "verdict",
+    )
+    return {k: last[k] for k in keys} | {
+        "n_rounds": len(files),
+        "file": files[-1].name,
+        "sha256": _sha256(files[-1]),
+        "bootstrap": report["bootstrap"],
+        "seed": report["seed"],
+        "framework": reference.framework,
+    }
+
+
+def compile_dataset(
+    target: Path, out: Path, force: bool = False, grades: str | None = None
+) -> Manifest:
+    """Validate the codebook at ``target`` and write its dataset to ``out`` atomically.
+
+    With ``grades`` (a glob of round CSVs), the last round's reliability goes into the manifest.
+    """
     refuse_existing(out, force)  # before the work, so a refusal is instant
     codebook = load_codebook(target)
+    reliability = last_round_reliability(codebook, grades) if grades else None
     with atomic_folder(out, force) as tmp:
-        return write_dataset(codebook, tmp)
+        return write_dataset(codebook, tmp, reliability)
 
 
 def summary(manifest: Manifest, out: Path) -> dict[str, Any]:
@@ -164,4 +213,5 @@ def summary(manifest: Manifest, out: Path) -> dict[str, Any]:
         "n_scenarios": manifest.n_scenarios,
         "splits": manifest.splits,
         "label_counts": manifest.label_counts,
+        "reliability": manifest.reliability,
     }

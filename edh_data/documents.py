@@ -57,7 +57,7 @@ class _Loader(_Parser):  # type: ignore[misc, valid-type]
             except TypeError:
                 continue  # an unhashable key: the base constructor reports it
             seen[key] = key_node.start_mark.line + 1
-        return super().construct_mapping(node, deep=deep)  # type: ignore[no-any-return]
+        return super().construct_mapping(node, deep=deep)
 
 
 def _json_number(text: str) -> Any:
