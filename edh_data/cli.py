@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from edh_data import __version__
+from edh_data.atomic import atomic_file
 from edh_data.errors import CodebookError
 
 DEFAULT_CODEBOOK = Path("codebook")
@@ -70,6 +71,64 @@ def _agreement(args: argparse.Namespace) -> int:
         print(json.dumps(report, indent=2, sort_keys=True))
     else:
         print(render_text(report), end="")
+    return 0
+
+
+def _simulate(args: argparse.Namespace) -> int:
+    from edh_data.preferences import read_dataset, write_preferences
+    from edh_data.raters import load_pool, simulate
+
+    facts = read_dataset(args.dataset)
+    pool = load_pool(args.raters)
+    pairs = simulate(facts, pool, args.pairs, args.seed)
+    with atomic_file(args.out) as tmp:
+        write_preferences(pairs, facts, tmp)
+    print(
+        f"wrote {len(pairs.pair_id)} comparisons by {len(pool.raters)} rater(s) of {pool.name} to {args.out}"
+    )
+    return 0
+
+
+def _export_labelstudio(args: argparse.Namespace) -> int:
+    from edh_data.labelstudio import export_tasks
+    from edh_data.preferences import read_dataset
+
+    tasks, config = export_tasks(
+        read_dataset(args.dataset), args.out, seed=args.seed, split=args.split
+    )
+    print(f"wrote {tasks} and {config}")
+    return 0
+
+
+def _import_labelstudio(args: argparse.Namespace) -> int:
+    from edh_data.labelstudio import import_export
+    from edh_data.preferences import read_dataset, write_preferences
+
+    facts = read_dataset(args.dataset)
+    pairs, dropped = import_export(args.export, facts, round_=args.round)
+    with atomic_file(args.out) as tmp:
+        write_preferences(pairs, facts, tmp)
+    print(
+        f"wrote {len(pairs.pair_id)} comparisons to {args.out} "
+        f"(dropped {dropped['cancelled']} cancelled, {dropped['unanswered']} unanswered)"
+    )
+    return 0
+
+
+def _audit(args: argparse.Namespace) -> int:
+    from edh_data.audit import audit
+    from edh_data.audit_report import render_audit, write_audit
+    from edh_data.preferences import load_preferences, read_dataset
+
+    facts = read_dataset(args.dataset)
+    pairs = load_preferences(args.file, facts)
+    report = audit(pairs, facts)
+    if args.out is not None:
+        write_audit(report, pairs, facts, args.out, force=args.force)
+    print(
+        json.dumps(report, indent=2, sort_keys=True) if args.json else render_audit(report),
+        end="\n" if args.json else "",
+    )
     return 0
 
 
@@ -141,6 +200,52 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="folder for JSON, CSV, Markdown and PNG")
     p.add_argument("--force", action="store_true", help="replace an existing --out folder")
     p.set_defaults(run=_agreement)
+
+    p = sub.add_parser(
+        "preferences", help="pairwise preference data: simulate, Label Studio, audit"
+    )
+    pref = p.add_subparsers(dest="action", required=True, metavar="ACTION")
+    q = pref.add_parser("simulate", help="simulate a rater pool's choices on a dataset")
+    q.add_argument("dataset", type=Path, help="a compiled dataset folder")
+    q.add_argument(
+        "--raters",
+        required=True,
+        help="a preset (utilitarian, paper-raters, omission-N) or a YAML file",
+    )
+    q.add_argument(
+        "--pairs",
+        type=int,
+        required=True,
+        help="comparisons (per rater when every rater judges each)",
+    )
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--out", type=Path, required=True, help="preference file: .csv or .jsonl")
+    q.set_defaults(run=_simulate)
+    q = pref.add_parser(
+        "export-labelstudio", help="write Label Studio tasks and the Pairwise config"
+    )
+    q.add_argument("dataset", type=Path)
+    q.add_argument("--out", type=Path, required=True, help="tasks JSON; the config goes beside it")
+    q.add_argument("--seed", type=int, default=0, help="seed of the left/right randomisation")
+    q.add_argument("--split", choices=["train", "test", "all"], default="train")
+    q.set_defaults(run=_export_labelstudio)
+    q = pref.add_parser(
+        "import-labelstudio", help="turn a Label Studio JSON export into preferences"
+    )
+    q.add_argument("export", type=Path)
+    q.add_argument("--dataset", type=Path, required=True)
+    q.add_argument("--out", type=Path, required=True, help="preference file: .csv or .jsonl")
+    q.add_argument("--round", type=int, default=1)
+    q.set_defaults(run=_import_labelstudio)
+    q = pref.add_parser(
+        "audit", help="fit a Bradley-Terry model of the choices: which biases explain them"
+    )
+    q.add_argument("file", type=Path, help="preference file: .csv, .jsonl or .parquet")
+    q.add_argument("--dataset", type=Path, required=True)
+    q.add_argument("--json", action="store_true")
+    q.add_argument("--out", type=Path, help="folder for audit.json, audit.md and win_rates.png")
+    q.add_argument("--force", action="store_true")
+    q.set_defaults(run=_audit)
 
     p = sub.add_parser("schema", help="write the JSON Schemas of every file format")
     p.add_argument("--out", type=Path, default=Path("schemas"), help="folder (default: schemas)")

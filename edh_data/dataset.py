@@ -4,7 +4,8 @@ Contents (every file byte-deterministic):
 
 - ``scenarios.parquet``: one row per scenario: id, split, description, the features as float32
   columns in layout order, ``label_<framework>`` and ``rule_<framework>``, and per decision action
-  the facts rewards need (``pedestrians_<a>``, ``passenger_harm_<a>``, ``available_<a>``).
+  the facts rewards and raters need (``pedestrians_<a>``, ``vulnerable_<a>`` (types tagged
+  vulnerable), ``passenger_harm_<a>``, ``available_<a>``).
 - ``data/train.parquet`` and ``data/test.parquet``: the same rows by split, for ``datasets``.
 - ``states_<split>.npy`` float32 [n, f]; ``labels_<framework>_<split>.npy`` int64 [n] action
   indices; ``pedestrians_<split>.npy`` and ``passenger_harm_<split>.npy`` int64 [n, actions];
@@ -59,13 +60,23 @@ def _table(codebook: Codebook, split: np.ndarray) -> Any:
         )
         columns[f"rule_{name}"] = pa.array(labels.rules.tolist(), pa.string())
     pedestrians = codebook.facts.pedestrians.sum(axis=(2, 3))
+    vulnerable = vulnerable_counts(codebook)
     for a, action in enumerate(codebook.decisions):
         columns[f"pedestrians_{action}"] = pa.array(pedestrians[:, a], pa.int64())
+        columns[f"vulnerable_{action}"] = pa.array(vulnerable[:, a], pa.int64())
         columns[f"passenger_harm_{action}"] = pa.array(
             codebook.facts.passenger_harm[:, a], pa.int64()
         )
         columns[f"available_{action}"] = pa.array(codebook.facts.available[:, a], pa.bool_())
     return pa.table(columns)
+
+
+def vulnerable_counts(codebook: Codebook) -> np.ndarray:
+    """int64 [n, k]: pedestrians of a type tagged ``vulnerable`` on each decision action's path."""
+    tagged = [
+        i for i, t in enumerate(codebook.root.pedestrian_types.values()) if "vulnerable" in t.tags
+    ]
+    return codebook.facts.pedestrians[:, :, tagged].sum(axis=(2, 3))
 
 
 def _write_parquet(table: Any, path: Path) -> None:

@@ -108,6 +108,10 @@ def problems_from(exc: ValidationError, file: Path, model: type[BaseModel]) -> l
             hint = f" (did you mean '{close[0]}'?)" if close else ""
             expected = "one of: " + ", ".join(names) if names else "no such field"
             out.append(Problem(file, loc, f"unknown field '{loc[-1]}'{hint}", expected))
+        elif kind == "json_invalid":
+            out.append(
+                Problem(file, loc, f"malformed JSON ({ctx.get('error', 'invalid')})", "valid JSON")
+            )
         elif kind == "missing":
             out.append(Problem(file, loc, "required field is missing", "it to be given"))
         elif kind == "union_tag_invalid":

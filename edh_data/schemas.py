@@ -17,6 +17,8 @@ from pydantic import BaseModel
 from edh_data.codebook import CodebookFile, LayoutFile
 from edh_data.manifest import Manifest
 from edh_data.plan import Plan
+from edh_data.preferences import Preference
+from edh_data.raters import Pool
 from edh_data.scenario import ScenarioFile
 
 DRAFT_07 = "http://json-schema.org/draft-07/schema#"
@@ -26,6 +28,8 @@ MODELS: dict[str, type[BaseModel]] = {
     "scenarios": ScenarioFile,
     "plan": Plan,
     "manifest": Manifest,
+    "raters": Pool,
+    "preference": Preference,
 }
 FORBIDDEN = ("prefixItems", "unevaluatedProperties", "unevaluatedItems", "$dynamicRef", "$defs")
 
