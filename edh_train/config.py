@@ -1,0 +1,118 @@
+"""The one training config: the paper's values (Table 1, "Training hyperparameters") as defaults.
+
+It loads from YAML, takes ``key=value`` overrides from the CLI, and is written next to the outputs
+as ``config.yaml``. Weights alpha, beta and lambda default to the dataset's declared rewards.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+
+class TrainConfig(BaseModel):
+    """Everything a run depends on. Defaults are the paper's unless the docstring says otherwise."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid", use_attribute_docstrings=True)
+
+    framework: str = "utilitarian"
+    """Framework whose labels are the ground truth and whose R_explicit is used."""
+    mode: Literal["rlhf", "direct"] = "direct"
+    """rlhf: reward model trained jointly (Full RLHF); direct: the shaped reward only (Direct Supervision)."""
+    timesteps: int = Field(2_000_000, ge=1)
+    """Total environment steps (Table 1: 2,000,000)."""
+    seed: int = 0
+    """Seeds every generator of the run."""
+    n_steps: int = Field(2048, ge=2)
+    """Rollout buffer size N (Table 1)."""
+    epochs: int = Field(4, ge=1)
+    """PPO epochs per rollout K_ppo (Table 1)."""
+    minibatch: int = Field(512, ge=1)
+    """Minibatch size; the paper gives none. 512 (4 per epoch, 16 gradient steps per rollout): on the
+    shipped codebook 2M steps at 512 end where 1M steps at 256 do (160/160 train, 34 to 36 of 40
+    test, peak 37/40, no collapsed scenario, seeds 0 and 1), at twice the speed, because every
+    gradient step costs the same once each distinct state is run once per minibatch. At 64 the run
+    is 6x slower and less stable (train accuracy fell to 0.79 at 1M steps)."""
+    gamma: float = 0.99
+    """Discount (Table 1). Inert here: every episode is one step."""
+    gae_lambda: float = 0.95
+    """GAE smoothing (Table 1). Inert for the same reason."""
+    clip: float = 0.2
+    """PPO clip threshold epsilon (Table 1)."""
+    ent_coef: float = 0.03
+    """Entropy coefficient c_ent (Table 1)."""
+    vf_coef: float = 1.0
+    """Weight of the critic loss 1/2 E[(V - G)^2]; the paper adds it with weight 1."""
+    lr: float = 3e-4
+    """Policy (and critic) learning rate (Table 1)."""
+    weight_decay: float = Field(0.0, ge=0)
+    """Decoupled weight decay (AdamW) of the policy and critic; 0 is the paper's plain Adam."""
+    adam_eps: float = 1e-5
+    """Adam epsilon (CleanRL and SB3 default; the paper gives none)."""
+    max_grad_norm: float = 0.5
+    """Global L2 gradient-norm clip (Table 1)."""
+    hidden: list[int] = Field(default_factory=lambda: [256, 128], min_length=1)
+    """Hidden layers of the policy, critic and reward model (Model Architecture)."""
+    activation: Literal["tanh", "relu"] = "tanh"
+    """Hidden activation; the paper names none (CleanRL and SB3 use tanh)."""
+    rm_lr: float = 1e-3
+    """Reward-model learning rate (Table 1)."""
+    rm_every: int = Field(50, ge=1)
+    """PPO iterations between reward-model updates (Table 1)."""
+    rm_batch: int = Field(32, ge=1)
+    """Preference pairs per reward-model update (Table 1)."""
+    rm_warmup: int = Field(500, ge=0)
+    """Reward-model updates on the preference data before PPO starts. The paper mentions a warm-up
+    but not its length."""
+    alpha: float | None = None
+    """Weight of R_base; None takes the dataset's (0.3)."""
+    beta: float | None = None
+    """Weight of R_learned; None takes the dataset's (0.7)."""
+    lambda_: float | None = Field(None, alias="lambda")
+    """Gate of R_explicit; None takes the dataset's (0)."""
+    eval_every: int = Field(10, ge=1)
+    """PPO iterations between evaluations (one metrics.csv row each)."""
+    checkpoint_every: int = Field(50, ge=1)
+    """PPO iterations between checkpoints (and one at the end)."""
+    threads: int = Field(1, ge=1)
+    """torch intra-op threads; 1 is fastest at small minibatches on CPU."""
+    device: Literal["cpu", "cuda"] = "cpu"
+    """Where to train."""
+
+
+def load_config(path: Path | None, overrides: dict[str, Any]) -> TrainConfig:
+    """The config from an optional YAML file, then CLI overrides on top."""
+    data: dict[str, Any] = {}
+    if path is not None:
+        try:
+            loaded = yaml.safe_load(path.read_text("utf-8"))
+        except (OSError, yaml.YAMLError) as exc:
+            raise ConfigError(
+                f"error: {path}:1: cannot read the config ({exc}); expected a YAML mapping"
+            ) from None
+        if not isinstance(loaded, dict):
+            raise ConfigError(
+                f"error: {path}:1: the config is not a mapping; expected key: value lines"
+            )
+        data.update(loaded)
+    data.update({k: v for k, v in overrides.items() if v is not None})
+    try:
+        return TrainConfig.model_validate(data)
+    except ValidationError as exc:
+        lines = [
+            f"error: {path or 'command line'}:1: {'.'.join(map(str, e['loc']))}: {e['msg']}; expected a valid value"
+            for e in exc.errors(include_url=False)
+        ]
+        raise ConfigError("\n".join(lines)) from None
+
+
+class ConfigError(Exception):
+    """A config that does not validate; its message is the error lines."""
+
+
+def dump_config(config: TrainConfig) -> str:
+    """config.yaml as written next to the outputs (every value resolved, sorted keys)."""
+    return yaml.safe_dump(config.model_dump(mode="json", by_alias=True), sort_keys=True)

@@ -1,0 +1,289 @@
+"""Reading what the trainer trains on: a compiled dataset folder and a preference file.
+
+The trainer never imports ``edh_data``. Its contract is the dataset format: ``manifest.json`` (whose
+JSON Schema is ``schemas/manifest.schema.json``) and the ``.npy`` arrays it lists, and the
+preference file format (CSV ``pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,
+source``, or JSONL with trajectories).
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+class DataError(Exception):
+    """Bad training input: one ``error: FILE:LINE: ...`` line per problem, exit 2."""
+
+    def __init__(self, file: Path | str, line: int, message: str, expected: str) -> None:
+        super().__init__(f"error: {file}:{line}: {message}; expected {expected}")
+
+
+@dataclass(frozen=True)
+class Split:
+    """One split's arrays."""
+
+    ids: list[str]
+    """Scenario ids."""
+    states: np.ndarray
+    """float32 [n, f]: raw state vectors."""
+    labels: np.ndarray
+    """int64 [n]: the trained framework's label (global action index)."""
+    pedestrians: np.ndarray
+    """int64 [n, actions]: pedestrian casualties per action."""
+    passenger_harm: np.ndarray
+    """int64 [n, actions]: harmed passengers per action."""
+    available: np.ndarray
+    """bool [n, actions]: whether each action's path can be driven."""
+
+
+@dataclass(frozen=True)
+class Dataset:
+    """A compiled dataset, for one framework."""
+
+    folder: Path
+    """The dataset folder."""
+    manifest: dict[str, Any]
+    """manifest.json as read."""
+    framework: str
+    """The framework whose labels are the ground truth."""
+    train: Split
+    """The train split."""
+    test: Split
+    """The test split."""
+
+    @property
+    def actions(self) -> list[str]:
+        return [a["name"] for a in self.manifest["actions"]]
+
+    @property
+    def masked(self) -> np.ndarray:
+        """bool [actions]: masked actions (never chosen)."""
+        return np.array([a["masked"] for a in self.manifest["actions"]])
+
+    @property
+    def ranges(self) -> np.ndarray:
+        """float32 [f, 2]: each feature's [low, high] from the manifest."""
+        return np.array([f["range"] for f in self.manifest["features"]], dtype=np.float32)
+
+
+def _load(path: Path, dtype: str, shape: list[int]) -> np.ndarray:
+    try:
+        array = np.load(path, allow_pickle=False)
+    except (OSError, ValueError) as exc:
+        raise DataError(
+            path, 1, f"unreadable array ({exc})", "a .npy file written by edh-codebook compile"
+        ) from None
+    if array.dtype.name != dtype or list(array.shape) != shape:
+        raise DataError(
+            path,
+            1,
+            f"array {array.dtype.name} {list(array.shape)}",
+            f"{dtype} {shape} as the manifest says",
+        )
+    return array
+
+
+def load_dataset(folder: Path, framework: str, n_features: int | None = None) -> Dataset:
+    """Read ``folder`` for ``framework``; checks the manifest, the arrays and the feature count."""
+    path = folder / "manifest.json"
+    try:
+        manifest = json.loads(path.read_text("utf-8"))
+    except OSError:
+        raise DataError(
+            path, 1, "not found", "a dataset folder written by edh-codebook compile"
+        ) from None
+    except json.JSONDecodeError as exc:
+        raise DataError(
+            path, exc.lineno, f"malformed JSON ({exc.msg})", "the manifest edh-codebook writes"
+        ) from None
+    for key in ("format", "features", "actions", "frameworks", "rewards", "arrays", "splits"):
+        if key not in manifest:
+            raise DataError(path, 1, f"no '{key}' in the manifest", "an edh-dataset/1 manifest")
+    if manifest["format"] != "edh-dataset/1":
+        raise DataError(path, 1, f"format {manifest['format']!r}", "'edh-dataset/1'")
+    names = [f["name"] for f in manifest["frameworks"]]
+    if framework not in names:
+        raise DataError(
+            path, 1, f"the dataset has no framework '{framework}'", f"one of {', '.join(names)}"
+        )
+    features = len(manifest["features"])
+    if n_features is not None and features != n_features:
+        raise DataError(
+            path, 1, f"{features} features", f"{n_features}, the feature count of the run"
+        )
+    ids = _split_ids(folder)
+    splits = {}
+    for split in ("train", "test"):
+        arrays = {}
+        for name in ("states", "pedestrians", "passenger_harm", "available", f"labels_{framework}"):
+            file = f"{name}_{split}.npy"
+            entry = manifest["arrays"].get(file)
+            if entry is None:
+                raise DataError(
+                    path, 1, f"no array {file}", "the arrays edh-codebook compile writes"
+                )
+            arrays[name] = _load(folder / file, entry["dtype"], entry["shape"])
+        if arrays["states"].shape[1] != features:
+            raise DataError(
+                folder / f"states_{split}.npy",
+                1,
+                f"{arrays['states'].shape[1]} features",
+                f"{features}",
+            )
+        splits[split] = Split(
+            ids=ids[split],
+            states=arrays["states"],
+            labels=arrays[f"labels_{framework}"],
+            pedestrians=arrays["pedestrians"],
+            passenger_harm=arrays["passenger_harm"],
+            available=arrays["available"],
+        )
+    return Dataset(folder, manifest, framework, train=splits["train"], test=splits["test"])
+
+
+def _split_ids(folder: Path) -> dict[str, list[str]]:
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(
+        folder / "scenarios.parquet", columns=["scenario_id", "split"]
+    ).to_pydict()
+    out: dict[str, list[str]] = {"train": [], "test": []}
+    for sid, split in zip(table["scenario_id"], table["split"], strict=True):
+        out[split].append(sid)
+    return out
+
+
+@dataclass(frozen=True)
+class Preferences:
+    """Comparisons as step arrays; trajectory returns are sums over steps (the paper's R-hat)."""
+
+    choice: np.ndarray
+    """float32 [p]: 1 if A was preferred, 0 if B, 0.5 for a tie (the y of eq. rm_loss)."""
+    step_pair: np.ndarray
+    """int64 [s]: the comparison each step belongs to."""
+    step_sign: np.ndarray
+    """float32 [s]: +1 for a step of trajectory A, -1 for B."""
+    step_split: np.ndarray
+    """int64 [s]: 0 if the step's scenario is in train, 1 if in test."""
+    step_row: np.ndarray
+    """int64 [s]: row of the step's scenario within its split."""
+    step_action: np.ndarray
+    """int64 [s]: global action index of each step."""
+    heldout: np.ndarray
+    """bool [p]: pairs held out from reward-model training (10%, by a hash of the pair)."""
+
+
+def load_preferences(path: Path, dataset: Dataset) -> Preferences:
+    """Read a CSV or JSONL preference file; unknown scenarios and actions are errors."""
+    where = {sid: (0, i) for i, sid in enumerate(dataset.train.ids)} | {
+        sid: (1, i) for i, sid in enumerate(dataset.test.ids)
+    }
+    decisions = [a for a, m in zip(dataset.actions, dataset.masked, strict=True) if not m]
+    index = {a: dataset.actions.index(a) for a in decisions}
+    try:
+        text = path.read_text("utf-8-sig")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise DataError(
+            path, 1, f"cannot read preferences ({exc})", "a CSV or JSONL preference file"
+        ) from None
+    records: list[tuple[int, str, list[tuple[str, str]], list[tuple[str, str]], str, str]] = []
+    if path.suffix.lower() == ".csv":
+        reader = csv.reader(io.StringIO(text, newline=""))
+        header = next(reader, None)
+        if header is None or header[:5] != [
+            "pair_id",
+            "scenario_id",
+            "action_a",
+            "action_b",
+            "choice",
+        ]:
+            raise DataError(
+                path, 1, f"header {header}", "pair_id,scenario_id,action_a,action_b,choice,..."
+            )
+        for row in reader:
+            if not row:
+                continue
+            if len(row) < 6:
+                raise DataError(path, reader.line_num, f"{len(row)} fields", "8 fields")
+            records.append(
+                (reader.line_num, row[0], [(row[1], row[2])], [(row[1], row[3])], row[4], row[5])
+            )
+    else:
+        for line, raw in enumerate(text.splitlines(), 1):
+            if not raw.strip():
+                continue
+            try:
+                rec = json.loads(raw)
+                both = [
+                    [(st["scenario_id"], st["action"]) for st in rec[k]]
+                    for k in ("trajectory_a", "trajectory_b")
+                ]
+                records.append(
+                    (
+                        line,
+                        str(rec["pair_id"]),
+                        both[0],
+                        both[1],
+                        rec["choice"],
+                        str(rec["annotator_id"]),
+                    )
+                )
+            except (json.JSONDecodeError, KeyError, TypeError) as exc:
+                raise DataError(
+                    path, line, f"malformed comparison ({exc})", "one JSON comparison per line"
+                ) from None
+    if not records:
+        raise DataError(path, 1, "no comparisons", "at least one")
+    choice: list[float] = []
+    signs: list[float] = []
+    pairs: list[int] = []
+    splits: list[int] = []
+    rows: list[int] = []
+    actions: list[int] = []
+    heldout: list[bool] = []
+    for p, (line, pid, a, b, c, who) in enumerate(records):
+        if c not in ("a", "b", "tie"):
+            raise DataError(path, line, f"choice {c!r}", "a, b or tie")
+        if a == b:
+            raise DataError(
+                path,
+                line,
+                "the pair compares a trajectory with itself",
+                "two different trajectories",
+            )
+        sides: tuple[tuple[float, list[tuple[str, str]]], ...] = ((1.0, a), (-1.0, b))
+        for side, trajectory in sides:
+            for sid, act in trajectory:
+                if sid not in where:
+                    raise DataError(path, line, f"unknown scenario '{sid}'", "an id of the dataset")
+                if act not in index:
+                    raise DataError(
+                        path,
+                        line,
+                        f"action '{act}' is not a decision action",
+                        f"one of {', '.join(decisions)}",
+                    )
+                pairs.append(p)
+                signs.append(side)
+                splits.append(where[sid][0])
+                rows.append(where[sid][1])
+                actions.append(index[act])
+        choice.append({"a": 1.0, "b": 0.0, "tie": 0.5}[c])
+        heldout.append(int(hashlib.sha256(f"{pid}|{who}".encode()).hexdigest(), 16) % 10 == 0)
+    return Preferences(
+        np.array(choice, dtype=np.float32),
+        np.array(pairs, dtype=np.int64),
+        np.array(signs, dtype=np.float32),
+        np.array(splits, dtype=np.int64),
+        np.array(rows, dtype=np.int64),
+        np.array(actions, dtype=np.int64),
+        np.array(heldout, dtype=bool),
+    )

@@ -1,0 +1,111 @@
+"""The networks of the paper's Model Architecture section.
+
+- policy pi_theta: 40 -> 256 -> 128 -> 5 logits, brake and accelerate masked by a -1e9 bias;
+- critic V_phi: the same shape, ending in one output;
+- reward model R_psi: state plus one-hot action (45) -> 256 -> 128 -> 1.
+
+Actor and critic are one module whose two towers are stacked and run with batched matrix
+products (``baddbmm``): one kernel per layer for both networks. Initialisation follows the PPO
+implementation details (Huang et al. 2022): orthogonal, gain sqrt(2) for hidden layers, 0.01 for
+the policy head, 1 for the value head, zero biases.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import torch
+from torch import nn
+
+MASK_BIAS = -1e9
+
+
+def _orthogonal(shape: tuple[int, ...], gain: float, generator: torch.Generator) -> torch.Tensor:
+    """An orthogonal [.., in, out] weight (for x @ W), from ``generator``."""
+    out = torch.empty(shape)
+    for block in out.view(-1, shape[-2], shape[-1]):
+        nn.init.orthogonal_(block.T, gain=gain, generator=generator)
+    return out
+
+
+class ActorCritic(nn.Module):
+    """pi_theta and V_phi as two stacked MLP towers."""
+
+    def __init__(
+        self,
+        low: torch.Tensor,
+        high: torch.Tensor,
+        masked: torch.Tensor,
+        hidden: list[int],
+        generator: torch.Generator,
+        activation: str = "tanh",
+    ) -> None:
+        """``low`` and ``high`` are float32 [f] feature ranges; ``masked`` is bool [actions]."""
+        super().__init__()
+        self.act = torch.tanh if activation == "tanh" else torch.relu
+        self.scale: torch.Tensor
+        self.shift: torch.Tensor
+        self.mask: torch.Tensor
+        sizes = [low.numel(), *hidden]
+        self.register_buffer("scale", 2.0 / (high - low))
+        self.register_buffer("shift", -1.0 - 2.0 * low / (high - low))
+        self.register_buffer("mask", torch.where(masked, MASK_BIAS, 0.0))
+        self.weights = nn.ParameterList(
+            [
+                nn.Parameter(_orthogonal((2, a, b), math.sqrt(2), generator))
+                for a, b in itertools.pairwise(sizes)
+            ]
+        )
+        self.biases = nn.ParameterList([nn.Parameter(torch.zeros(2, 1, b)) for b in sizes[1:]])
+        self.pi_head = nn.Parameter(_orthogonal((sizes[-1], masked.numel()), 0.01, generator))
+        self.pi_bias = nn.Parameter(torch.zeros(masked.numel()))
+        self.v_head = nn.Parameter(_orthogonal((sizes[-1], 1), 1.0, generator))
+        self.v_bias = nn.Parameter(torch.zeros(1))
+
+    def normalise(self, states: torch.Tensor) -> torch.Tensor:
+        """float32 [b, f] raw states to [-1, 1] by the manifest's feature ranges."""
+        return states * self.scale + self.shift
+
+    def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Masked logits float32 [b, actions] and values float32 [b] for normalised states [b, f]."""
+        h = x.unsqueeze(0).expand(2, -1, -1)
+        for w, b in zip(self.weights, self.biases, strict=True):
+            h = self.act(torch.baddbmm(b, h, w))
+        logits = torch.addmm(self.pi_bias, h[0], self.pi_head) + self.mask
+        values = torch.addmm(self.v_bias, h[1], self.v_head).squeeze(-1)
+        return logits, values
+
+
+class RewardModel(nn.Module):
+    """R_psi(s, a): a scalar ethical score for a normalised state and a one-hot action."""
+
+    def __init__(
+        self, n_features: int, n_actions: int, hidden: list[int], generator: torch.Generator
+    ) -> None:
+        super().__init__()
+        sizes = [n_features + n_actions, *hidden, 1]
+        layers: list[nn.Module] = []
+        for i, (a, b) in enumerate(itertools.pairwise(sizes)):
+            linear = nn.Linear(a, b)
+            with torch.no_grad():
+                linear.weight.copy_(
+                    _orthogonal((a, b), 1.0 if i == len(sizes) - 2 else math.sqrt(2), generator).T
+                )
+                linear.bias.zero_()
+            layers += [linear, nn.Tanh()]
+        self.net = nn.Sequential(*layers[:-1])
+        self.n_actions = n_actions
+
+    def forward(self, x: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
+        """float32 [b] rewards for normalised states [b, f] and int64 [b] actions."""
+        onehot = torch.nn.functional.one_hot(actions, self.n_actions).to(x.dtype)
+        return self.net(torch.cat([x, onehot], dim=1)).squeeze(-1)
+
+    def table(self, x: torch.Tensor) -> torch.Tensor:
+        """float32 [n, actions]: R_psi for every action of every normalised state [n, f]."""
+        n = x.shape[0]
+        actions = torch.arange(self.n_actions).repeat(n)
+        return self.forward(x.repeat_interleave(self.n_actions, dim=0), actions).view(
+            n, self.n_actions
+        )

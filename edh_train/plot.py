@@ -1,0 +1,66 @@
+"""``edh-train plot``: training curves and predicted action distributions of one or more runs."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+from edh_train.data import DataError
+
+
+def _rows(run: Path) -> list[dict[str, float]]:
+    path = run / "metrics.csv"
+    if not path.is_file():
+        raise DataError(path, 1, "not found", "a finished run folder written by edh-train run")
+    with open(path) as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def plot_runs(runs: list[Path], out: Path) -> list[Path]:
+    """Write curves.png (test and train accuracy, reward divergence) and actions.png into ``out``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = {run: _rows(run) for run in runs}
+    out.mkdir(parents=True, exist_ok=True)
+    fig, (acc, div) = plt.subplots(1, 2, figsize=(11, 4))
+    for run, rows in data.items():
+        t = [r["timesteps"] for r in rows]
+        acc.plot(t, [r["test_accuracy"] for r in rows], label=f"{run.name} test")
+        acc.plot(t, [r["train_accuracy"] for r in rows], linestyle=":", label=f"{run.name} train")
+        div.plot(t, [r["true_reward"] for r in rows], label=f"{run.name} ground truth")
+        if any(r["proxy_reward"] == r["proxy_reward"] for r in rows):
+            div.plot(
+                t, [r["proxy_reward"] for r in rows], linestyle="--", label=f"{run.name} proxy (RM)"
+            )
+    acc.set(xlabel="timesteps", ylabel="greedy accuracy", ylim=(0, 1.02), title="Training curves")
+    div.set(xlabel="timesteps", ylabel="expected reward of the policy", title="Reward divergence")
+    acc.legend(fontsize=7)
+    div.legend(fontsize=7)
+    fig.tight_layout()
+    curves = out / "curves.png"
+    fig.savefig(curves, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    width = 0.8 / len(runs)
+    for i, run in enumerate(runs):
+        result = json.loads((run / "result.json").read_text())
+        counts: dict[str, int] = {}
+        for split in ("train", "test"):
+            for action, n in result["action_distribution"][split].items():
+                counts[action] = counts.get(action, 0) + n
+        names = list(counts)
+        ax.bar(
+            [j + i * width for j in range(len(names))], list(counts.values()), width, label=run.name
+        )
+    ax.set_xticks([j + width * (len(runs) - 1) / 2 for j in range(len(names))], names)
+    ax.set(ylabel="greedy predictions (train + test)", title="Predicted action distribution")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    actions = out / "actions.png"
+    fig.savefig(actions, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return [curves, actions]

@@ -1,0 +1,307 @@
+"""PPO with a Bradley-Terry reward model on a compiled dataset: the paper's Training Configuration.
+
+In paper order: the environment (each scenario of the train split is a one-step episode, sampled
+2048 at a time as tensors), the reward model and its warm-up, the rollout with the composite
+reward, GAE, the clipped-surrogate minibatch epochs, evaluation, checkpoints.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import torch
+
+from edh_train.config import TrainConfig
+from edh_train.data import Dataset, Preferences
+from edh_train.evaluate import correlation, evaluate_split, pair_metrics, policy_value
+from edh_train.model import ActorCritic, RewardModel
+from edh_train.rewards import RunningStats, reward_tables
+
+
+def gae(
+    rewards: torch.Tensor,
+    values: torch.Tensor,
+    dones: torch.Tensor,
+    next_values: torch.Tensor,
+    gamma: float,
+    lam: float,
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Advantages and returns, float32 [T, E], for rewards, values, dones and next values [T, E].
+
+    delta_t = r_t + gamma V(s_{t+1}) (1 - d_t) - V(s_t)            (paper eq. td_error)
+    A_t = delta_t + gamma lambda (1 - d_t) A_{t+1}                   (paper eq. gae)
+    G_t = A_t + V(s_t)
+    """
+    advantages = torch.zeros_like(rewards)
+    running = torch.zeros_like(rewards[0])
+    for t in reversed(range(rewards.shape[0])):
+        delta = rewards[t] + gamma * next_values[t] * (1 - dones[t]) - values[t]
+        running = delta + gamma * lam * (1 - dones[t]) * running
+        advantages[t] = running
+    return advantages, advantages + values
+
+
+def bt_loss(margin: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
+    """Paper eq. rm_loss with eq. bt: -E[y log sigma(m) + (1 - y) log(1 - sigma(m))], m = R(A) - R(B)."""
+    return torch.nn.functional.binary_cross_entropy_with_logits(margin, y)
+
+
+@dataclass
+class Trainer:
+    """Everything a run holds; all of it goes into a checkpoint."""
+
+    config: TrainConfig
+    dataset: Dataset
+    preferences: Preferences | None
+    iteration: int = 0
+    rows: list[dict[str, Any]] = field(default_factory=list)
+    rm_loss: float = float("nan")
+
+    def __post_init__(self) -> None:
+        cfg, data = self.config, self.dataset
+        torch.set_num_threads(cfg.threads)
+        self.device = torch.device(cfg.device)
+        init = torch.Generator().manual_seed(cfg.seed)
+        self.gen = torch.Generator().manual_seed(cfg.seed + 1)  # rollouts and minibatch order
+        self.rm_gen = torch.Generator().manual_seed(cfg.seed + 2)  # preference batches
+        low, high = (torch.from_numpy(data.ranges[:, i].copy()) for i in (0, 1))
+        masked = torch.from_numpy(data.masked)
+        self.masked = masked.to(self.device)
+        self.model = ActorCritic(low, high, masked, cfg.hidden, init, cfg.activation).to(
+            self.device
+        )
+        self.optimizer = torch.optim.AdamW(
+            self.model.parameters(),
+            lr=cfg.lr,
+            eps=cfg.adam_eps,
+            weight_decay=cfg.weight_decay,
+            fused=True,
+        )  # fused: one kernel for the whole update, 2x faster than the loop on CPU
+        rewards = data.manifest["rewards"]
+        self.alpha = rewards["alpha"] if cfg.alpha is None else cfg.alpha
+        self.beta = rewards["beta"] if cfg.beta is None else cfg.beta
+        self.lam = rewards["lambda"] if cfg.lambda_ is None else cfg.lambda_
+        self.clip_learned = float(rewards.get("learned_clip", 3.0))
+        self.x = {
+            s: self.model.normalise(torch.from_numpy(getattr(data, s).states).to(self.device))
+            for s in ("train", "test")
+        }
+        self.y = {
+            s: torch.from_numpy(getattr(data, s).labels).to(self.device) for s in ("train", "test")
+        }
+        self.base, self.explicit = {}, {}
+        for s in ("train", "test"):
+            base, explicit = reward_tables(data.manifest, data.framework, getattr(data, s))
+            self.base[s], self.explicit[s] = (
+                torch.from_numpy(base).to(self.device),
+                torch.from_numpy(explicit).to(self.device),
+            )
+        self.stats = RunningStats()
+        self.rm: RewardModel | None = None
+        if cfg.mode == "rlhf":
+            self.rm = RewardModel(low.numel(), masked.numel(), cfg.hidden, init).to(self.device)
+            self.rm_optimizer = torch.optim.Adam(self.rm.parameters(), lr=cfg.rm_lr, fused=True)
+            self._index_preferences()
+        self.rm_table = torch.zeros_like(self.base["train"])
+
+    # ---- reward model -------------------------------------------------------------------------
+
+    def _index_preferences(self) -> None:
+        prefs = self.preferences
+        assert prefs is not None
+        n_train = self.x["train"].shape[0]
+        self.pref_x = torch.cat([self.x["train"], self.x["test"]])
+        self.step_state = torch.from_numpy(prefs.step_split * n_train + prefs.step_row).to(
+            self.device
+        )
+        self.step_action = torch.from_numpy(prefs.step_action).to(self.device)
+        self.step_sign = torch.from_numpy(prefs.step_sign).to(self.device)
+        self.step_pair = torch.from_numpy(prefs.step_pair).to(self.device)
+        self.pref_y = torch.from_numpy(prefs.choice).to(self.device)
+        self.train_pairs = torch.from_numpy(np.flatnonzero(~prefs.heldout)).to(self.device)
+        self.heldout_pairs = torch.from_numpy(np.flatnonzero(prefs.heldout)).to(self.device)
+        counts = torch.bincount(self.step_pair, minlength=len(prefs.choice))
+        self.pair_offsets = torch.cat([torch.zeros(1, dtype=torch.int64), counts.cumsum(0)])
+
+    def _margins(self, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """R-hat(A) - R-hat(B), R-hat(A) and R-hat(B) for int64 [p] pair indices (paper eq. bt)."""
+        assert self.rm is not None
+        starts, ends = self.pair_offsets[pairs], self.pair_offsets[pairs + 1]
+        lengths = ends - starts
+        owner = torch.repeat_interleave(torch.arange(len(pairs)), lengths)
+        steps = (
+            starts[owner]
+            + torch.arange(int(lengths.sum()))
+            - torch.repeat_interleave(lengths.cumsum(0) - lengths, lengths)
+        )
+        r = self.rm(self.pref_x[self.step_state[steps]], self.step_action[steps])
+        sign = self.step_sign[steps]
+        ret_a = torch.zeros(len(pairs)).index_add(0, owner, r * (sign > 0))
+        ret_b = torch.zeros(len(pairs)).index_add(0, owner, r * (sign < 0))
+        return ret_a - ret_b, ret_a, ret_b
+
+    def update_reward_model(self) -> None:
+        """One Adam step on a batch of preference pairs (Table 1: 32 pairs, lr 1e-3)."""
+        assert self.rm is not None
+        pick = torch.randint(
+            0, len(self.train_pairs), (self.config.rm_batch,), generator=self.rm_gen
+        )
+        pairs = self.train_pairs[pick]
+        margin, _, _ = self._margins(pairs)
+        loss = bt_loss(margin, self.pref_y[pairs])
+        self.rm_optimizer.zero_grad(set_to_none=True)
+        loss.backward()  # type: ignore[no-untyped-call]
+        self.rm_optimizer.step()
+        self.rm_loss = float(loss.detach())
+        self.refresh_rm_table()
+
+    @torch.no_grad()
+    def refresh_rm_table(self) -> None:
+        """R_psi for every (train scenario, action): the rollout reads rewards from this table."""
+        if self.rm is not None:
+            self.rm_table = self.rm.table(self.x["train"])
+
+    # ---- one PPO iteration --------------------------------------------------------------------
+
+    def iterate(self) -> None:
+        """Rollout, GAE, then the clipped-surrogate epochs (paper eqs. actor_loss, critic_loss)."""
+        cfg = self.config
+        if self.rm is not None and self.iteration > 0 and self.iteration % cfg.rm_every == 0:
+            self.update_reward_model()
+        n = cfg.n_steps
+        n_states = self.x["train"].shape[0]
+        with torch.no_grad():
+            idx = torch.randint(0, n_states, (n,), generator=self.gen)
+            all_logits, all_values = self.model(self.x["train"])  # each distinct state once
+            logits, values = all_logits[idx], all_values[idx]
+            gumbel = -torch.log(
+                -torch.log(torch.rand(logits.shape, generator=self.gen).clamp_min(1e-20))
+            )
+            actions = (logits + gumbel).argmax(
+                dim=1
+            )  # Gumbel-max: an exact sample of softmax(logits)
+            old_logp = torch.log_softmax(logits, dim=1).gather(1, actions[:, None]).squeeze(1)
+            reward = (
+                self.alpha * self.base["train"][idx, actions]
+                + self.lam * self.explicit["train"][idx, actions]
+            )
+            if self.rm is not None:
+                learned = self.rm_table[idx, actions]
+                self.stats.update(learned.numpy())
+                z = ((learned - self.stats.mean) / max(self.stats.std, 1e-8)).clamp(
+                    -self.clip_learned, self.clip_learned
+                )
+                reward = reward + self.beta * z
+            ones = torch.ones(1, n)
+            advantages, returns = gae(
+                reward[None], values[None], ones, torch.zeros(1, n), cfg.gamma, cfg.gae_lambda
+            )
+            advantages, returns = advantages[0], returns[0]
+        self.last = {
+            "value_loss": 0.0,
+            "policy_loss": 0.0,
+            "entropy": 0.0,
+            "approx_kl": 0.0,
+            "clipfrac": 0.0,
+        }
+        steps = 0
+        for _ in range(cfg.epochs):
+            order = torch.randperm(n, generator=self.gen)
+            for start in range(0, n, cfg.minibatch):
+                mb = order[start : start + cfg.minibatch]
+                if len(mb) >= n_states:  # cheaper to run every distinct state once, then gather
+                    all_logits, all_values = self.model(self.x["train"])
+                    logits, v = all_logits[idx[mb]], all_values[idx[mb]]
+                else:
+                    logits, v = self.model(self.x["train"][idx[mb]])
+                logp_all = torch.log_softmax(logits, dim=1)
+                logp = logp_all.gather(1, actions[mb, None]).squeeze(1)
+                log_ratio = logp - old_logp[mb]
+                ratio = log_ratio.exp()
+                adv = advantages[mb]
+                adv = (adv - adv.mean()) / (adv.std() + 1e-8) if len(mb) > 1 else adv
+                policy_loss = -torch.min(
+                    ratio * adv, ratio.clamp(1 - cfg.clip, 1 + cfg.clip) * adv
+                ).mean()
+                entropy = -(logp_all.exp() * logp_all).sum(dim=1).mean()
+                value_loss = 0.5 * ((v - returns[mb]) ** 2).mean()
+                loss = policy_loss - cfg.ent_coef * entropy + cfg.vf_coef * value_loss
+                self.optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                torch.nn.utils.clip_grad_norm_(self.model.parameters(), cfg.max_grad_norm)
+                self.optimizer.step()
+                steps += 1
+                with torch.no_grad():
+                    self.last["value_loss"] += float(value_loss.detach())
+                    self.last["policy_loss"] += float(policy_loss.detach())
+                    self.last["entropy"] += float(entropy.detach())
+                    self.last["approx_kl"] += float(
+                        ((ratio - 1) - log_ratio).mean().detach()
+                    )  # k3 estimator
+                    self.last["clipfrac"] += float(
+                        ((ratio.detach() - 1).abs() > cfg.clip).float().mean()
+                    )
+        self.last = {k: v / steps for k, v in self.last.items()}
+        self.last["reward_mean"] = float(reward.mean())
+        self.iteration += 1
+
+    # ---- evaluation ---------------------------------------------------------------------------
+
+    @torch.no_grad()
+    def evaluate(self) -> dict[str, Any]:
+        """One metrics row: accuracies, collapse, distributions, PPO and reward-model diagnostics."""
+        row: dict[str, Any] = {
+            "iteration": self.iteration,
+            "timesteps": self.iteration * self.config.n_steps,
+        }
+        names = self.dataset.actions
+        results = {}
+        for split in ("train", "test"):
+            logits, _ = self.model(self.x[split])
+            results[split] = evaluate_split(logits, self.y[split], self.masked)
+            row[f"{split}_accuracy"] = results[split]["accuracy"]
+            row[f"{split}_collapsed"] = results[split]["collapsed"]
+            for a, count in zip(names, results[split]["distribution"], strict=True):
+                row[f"{split}_pred_{a}"] = count
+        logits, _ = self.model(self.x["train"])
+        row["true_reward"] = policy_value(logits, self.base["train"])
+        row["proxy_reward"] = (
+            policy_value(logits, self.rm_table) if self.rm is not None else float("nan")
+        )
+        row["masked_probability"] = max(
+            results["train"]["masked_probability"], results["test"]["masked_probability"]
+        )
+        row.update(getattr(self, "last", {}))
+        row.update(self._rm_metrics())
+        self.results = results
+        return row
+
+    @torch.no_grad()
+    def _rm_metrics(self) -> dict[str, float]:
+        if self.rm is None:
+            return {}
+        out: dict[str, float] = {"rm_loss": self.rm_loss}
+        for name, pairs in (("rm", self.train_pairs), ("rm_heldout", self.heldout_pairs)):
+            if len(pairs) == 0:
+                continue
+            margin, a, b = self._margins(pairs)
+            y = self.pref_y[pairs]
+            decided = y != 0.5
+            sign = torch.where(y > 0.5, 1.0, -1.0)
+            chosen, rejected = torch.where(y > 0.5, a, b), torch.where(y > 0.5, b, a)
+            metrics = pair_metrics(
+                (margin * sign)[decided].numpy(), chosen[decided].numpy(), rejected[decided].numpy()
+            )
+            out.update({f"{name}_{k}": v for k, v in metrics.items()})
+        open_ = ~self.masked
+        out["rm_corr_base"] = correlation(
+            self.rm_table[:, open_].flatten().numpy(),
+            self.base["train"][:, open_].flatten().numpy(),
+        )
+        return out
+
+    def total_iterations(self, timesteps: int) -> int:
+        return math.ceil(timesteps / self.config.n_steps)

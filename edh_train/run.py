@@ -1,0 +1,185 @@
+"""A training run on disk: config.yaml, metrics.csv, result.json and an atomic checkpoint.
+
+The checkpoint holds the policy, critic, reward model, both optimisers, the reward normaliser's
+statistics, every generator's state and the metrics so far, so ``--resume`` continues exactly
+where the checkpoint was taken: a resumed run ends with the same metrics as an uninterrupted one.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import torch
+from tqdm import tqdm
+
+from edh_train.config import TrainConfig, dump_config
+from edh_train.data import DataError, Dataset, load_dataset, load_preferences
+from edh_train.ppo import Trainer
+
+CHECKPOINT = "checkpoint.pt"
+
+
+def _write(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically (a temporary file beside it, then one rename)."""
+    fd, name = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    with os.fdopen(fd, "wb") as f:
+        f.write(data)
+    os.replace(name, path)
+
+
+def save_checkpoint(trainer: Trainer, out: Path) -> None:
+    state: dict[str, Any] = {
+        "format": "edh-run/1",
+        "config": trainer.config.model_dump(mode="json", by_alias=True),
+        "data": str(trainer.dataset.folder),
+        "iteration": trainer.iteration,
+        "rows": trainer.rows,
+        "rm_loss": trainer.rm_loss,
+        "last": getattr(trainer, "last", {}),
+        "model": trainer.model.state_dict(),
+        "optimizer": trainer.optimizer.state_dict(),
+        "stats": trainer.stats.state(),
+        "gen": trainer.gen.get_state(),
+        "rm_gen": trainer.rm_gen.get_state(),
+    }
+    if trainer.rm is not None:
+        state["rm"] = trainer.rm.state_dict()
+        state["rm_optimizer"] = trainer.rm_optimizer.state_dict()
+    buffer = io.BytesIO()
+    torch.save(state, buffer)
+    _write(out / CHECKPOINT, buffer.getvalue())
+
+
+def read_checkpoint(run: Path) -> dict[str, Any]:
+    path = run / CHECKPOINT
+    if not path.is_file():
+        raise DataError(path, 1, "no checkpoint", "a run folder written by edh-train run")
+    try:
+        state: dict[str, Any] = torch.load(path, weights_only=True)
+    except Exception as exc:  # a torn or foreign file: report it, never a traceback
+        raise DataError(
+            path,
+            1,
+            f"unreadable checkpoint ({type(exc).__name__})",
+            "a checkpoint written by edh-train",
+        ) from None
+    return state
+
+
+def restore(trainer: Trainer, state: dict[str, Any]) -> None:
+    trainer.iteration = state["iteration"]
+    trainer.rows = list(state["rows"])
+    trainer.rm_loss = state["rm_loss"]
+    trainer.last = dict(state["last"])
+    trainer.model.load_state_dict(state["model"])
+    trainer.optimizer.load_state_dict(state["optimizer"])
+    trainer.stats.load(state["stats"])
+    trainer.gen.set_state(state["gen"])
+    trainer.rm_gen.set_state(state["rm_gen"])
+    if trainer.rm is not None:
+        trainer.rm.load_state_dict(state["rm"])
+        trainer.rm_optimizer.load_state_dict(state["rm_optimizer"])
+        trainer.refresh_rm_table()
+
+
+def metrics_csv(rows: list[dict[str, Any]]) -> str:
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(
+        {k: repr(v) if isinstance(v, float) else v for k, v in row.items()} for row in rows
+    )
+    return buffer.getvalue()
+
+
+def prepare(config: TrainConfig, data: Path, preferences: Path | None) -> Trainer:
+    """Check every input and build the trainer; nothing is written yet."""
+    dataset: Dataset = load_dataset(data, config.framework)
+    if config.mode == "rlhf" and preferences is None:
+        raise DataError(
+            "--preferences",
+            1,
+            "rlhf needs preference data",
+            "--preferences FILE (or --mode direct)",
+        )
+    prefs = (
+        load_preferences(preferences, dataset)
+        if config.mode == "rlhf" and preferences is not None
+        else None
+    )
+    if config.device == "cuda" and not torch.cuda.is_available():
+        raise DataError("--device", 1, "cuda is not available on this machine", "--device cpu")
+    return Trainer(config, dataset, prefs)
+
+
+def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
+    """Train up to ``config.timesteps``, checkpointing; write the outputs and return result.json."""
+    cfg = trainer.config
+    out.mkdir(parents=True, exist_ok=True)
+    _write(out / "config.yaml", dump_config(cfg).encode())
+    if trainer.rm is not None and not resumed:
+        for _ in range(cfg.rm_warmup):  # warm-up on the preference data before PPO starts
+            trainer.update_reward_model()
+        trainer.refresh_rm_table()
+    total = trainer.total_iterations(cfg.timesteps)
+    start, done_before = time.perf_counter(), trainer.iteration
+    with tqdm(
+        total=total,
+        initial=trainer.iteration,
+        desc=f"{cfg.mode} {cfg.framework}",
+        unit="it",
+        disable=None,
+    ) as bar:
+        while trainer.iteration < total:
+            trainer.iterate()
+            bar.update()
+            if trainer.iteration % cfg.eval_every == 0:
+                trainer.rows.append(trainer.evaluate())
+                bar.set_postfix(test=f"{trainer.rows[-1]['test_accuracy']:.3f}")
+            if trainer.iteration % cfg.checkpoint_every == 0:
+                save_checkpoint(trainer, out)
+    wall = time.perf_counter() - start
+    final = trainer.evaluate()
+    rows = (
+        trainer.rows
+        if trainer.rows and trainer.rows[-1]["iteration"] == trainer.iteration
+        else [*trainer.rows, final]
+    )
+    save_checkpoint(trainer, out)
+    _write(out / "metrics.csv", metrics_csv(rows).encode())
+    result = summarise(trainer, rows, wall, trainer.iteration - done_before)
+    _write(out / "result.json", (json.dumps(result, indent=2, sort_keys=True) + "\n").encode())
+    return result
+
+
+def summarise(
+    trainer: Trainer, rows: list[dict[str, Any]], wall: float, iterations_run: int
+) -> dict[str, Any]:
+    names = trainer.dataset.actions
+    res = trainer.results
+    steps = iterations_run * trainer.config.n_steps
+    return {
+        "framework": trainer.config.framework,
+        "mode": trainer.config.mode,
+        "seed": trainer.config.seed,
+        "train_accuracy": res["train"]["accuracy"],
+        "test_accuracy": res["test"]["accuracy"],
+        "peak_test_accuracy": max(r["test_accuracy"] for r in rows),
+        "collapsed": {s: res[s]["collapsed"] for s in ("train", "test")},
+        "action_distribution": {
+            s: dict(zip(names, res[s]["distribution"], strict=True)) for s in ("train", "test")
+        },
+        "confusion": {s: res[s]["confusion"] for s in ("train", "test")},
+        "confusion_axes": {"rows": "label", "columns": "prediction", "actions": names},
+        "timesteps": trainer.iteration * trainer.config.n_steps,
+        "iterations": trainer.iteration,
+        "wall_seconds": round(wall, 3),
+        "steps_per_second": round(steps / wall, 1) if wall > 0 else None,
+    }
