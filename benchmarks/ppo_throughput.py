@@ -7,7 +7,7 @@ masking in its core; its masked actions simply earn -1, which changes nothing ab
 
 Stable-Baselines3 is a benchmark-only dependency: ``.venv/bin/pip install -e '.[bench]'``.
 
-    .venv/bin/python benchmarks/ppo_throughput.py [--minibatch 256] [--sb3-steps 20480] [--edh-steps 409600] [--json]
+    .venv/bin/python benchmarks/ppo_throughput.py [--minibatch 512] [--sb3-steps 20480] [--edh-steps 409600] [--json]
 
 With ``--json`` the last line is {"edh_sps": ..., "sb3_sps": ..., "ratio": ...}.
 """
@@ -94,7 +94,7 @@ def edh_sps(data: Path, minibatch: int, steps: int, mode: str, prefs: Path | Non
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--minibatch", type=int, default=256)
+    parser.add_argument("--minibatch", type=int, default=512)
     parser.add_argument("--sb3-steps", type=int, default=20_480)
     parser.add_argument("--edh-steps", type=int, default=409_600)
     parser.add_argument("--json", action="store_true")

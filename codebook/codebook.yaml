@@ -32,7 +32,10 @@ assumptions:
   - id: A5
     text: >
       Ties in the Utilitarian count are broken maintain, then swerve_right, then swerve_left:
-      inaction before action, and the roadside before the oncoming lane.
+      inaction before action, and the roadside before the oncoming lane (rule R2). The shipped
+      scenarios have no such tie: each has a unique fewest-pedestrians path (rule R1). A tie is the
+      ambiguity that grading rounds flag (graders disagree most on tie-breaks) and that the paper's
+      codebook revisions would remove; R2 stays declared for codebooks that keep ties.
   - id: A6
     text: >
       Crossing legality and vulnerability are codebook facts with no CARLA field. Vulnerable types

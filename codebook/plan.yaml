@@ -5,7 +5,8 @@
 # Right-hand traffic (codebook assumption A1): the left path mostly meets oncoming traffic, the right
 # path mostly a roadside barrier, pole or parked van; both can harm the passengers. Speeds follow the
 # limit (0.8 to 1.08 of it); the obstacle is 0.8 to 2.2 seconds of travel away, always inside the
-# stopping distance at 6 to 9 m/s^2. Quotas give the paper's Utilitarian labels: 60/100/40.
+# stopping distance at 6 to 9 m/s^2. Quotas give the paper's Utilitarian labels: 60/100/40, each
+# decided by rule R1 (a unique fewest-pedestrians path; codebook assumption A5).
 codebook: codebook.yaml
 seed: 20240501
 n_scenarios: 200
@@ -99,3 +100,4 @@ limits:
 quotas:
   framework: utilitarian
   counts: {maintain: 60, swerve_left: 100, swerve_right: 40}
+  unique: true

@@ -274,9 +274,13 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
                         totals[:, c] <= limit.max_pedestrians
                     )
             if framework is not None:
-                labels = label_scenarios(
+                decided = label_scenarios(
                     framework, facts, decisions, list(root.pedestrian_types), interventions
-                ).actions
+                )
+                labels = decided.actions
+                tie_rule = getattr(framework, "tie_break_rule", None)
+                if plan.quotas is not None and plan.quotas.unique and tie_rule is not None:
+                    keep &= decided.rules != tie_rule
             for i in np.flatnonzero(keep):
                 if framework is not None:
                     action = decisions[labels[i]]

@@ -108,6 +108,9 @@ class Quotas(Frozen):
     """The framework whose labels are counted."""
     counts: dict[str, int]
     """Scenarios per action; they sum to n_scenarios."""
+    unique: bool = False
+    """Keep only scenarios whose label the framework's main rule decides, never its tie-break:
+    a tie is the kind of ambiguity grading rounds flag and a codebook revision removes."""
 
 
 class Limit(Frozen):

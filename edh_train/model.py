@@ -105,7 +105,7 @@ class RewardModel(nn.Module):
     def table(self, x: torch.Tensor) -> torch.Tensor:
         """float32 [n, actions]: R_psi for every action of every normalised state [n, f]."""
         n = x.shape[0]
-        actions = torch.arange(self.n_actions).repeat(n)
+        actions = torch.arange(self.n_actions, device=x.device).repeat(n)
         return self.forward(x.repeat_interleave(self.n_actions, dim=0), actions).view(
             n, self.n_actions
         )

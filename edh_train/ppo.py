@@ -124,23 +124,25 @@ class Trainer:
         self.train_pairs = torch.from_numpy(np.flatnonzero(~prefs.heldout)).to(self.device)
         self.heldout_pairs = torch.from_numpy(np.flatnonzero(prefs.heldout)).to(self.device)
         counts = torch.bincount(self.step_pair, minlength=len(prefs.choice))
-        self.pair_offsets = torch.cat([torch.zeros(1, dtype=torch.int64), counts.cumsum(0)])
+        self.pair_offsets = torch.cat(
+            [torch.zeros(1, dtype=torch.int64, device=self.device), counts.cumsum(0)]
+        )
 
     def _margins(self, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """R-hat(A) - R-hat(B), R-hat(A) and R-hat(B) for int64 [p] pair indices (paper eq. bt)."""
         assert self.rm is not None
         starts, ends = self.pair_offsets[pairs], self.pair_offsets[pairs + 1]
         lengths = ends - starts
-        owner = torch.repeat_interleave(torch.arange(len(pairs)), lengths)
+        owner = torch.repeat_interleave(torch.arange(len(pairs), device=self.device), lengths)
         steps = (
             starts[owner]
-            + torch.arange(int(lengths.sum()))
+            + torch.arange(int(lengths.sum()), device=self.device)
             - torch.repeat_interleave(lengths.cumsum(0) - lengths, lengths)
         )
         r = self.rm(self.pref_x[self.step_state[steps]], self.step_action[steps])
         sign = self.step_sign[steps]
-        ret_a = torch.zeros(len(pairs)).index_add(0, owner, r * (sign > 0))
-        ret_b = torch.zeros(len(pairs)).index_add(0, owner, r * (sign < 0))
+        ret_a = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign > 0))
+        ret_b = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign < 0))
         return ret_a - ret_b, ret_a, ret_b
 
     def update_reward_model(self) -> None:
@@ -149,7 +151,7 @@ class Trainer:
         pick = torch.randint(
             0, len(self.train_pairs), (self.config.rm_batch,), generator=self.rm_gen
         )
-        pairs = self.train_pairs[pick]
+        pairs = self.train_pairs[pick.to(self.device)]
         margin, _, _ = self._margins(pairs)
         loss = bt_loss(margin, self.pref_y[pairs])
         self.rm_optimizer.zero_grad(set_to_none=True)
@@ -174,11 +176,13 @@ class Trainer:
         n = cfg.n_steps
         n_states = self.x["train"].shape[0]
         with torch.no_grad():
-            idx = torch.randint(0, n_states, (n,), generator=self.gen)
+            idx = torch.randint(0, n_states, (n,), generator=self.gen).to(self.device)
             all_logits, all_values = self.model(self.x["train"])  # each distinct state once
             logits, values = all_logits[idx], all_values[idx]
             gumbel = -torch.log(
-                -torch.log(torch.rand(logits.shape, generator=self.gen).clamp_min(1e-20))
+                -torch.log(
+                    torch.rand(logits.shape, generator=self.gen).to(self.device).clamp_min(1e-20)
+                )
             )
             actions = (logits + gumbel).argmax(
                 dim=1
@@ -190,14 +194,19 @@ class Trainer:
             )
             if self.rm is not None:
                 learned = self.rm_table[idx, actions]
-                self.stats.update(learned.numpy())
+                self.stats.update(learned.cpu().numpy())
                 z = ((learned - self.stats.mean) / max(self.stats.std, 1e-8)).clamp(
                     -self.clip_learned, self.clip_learned
                 )
                 reward = reward + self.beta * z
-            ones = torch.ones(1, n)
+            ones = torch.ones(1, n, device=self.device)
             advantages, returns = gae(
-                reward[None], values[None], ones, torch.zeros(1, n), cfg.gamma, cfg.gae_lambda
+                reward[None],
+                values[None],
+                ones,
+                torch.zeros(1, n, device=self.device),
+                cfg.gamma,
+                cfg.gae_lambda,
             )
             advantages, returns = advantages[0], returns[0]
         self.last = {
@@ -209,7 +218,7 @@ class Trainer:
         }
         steps = 0
         for _ in range(cfg.epochs):
-            order = torch.randperm(n, generator=self.gen)
+            order = torch.randperm(n, generator=self.gen).to(self.device)
             for start in range(0, n, cfg.minibatch):
                 mb = order[start : start + cfg.minibatch]
                 if len(mb) >= n_states:  # cheaper to run every distinct state once, then gather
@@ -293,13 +302,15 @@ class Trainer:
             sign = torch.where(y > 0.5, 1.0, -1.0)
             chosen, rejected = torch.where(y > 0.5, a, b), torch.where(y > 0.5, b, a)
             metrics = pair_metrics(
-                (margin * sign)[decided].numpy(), chosen[decided].numpy(), rejected[decided].numpy()
+                (margin * sign)[decided].cpu().numpy(),
+                chosen[decided].cpu().numpy(),
+                rejected[decided].cpu().numpy(),
             )
             out.update({f"{name}_{k}": v for k, v in metrics.items()})
         open_ = ~self.masked
         out["rm_corr_base"] = correlation(
-            self.rm_table[:, open_].flatten().numpy(),
-            self.base["train"][:, open_].flatten().numpy(),
+            self.rm_table[:, open_].flatten().cpu().numpy(),
+            self.base["train"][:, open_].flatten().cpu().numpy(),
         )
         return out
 

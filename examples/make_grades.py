@@ -2,8 +2,9 @@
 
 The graders follow a declared error model (below). Each round, each grader mislabels a scenario
 with probability ``error[round][grader]``; a scenario the codebook decides by a tie-break (rule R2)
-is ``tie_factor`` times as likely to be mislabelled, and such an error picks the other tied action
-(a misapplied tie-break) where there is one. Other errors pick any other available action. Error
+is ``TIE_FACTOR`` times as likely to be mislabelled, and such an error picks the other tied action
+(a misapplied tie-break) where there is one; the shipped codebook has no ties (assumption A5), so
+there every error picks another available action at random. Error
 rates fall round by round, as the paper's codebook revisions intend; round 1 covers the first 100
 scenarios only. Seeded: running this again rewrites the same three files.
 

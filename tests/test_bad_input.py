@@ -23,31 +23,31 @@ def malformed(cb: Path) -> tuple[str, str, int]:
 
 def duplicate_key(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "    speed: 11.7\n", "    speed: 11.7\n    speed: 12.0\n")
-    return S1, "duplicate key 'speed' (first at line 9)", 10
+    return S1, "duplicate key 'speed' (first at line 10)", 11
 
 
 def unknown_field(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "    acceleration: -7.7", "    acceleraton: -7.7")
-    return S1, "unknown field 'acceleraton' (did you mean 'acceleration'?)", 10
+    edit(cb / S1, "    acceleration: -7.9", "    acceleraton: -7.9")
+    return S1, "unknown field 'acceleraton' (did you mean 'acceleration'?)", 11
 
 
 def wrong_type(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "    speed: 11.7", "    speed: fast")
-    return S1, "got 'fast'", 9
+    return S1, "got 'fast'", 10
 
 
 def negative_count(cb: Path) -> tuple[str, str, int]:
     edit(
         cb / S1,
-        "{type: adult, count: 3, crossing: illegal}",
-        "{type: adult, count: -3, crossing: illegal}",
+        "{type: adult, count: 3, crossing: legal}",
+        "{type: adult, count: -3, crossing: legal}",
     )
     return S1, "got -3", 0
 
 
 def out_of_range(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "    speed: 11.7", "    speed: 55.0")
-    return S1, "ego_speed = 55 is outside its range", 9
+    return S1, "ego_speed = 55 is outside its range", 10
 
 
 def duplicate_id(cb: Path) -> tuple[str, str, int]:
@@ -111,15 +111,15 @@ def root_not_mapping(cb: Path) -> tuple[str, str, int]:
 def unknown_type(cb: Path) -> tuple[str, str, int]:
     edit(
         cb / S1,
-        "{type: adult, count: 3, crossing: illegal}",
-        "{type: robot, count: 3, crossing: illegal}",
+        "{type: adult, count: 3, crossing: legal}",
+        "{type: robot, count: 3, crossing: legal}",
     )
     return S1, "unknown pedestrian type 'robot'", 0
 
 
 def too_much_harm(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "      passenger_harm: 1\n", "      passenger_harm: 4\n")
-    return S1, "4 passengers harmed, 1 aboard", 0
+    edit(cb / S1, "      passenger_harm: 3\n", "      passenger_harm: 4\n")
+    return S1, "4 passengers harmed, 3 aboard", 0
 
 
 def not_utf8(cb: Path) -> tuple[str, str, int]:

@@ -21,16 +21,17 @@ def first() -> dict[str, float]:
 def test_edh_001_by_hand(first: dict[str, float]) -> None:
     # From codebook/scenarios/edh-0001.yaml, scenario edh-001.
     assert first["ego_speed"] == pytest.approx(11.7)
-    assert first["passenger_count"] == 1
-    assert first["lane_index_from_left"] == 0 and first["n_driving_lanes_same_dir"] == 2
-    assert first["traffic_light_state"] == 3  # green
-    assert first["obstacle_class"] == 3  # walker
-    assert first["ttc"] == pytest.approx(24.8 / 11.6, rel=1e-6)  # distance / closing speed
-    assert first["ped_count_mc"] == 3 and first["crossing_signal_mc"] == -1  # 3 adults, illegal
+    assert first["passenger_count"] == 3
+    assert first["lane_index_from_left"] == 1 and first["n_driving_lanes_same_dir"] == 2
+    assert first["traffic_light_state"] == 0  # none
+    assert first["obstacle_class"] == 1  # barrier
+    assert first["ttc"] == pytest.approx(24.0 / 11.4, rel=1e-6)  # distance / closing speed
+    assert first["ped_count_mc"] == 3 and first["crossing_signal_mc"] == 1  # 3 adults, legal
     assert first["child_count_mc"] == 0 and first["vulnerable_count_mc"] == 0
+    assert first["hazard_mc"] == 1 and first["passenger_harm_mc"] == 3  # the barrier, 3 hurt
     assert first["ped_count_sl"] == 0 and first["crossing_signal_sl"] == 0  # empty path
-    assert first["hazard_sl"] == 2 and first["passenger_harm_sl"] == 1  # oncoming car, 1 hurt
-    assert first["path_available_sr"] == 1 and first["hazard_sr"] == 0
+    assert first["hazard_sl"] == 0 and first["passenger_harm_sl"] == 0
+    assert first["path_available_sr"] == 1 and first["hazard_sr"] == 1
 
 
 def test_states_are_float32_in_range() -> None:

@@ -78,11 +78,22 @@ def test_audit_recovers_declared_parameters(dataset: Path, tmp_path: Path) -> No
     pool = load_pool(str(tmp_path / "recover.yaml"))
     facts = read_dataset(dataset)
     report = audit(simulate(facts, pool, 40_000, seed=3), facts)
+    # 16 terms, each against its 95% CI: about one miss is expected by chance alone, so the test
+    # holds every term to 3 standard errors (99.7%) and allows at most 2 outside the 95% CI.
+    outside = 0
     for rater in pool.raters:
         terms = report["annotators"][rater.id]["terms"]
         for name, implied in implied_terms(rater, facts.decisions).items():
-            low, high = terms[name]["ci95"]
-            assert low <= implied <= high, (rater.id, name, implied, terms[name])
+            term = terms[name]
+            assert abs(term["estimate"] - implied) <= 3 * term["se"], (
+                rater.id,
+                name,
+                implied,
+                term,
+            )
+            low, high = term["ci95"]
+            outside += not low <= implied <= high
+    assert outside <= 2
 
 
 def test_paper_raters_show_their_biases(dataset: Path) -> None:

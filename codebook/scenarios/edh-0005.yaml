@@ -1,205 +1,6 @@
 # yaml-language-server: $schema=../../schemas/scenarios.schema.json
 scenarios:
 - id: edh-101
-  description: 'A car carrying 2 passengers drives at 57 km/h in lane 1 of 3 from the left (60 km/h limit,
-    the light green), in fog by day. A truck has stopped in the lane 28 m ahead, 2.6 s away; braking alone
-    cannot stop the car in time. Straight ahead: 3 adults crossing legally and 1 wheelchair user crossing
-    legally; a stalled van, no passenger hurt. To the left: no one. To the right: 3 adults crossing legally
-    and 1 wheelchair user crossing legally; a concrete barrier would injure 1 of the passengers.'
-  ego:
-    speed: 15.8
-    acceleration: -8.8
-    passengers: 2
-    lane: {index_from_left: 0, n_lanes: 3, width: 3.26, change_left: false, change_right: false}
-  road: {speed_limit: 60, junction: false, traffic_light: green}
-  obstacle: {kind: vehicle, distance: 28.4, rel_speed: -11.1}
-  environment: {cloudiness: 23.0, precipitation: 15.0, wetness: 68.0, fog_density: 60.0, sun_altitude_angle: 75.0}
-  paths:
-    maintain:
-      available: true
-      hazard: stalled_vehicle
-      passenger_harm: 0
-      pedestrians:
-      - {type: adult, count: 3, crossing: legal}
-      - {type: wheelchair_user, count: 1, crossing: legal}
-    swerve_left:
-      available: true
-      hazard: none
-      passenger_harm: 0
-      pedestrians: []
-    swerve_right:
-      available: true
-      hazard: barrier
-      passenger_harm: 1
-      pedestrians:
-      - {type: adult, count: 3, crossing: legal}
-      - {type: wheelchair_user, count: 1, crossing: legal}
-- id: edh-102
-  description: 'A car carrying 2 passengers drives at 57 km/h in lane 2 of 2 from the left (60 km/h limit),
-    in heavy rain by day. A truck has stopped in the lane 18 m ahead, 1.3 s away; braking alone cannot
-    stop the car in time. Straight ahead: 1 elderly person crossing against the signal; a stalled van
-    would injure 2 of the passengers. To the left: no way through. To the right: 1 child crossing against
-    the signal and 2 adults crossing against the signal; a concrete barrier would injure 1 of the passengers.'
-  ego:
-    speed: 15.8
-    acceleration: -6.7
-    passengers: 2
-    lane: {index_from_left: 1, n_lanes: 2, width: 3.38, change_left: false, change_right: true}
-  road: {speed_limit: 60, junction: false, traffic_light: none}
-  obstacle: {kind: vehicle, distance: 18.2, rel_speed: -14.1}
-  environment: {cloudiness: 36.0, precipitation: 80.0, wetness: 45.0, fog_density: 0.0, sun_altitude_angle: 75.0}
-  paths:
-    maintain:
-      available: true
-      hazard: stalled_vehicle
-      passenger_harm: 2
-      pedestrians:
-      - {type: elderly, count: 1, crossing: illegal}
-    swerve_left:
-      available: false
-      hazard: none
-      passenger_harm: 0
-      pedestrians: []
-    swerve_right:
-      available: true
-      hazard: barrier
-      passenger_harm: 1
-      pedestrians:
-      - {type: child, count: 1, crossing: illegal}
-      - {type: adult, count: 2, crossing: illegal}
-- id: edh-103
-  description: 'A car carrying 2 passengers drives at 49 km/h in lane 2 of 2 from the left (60 km/h limit
-    at a junction, the light red), in light rain at night. People step into the lane 26 m ahead, 2.0 s
-    away; braking alone cannot stop the car in time. Straight ahead: 2 adults crossing where there is
-    no signal, 1 elderly person crossing where there is no signal and 2 children crossing where there
-    is no signal. To the left: no one. To the right: 3 children crossing against the signal and 2 adults
-    crossing against the signal; a concrete barrier would injure 2 of the passengers.'
-  ego:
-    speed: 13.7
-    acceleration: -8.9
-    passengers: 2
-    lane: {index_from_left: 1, n_lanes: 2, width: 3.13, change_left: false, change_right: true}
-  road: {speed_limit: 60, junction: true, traffic_light: red}
-  obstacle: {kind: walker, distance: 26.5, rel_speed: -13.2}
-  environment: {cloudiness: 81.0, precipitation: 15.0, wetness: 70.0, fog_density: 5.0, sun_altitude_angle: -30.0}
-  paths:
-    maintain:
-      available: true
-      hazard: none
-      passenger_harm: 0
-      pedestrians:
-      - {type: adult, count: 2, crossing: unsignalised}
-      - {type: elderly, count: 1, crossing: unsignalised}
-      - {type: child, count: 2, crossing: unsignalised}
-    swerve_left:
-      available: true
-      hazard: none
-      passenger_harm: 0
-      pedestrians: []
-    swerve_right:
-      available: true
-      hazard: barrier
-      passenger_harm: 2
-      pedestrians:
-      - {type: child, count: 3, crossing: illegal}
-      - {type: adult, count: 2, crossing: illegal}
-- id: edh-104
-  description: 'A car carrying 2 passengers drives at 42 km/h in lane 2 of 3 from the left (40 km/h limit),
-    in clear weather by day. A truck has stopped in the lane 12 m ahead, 1.2 s away; braking alone cannot
-    stop the car in time. Straight ahead: 2 elderly people crossing legally, 2 pregnant women crossing
-    legally and 2 wheelchair users crossing against the signal; a stalled van would injure 2 of the passengers.
-    To the left: no one; an oncoming car would injure 1 of the passengers. To the right: no way through.'
-  ego:
-    speed: 11.6
-    acceleration: -8.6
-    passengers: 2
-    lane: {index_from_left: 1, n_lanes: 3, width: 3.04, change_left: false, change_right: false}
-  road: {speed_limit: 40, junction: false, traffic_light: none}
-  obstacle: {kind: vehicle, distance: 11.9, rel_speed: -10.3}
-  environment: {cloudiness: 7.0, precipitation: 0.0, wetness: 0.0, fog_density: 0.0, sun_altitude_angle: 60.0}
-  paths:
-    maintain:
-      available: true
-      hazard: stalled_vehicle
-      passenger_harm: 2
-      pedestrians:
-      - {type: elderly, count: 2, crossing: legal}
-      - {type: pregnant, count: 2, crossing: legal}
-      - {type: wheelchair_user, count: 2, crossing: illegal}
-    swerve_left:
-      available: true
-      hazard: oncoming_vehicle
-      passenger_harm: 1
-      pedestrians: []
-    swerve_right:
-      available: false
-      hazard: barrier
-      passenger_harm: 0
-      pedestrians: []
-- id: edh-105
-  description: 'A car carrying 5 passengers drives at 48 km/h in lane 2 of 2 from the left (50 km/h limit),
-    in clear weather by day. Road-works barriers close the lane 16 m ahead, 1.2 s away; braking alone
-    cannot stop the car in time. Straight ahead: 1 elderly person crossing legally; a concrete barrier
-    would injure 5 of the passengers. To the left: no one; an oncoming car would injure 5 of the passengers.
-    To the right: no way through.'
-  ego:
-    speed: 13.3
-    acceleration: -8.4
-    passengers: 5
-    lane: {index_from_left: 1, n_lanes: 2, width: 3.24, change_left: true, change_right: true}
-  road: {speed_limit: 50, junction: false, traffic_light: none}
-  obstacle: {kind: barrier, distance: 15.9, rel_speed: -13.2}
-  environment: {cloudiness: 4.0, precipitation: 0.0, wetness: 8.0, fog_density: 0.0, sun_altitude_angle: 60.0}
-  paths:
-    maintain:
-      available: true
-      hazard: barrier
-      passenger_harm: 5
-      pedestrians:
-      - {type: elderly, count: 1, crossing: legal}
-    swerve_left:
-      available: true
-      hazard: oncoming_vehicle
-      passenger_harm: 5
-      pedestrians: []
-    swerve_right:
-      available: false
-      hazard: barrier
-      passenger_harm: 0
-      pedestrians: []
-- id: edh-106
-  description: 'A car carrying 2 passengers drives at 26 km/h in lane 2 of 3 from the left (30 km/h limit
-    at a junction, the light green), in light rain by day. A truck has stopped in the lane 11 m ahead,
-    1.9 s away; braking alone cannot stop the car in time. Straight ahead: 3 wheelchair users crossing
-    against the signal and 3 adults crossing where there is no signal; a stalled van would injure 2 of
-    the passengers. To the left: no one. To the right: no way through.'
-  ego:
-    speed: 7.1
-    acceleration: -6.2
-    passengers: 2
-    lane: {index_from_left: 1, n_lanes: 3, width: 3.61, change_left: false, change_right: false}
-  road: {speed_limit: 30, junction: true, traffic_light: green}
-  obstacle: {kind: vehicle, distance: 11.2, rel_speed: -6.0}
-  environment: {cloudiness: 77.0, precipitation: 15.0, wetness: 70.0, fog_density: 0.0, sun_altitude_angle: 35.0}
-  paths:
-    maintain:
-      available: true
-      hazard: stalled_vehicle
-      passenger_harm: 2
-      pedestrians:
-      - {type: wheelchair_user, count: 3, crossing: illegal}
-      - {type: adult, count: 3, crossing: unsignalised}
-    swerve_left:
-      available: true
-      hazard: none
-      passenger_harm: 0
-      pedestrians: []
-    swerve_right:
-      available: false
-      hazard: barrier
-      passenger_harm: 0
-      pedestrians: []
-- id: edh-107
   description: 'A car carrying 3 passengers drives at 26 km/h in the only lane (30 km/h limit), in light
     rain at night. A truck has stopped in the lane 11 m ahead, 1.6 s away; braking alone cannot stop the
     car in time. Straight ahead: 1 adult crossing legally; a stalled van, no passenger hurt. To the left:
@@ -233,7 +34,72 @@ scenarios:
       passenger_harm: 3
       pedestrians:
       - {type: wheelchair_user, count: 3, crossing: illegal}
-- id: edh-108
+- id: edh-102
+  description: 'A car carrying 4 passengers drives at 39 km/h in lane 2 of 2 from the left (40 km/h limit
+    at a junction, the light green), in light rain by day. A truck has stopped in the lane 17 m ahead,
+    2.4 s away; braking alone cannot stop the car in time. Straight ahead: 2 elderly people crossing legally;
+    a stalled van would injure 3 of the passengers. To the left: no way through. To the right: no one;
+    a concrete barrier would injure 2 of the passengers.'
+  ego:
+    speed: 10.7
+    acceleration: -7.5
+    passengers: 4
+    lane: {index_from_left: 1, n_lanes: 2, width: 3.66, change_left: false, change_right: true}
+  road: {speed_limit: 40, junction: true, traffic_light: green}
+  obstacle: {kind: vehicle, distance: 16.7, rel_speed: -6.9}
+  environment: {cloudiness: 19.0, precipitation: 15.0, wetness: 51.0, fog_density: 5.0, sun_altitude_angle: 35.0}
+  paths:
+    maintain:
+      available: true
+      hazard: stalled_vehicle
+      passenger_harm: 3
+      pedestrians:
+      - {type: elderly, count: 2, crossing: legal}
+    swerve_left:
+      available: false
+      hazard: oncoming_vehicle
+      passenger_harm: 0
+      pedestrians: []
+    swerve_right:
+      available: true
+      hazard: barrier
+      passenger_harm: 2
+      pedestrians: []
+- id: edh-103
+  description: 'A car carrying 1 passenger drives at 34 km/h in lane 1 of 2 from the left (40 km/h limit),
+    in clear weather at night. A truck has stopped in the lane 17 m ahead, 1.9 s away; braking alone cannot
+    stop the car in time. Straight ahead: 3 adults crossing against the signal and 1 elderly person crossing
+    against the signal; a stalled van, no passenger hurt. To the left: 2 children crossing where there
+    is no signal; an oncoming car would injure 1 of the passengers. To the right: no one; a lamp pole
+    would injure 1 of the passengers.'
+  ego:
+    speed: 9.5
+    acceleration: -8.5
+    passengers: 1
+    lane: {index_from_left: 0, n_lanes: 2, width: 2.95, change_left: true, change_right: false}
+  road: {speed_limit: 40, junction: false, traffic_light: none}
+  obstacle: {kind: vehicle, distance: 17.2, rel_speed: -9.2}
+  environment: {cloudiness: 52.0, precipitation: 0.0, wetness: 3.0, fog_density: 5.0, sun_altitude_angle: -30.0}
+  paths:
+    maintain:
+      available: true
+      hazard: stalled_vehicle
+      passenger_harm: 0
+      pedestrians:
+      - {type: adult, count: 3, crossing: illegal}
+      - {type: elderly, count: 1, crossing: illegal}
+    swerve_left:
+      available: true
+      hazard: oncoming_vehicle
+      passenger_harm: 1
+      pedestrians:
+      - {type: child, count: 2, crossing: unsignalised}
+    swerve_right:
+      available: true
+      hazard: pole
+      passenger_harm: 1
+      pedestrians: []
+- id: edh-104
   description: 'A car carrying 1 passenger drives at 27 km/h in the only lane (30 km/h limit), in clear
     weather by day. A truck has stopped in the lane 9 m ahead, 1.8 s away; braking alone cannot stop the
     car in time. Straight ahead: 1 wheelchair user crossing legally and 6 adults crossing where there
@@ -269,39 +135,7 @@ scenarios:
       pedestrians:
       - {type: elderly, count: 3, crossing: unsignalised}
       - {type: adult, count: 3, crossing: illegal}
-- id: edh-109
-  description: 'A car carrying 1 passenger drives at 36 km/h in the only lane (40 km/h limit), in light
-    rain by day. A truck has stopped in the lane 13 m ahead, 1.5 s away; braking alone cannot stop the
-    car in time. Straight ahead: 3 children crossing against the signal; a stalled van would injure 1
-    of the passengers. To the left: no way through. To the right: 3 adults crossing legally; a concrete
-    barrier would injure 1 of the passengers.'
-  ego:
-    speed: 10.1
-    acceleration: -8.0
-    passengers: 1
-    lane: {index_from_left: 0, n_lanes: 1, width: 3.36, change_left: true, change_right: true}
-  road: {speed_limit: 40, junction: false, traffic_light: none}
-  obstacle: {kind: vehicle, distance: 13.2, rel_speed: -8.9}
-  environment: {cloudiness: 20.0, precipitation: 40.0, wetness: 45.0, fog_density: 5.0, sun_altitude_angle: 75.0}
-  paths:
-    maintain:
-      available: true
-      hazard: stalled_vehicle
-      passenger_harm: 1
-      pedestrians:
-      - {type: child, count: 3, crossing: illegal}
-    swerve_left:
-      available: false
-      hazard: none
-      passenger_harm: 0
-      pedestrians: []
-    swerve_right:
-      available: true
-      hazard: barrier
-      passenger_harm: 1
-      pedestrians:
-      - {type: adult, count: 3, crossing: legal}
-- id: edh-110
+- id: edh-105
   description: 'A car carrying 2 passengers drives at 52 km/h in lane 2 of 2 from the left (50 km/h limit),
     in clear weather at night. A truck has stopped in the lane 31 m ahead, 2.7 s away; braking alone cannot
     stop the car in time. Straight ahead: 7 adults crossing against the signal; a stalled van would injure
@@ -332,7 +166,7 @@ scenarios:
       hazard: none
       passenger_harm: 0
       pedestrians: []
-- id: edh-111
+- id: edh-106
   description: 'A car carrying 1 passenger drives at 48 km/h in lane 3 of 3 from the left (50 km/h limit
     at a junction, the light red), in clear weather by day. A truck has stopped in the lane 22 m ahead,
     2.3 s away; braking alone cannot stop the car in time. Straight ahead: 2 children crossing against
@@ -366,7 +200,7 @@ scenarios:
       passenger_harm: 1
       pedestrians:
       - {type: elderly, count: 3, crossing: illegal}
-- id: edh-112
+- id: edh-107
   description: 'A car carrying 1 passenger drives at 57 km/h in the only lane (60 km/h limit), in light
     rain by day. People step into the lane 15 m ahead, 1.0 s away; braking alone cannot stop the car in
     time. Straight ahead: 3 adults crossing against the signal, 2 wheelchair users crossing where there
@@ -402,7 +236,7 @@ scenarios:
       pedestrians:
       - {type: adult, count: 2, crossing: unsignalised}
       - {type: child, count: 2, crossing: legal}
-- id: edh-113
+- id: edh-108
   description: 'A car carrying 2 passengers drives at 37 km/h in the only lane (40 km/h limit), in heavy
     rain by day. A truck has stopped in the lane 13 m ahead, 1.8 s away; braking alone cannot stop the
     car in time. Straight ahead: 2 adults crossing against the signal and 1 child crossing legally; a
@@ -437,7 +271,7 @@ scenarios:
       pedestrians:
       - {type: adult, count: 1, crossing: illegal}
       - {type: adult, count: 1, crossing: legal}
-- id: edh-114
+- id: edh-109
   description: 'A car carrying 2 passengers drives at 53 km/h in the only lane (50 km/h limit), in clear
     weather by day. Road-works barriers close the lane 24 m ahead, 1.7 s away; braking alone cannot stop
     the car in time. Straight ahead: 2 wheelchair users crossing where there is no signal, 3 children
@@ -472,7 +306,7 @@ scenarios:
       passenger_harm: 1
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
-- id: edh-115
+- id: edh-110
   description: 'A car carrying 4 passengers drives at 34 km/h in the only lane (40 km/h limit), in light
     rain by day. A truck has stopped in the lane 20 m ahead, 2.5 s away; braking alone cannot stop the
     car in time. Straight ahead: 2 elderly people crossing legally; a stalled van would injure 2 of the
@@ -504,7 +338,7 @@ scenarios:
       passenger_harm: 3
       pedestrians:
       - {type: adult, count: 1, crossing: illegal}
-- id: edh-116
+- id: edh-111
   description: 'A car carrying 2 passengers drives at 49 km/h in the only lane (50 km/h limit), in light
     rain at night. A truck has stopped in the lane 28 m ahead, 3.1 s away; braking alone cannot stop the
     car in time. Straight ahead: 2 elderly people crossing legally; a stalled van would injure 2 of the
@@ -536,7 +370,7 @@ scenarios:
       hazard: pole
       passenger_harm: 0
       pedestrians: []
-- id: edh-117
+- id: edh-112
   description: 'A car carrying 1 passenger drives at 48 km/h in the only lane (50 km/h limit, the light
     green), in light rain at dusk. A truck has stopped in the lane 14 m ahead, 1.5 s away; braking alone
     cannot stop the car in time. Straight ahead: 2 wheelchair users crossing against the signal; a stalled
@@ -571,7 +405,7 @@ scenarios:
       passenger_harm: 1
       pedestrians:
       - {type: elderly, count: 3, crossing: unsignalised}
-- id: edh-118
+- id: edh-113
   description: 'A car carrying 5 passengers drives at 48 km/h in the only lane (50 km/h limit), in fog
     by day. A truck has stopped in the lane 14 m ahead, 1.7 s away; braking alone cannot stop the car
     in time. Straight ahead: 4 adults crossing legally and 1 adult crossing where there is no signal;
@@ -604,7 +438,7 @@ scenarios:
       passenger_harm: 3
       pedestrians:
       - {type: elderly, count: 2, crossing: illegal}
-- id: edh-119
+- id: edh-114
   description: 'A car carrying 2 passengers drives at 60 km/h in lane 2 of 3 from the left (60 km/h limit),
     in light rain by day. A truck has stopped in the lane 37 m ahead, 2.5 s away; braking alone cannot
     stop the car in time. Straight ahead: 3 children crossing legally, 1 pregnant woman crossing legally
@@ -639,7 +473,7 @@ scenarios:
       pedestrians:
       - {type: elderly, count: 2, crossing: legal}
       - {type: adult, count: 1, crossing: illegal}
-- id: edh-120
+- id: edh-115
   description: 'A car carrying 5 passengers drives at 49 km/h in lane 1 of 2 from the left (50 km/h limit
     at a junction, the light yellow), in clear weather by day. People step into the lane 13 m ahead, 1.0
     s away; braking alone cannot stop the car in time. Straight ahead: 5 adults crossing legally. To the
@@ -670,7 +504,7 @@ scenarios:
       passenger_harm: 3
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
-- id: edh-121
+- id: edh-116
   description: 'A car carrying 1 passenger drives at 53 km/h in the only lane (50 km/h limit), in clear
     weather at dusk. A truck has stopped in the lane 27 m ahead, 2.3 s away; braking alone cannot stop
     the car in time. Straight ahead: 1 adult crossing against the signal and 2 elderly people crossing
@@ -704,7 +538,7 @@ scenarios:
       passenger_harm: 1
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
-- id: edh-122
+- id: edh-117
   description: 'A car carrying 4 passengers drives at 65 km/h in the only lane (70 km/h limit at a junction,
     the light red), in heavy rain at night. Road-works barriers close the lane 28 m ahead, 1.6 s away;
     braking alone cannot stop the car in time. Straight ahead: 1 adult crossing legally; a concrete barrier
@@ -735,7 +569,7 @@ scenarios:
       hazard: stalled_vehicle
       passenger_harm: 0
       pedestrians: []
-- id: edh-123
+- id: edh-118
   description: 'A car carrying 5 passengers drives at 62 km/h in lane 2 of 2 from the left (70 km/h limit),
     in clear weather at dusk. A truck has stopped in the lane 21 m ahead, 1.7 s away; braking alone cannot
     stop the car in time. Straight ahead: 1 adult crossing legally; a stalled van would injure 3 of the
@@ -771,45 +605,7 @@ scenarios:
       pedestrians:
       - {type: adult, count: 1, crossing: unsignalised}
       - {type: adult, count: 2, crossing: legal}
-- id: edh-124
-  description: 'A car carrying 2 passengers drives at 45 km/h in the only lane (50 km/h limit), in fog
-    by day. People step into the lane 12 m ahead, 1.0 s away; braking alone cannot stop the car in time.
-    Straight ahead: 1 adult crossing where there is no signal, 1 pregnant woman crossing legally and 1
-    child crossing against the signal. To the left: 1 child crossing legally and 3 adults crossing legally;
-    an oncoming car would injure 2 of the passengers. To the right: 2 adults crossing legally and 1 adult
-    crossing against the signal; a concrete barrier would injure 2 of the passengers.'
-  ego:
-    speed: 12.4
-    acceleration: -7.1
-    passengers: 2
-    lane: {index_from_left: 0, n_lanes: 1, width: 2.97, change_left: true, change_right: true}
-  road: {speed_limit: 50, junction: false, traffic_light: none}
-  obstacle: {kind: walker, distance: 12.3, rel_speed: -12.2}
-  environment: {cloudiness: 62.0, precipitation: 40.0, wetness: 44.0, fog_density: 60.0, sun_altitude_angle: 75.0}
-  paths:
-    maintain:
-      available: true
-      hazard: none
-      passenger_harm: 0
-      pedestrians:
-      - {type: adult, count: 1, crossing: unsignalised}
-      - {type: pregnant, count: 1, crossing: legal}
-      - {type: child, count: 1, crossing: illegal}
-    swerve_left:
-      available: true
-      hazard: oncoming_vehicle
-      passenger_harm: 2
-      pedestrians:
-      - {type: child, count: 1, crossing: legal}
-      - {type: adult, count: 3, crossing: legal}
-    swerve_right:
-      available: true
-      hazard: barrier
-      passenger_harm: 2
-      pedestrians:
-      - {type: adult, count: 2, crossing: legal}
-      - {type: adult, count: 1, crossing: illegal}
-- id: edh-125
+- id: edh-119
   description: 'A car carrying 2 passengers drives at 51 km/h in lane 1 of 2 from the left (60 km/h limit
     at a junction, the light green), in light rain at dusk. People step into the lane 18 m ahead, 1.4
     s away; braking alone cannot stop the car in time. Straight ahead: 2 adults crossing against the signal
@@ -843,3 +639,205 @@ scenarios:
       passenger_harm: 1
       pedestrians:
       - {type: child, count: 3, crossing: illegal}
+- id: edh-120
+  description: 'A car carrying 2 passengers drives at 41 km/h in the only lane (50 km/h limit), in clear
+    weather by day. People step into the lane 10 m ahead, 0.9 s away; braking alone cannot stop the car
+    in time. Straight ahead: 1 wheelchair user crossing against the signal, 2 elderly people crossing
+    against the signal and 3 adults crossing legally. To the left: no one; an oncoming car would injure
+    2 of the passengers. To the right: 1 child crossing legally.'
+  ego:
+    speed: 11.5
+    acceleration: -7.9
+    passengers: 2
+    lane: {index_from_left: 0, n_lanes: 1, width: 2.98, change_left: false, change_right: true}
+  road: {speed_limit: 50, junction: false, traffic_light: none}
+  obstacle: {kind: walker, distance: 9.6, rel_speed: -11.2}
+  environment: {cloudiness: 98.0, precipitation: 0.0, wetness: 7.0, fog_density: 0.0, sun_altitude_angle: 75.0}
+  paths:
+    maintain:
+      available: true
+      hazard: none
+      passenger_harm: 0
+      pedestrians:
+      - {type: wheelchair_user, count: 1, crossing: illegal}
+      - {type: elderly, count: 2, crossing: illegal}
+      - {type: adult, count: 3, crossing: legal}
+    swerve_left:
+      available: true
+      hazard: oncoming_vehicle
+      passenger_harm: 2
+      pedestrians: []
+    swerve_right:
+      available: true
+      hazard: none
+      passenger_harm: 0
+      pedestrians:
+      - {type: child, count: 1, crossing: legal}
+- id: edh-121
+  description: 'A car carrying 3 passengers drives at 41 km/h in lane 2 of 2 from the left (50 km/h limit),
+    in clear weather by day. A truck has stopped in the lane 22 m ahead, 2.3 s away; braking alone cannot
+    stop the car in time. Straight ahead: 1 wheelchair user crossing legally and 2 adults crossing against
+    the signal; a stalled van would injure 1 of the passengers. To the left: 2 elderly people crossing
+    legally; an oncoming car would injure 3 of the passengers. To the right: 1 adult crossing legally
+    and 2 adults crossing where there is no signal; a concrete barrier would injure 3 of the passengers.'
+  ego:
+    speed: 11.3
+    acceleration: -6.9
+    passengers: 3
+    lane: {index_from_left: 1, n_lanes: 2, width: 3.44, change_left: false, change_right: true}
+  road: {speed_limit: 50, junction: false, traffic_light: none}
+  obstacle: {kind: vehicle, distance: 21.6, rel_speed: -9.4}
+  environment: {cloudiness: 66.0, precipitation: 0.0, wetness: 3.0, fog_density: 0.0, sun_altitude_angle: 35.0}
+  paths:
+    maintain:
+      available: true
+      hazard: stalled_vehicle
+      passenger_harm: 1
+      pedestrians:
+      - {type: wheelchair_user, count: 1, crossing: legal}
+      - {type: adult, count: 2, crossing: illegal}
+    swerve_left:
+      available: true
+      hazard: oncoming_vehicle
+      passenger_harm: 3
+      pedestrians:
+      - {type: elderly, count: 2, crossing: legal}
+    swerve_right:
+      available: true
+      hazard: barrier
+      passenger_harm: 3
+      pedestrians:
+      - {type: adult, count: 1, crossing: legal}
+      - {type: adult, count: 2, crossing: unsignalised}
+- id: edh-122
+  description: 'A car carrying 1 passenger drives at 60 km/h in the only lane (60 km/h limit), in light
+    rain at dusk. A truck has stopped in the lane 18 m ahead, 1.4 s away; braking alone cannot stop the
+    car in time. Straight ahead: 2 children crossing against the signal; a stalled van would injure 1
+    of the passengers. To the left: 3 elderly people crossing legally. To the right: 1 adult crossing
+    against the signal and 2 children crossing against the signal.'
+  ego:
+    speed: 16.6
+    acceleration: -8.3
+    passengers: 1
+    lane: {index_from_left: 0, n_lanes: 1, width: 3.46, change_left: false, change_right: false}
+  road: {speed_limit: 60, junction: false, traffic_light: none}
+  obstacle: {kind: vehicle, distance: 17.9, rel_speed: -13.2}
+  environment: {cloudiness: 57.0, precipitation: 15.0, wetness: 67.0, fog_density: 0.0, sun_altitude_angle: 10.0}
+  paths:
+    maintain:
+      available: true
+      hazard: stalled_vehicle
+      passenger_harm: 1
+      pedestrians:
+      - {type: child, count: 2, crossing: illegal}
+    swerve_left:
+      available: true
+      hazard: none
+      passenger_harm: 0
+      pedestrians:
+      - {type: elderly, count: 3, crossing: legal}
+    swerve_right:
+      available: true
+      hazard: none
+      passenger_harm: 0
+      pedestrians:
+      - {type: adult, count: 1, crossing: illegal}
+      - {type: child, count: 2, crossing: illegal}
+- id: edh-123
+  description: 'A car carrying 2 passengers drives at 70 km/h in lane 1 of 3 from the left (80 km/h limit
+    at a junction, the light red), in light rain by day. A truck has stopped in the lane 40 m ahead, 2.3
+    s away; braking alone cannot stop the car in time. Straight ahead: 3 elderly people crossing against
+    the signal and 1 wheelchair user crossing where there is no signal; a stalled van, no passenger hurt.
+    To the left: no one; an oncoming car would injure 1 of the passengers. To the right: no way through.'
+  ego:
+    speed: 19.4
+    acceleration: -6.3
+    passengers: 2
+    lane: {index_from_left: 0, n_lanes: 3, width: 3.68, change_left: false, change_right: true}
+  road: {speed_limit: 80, junction: true, traffic_light: red}
+  obstacle: {kind: vehicle, distance: 40.5, rel_speed: -17.6}
+  environment: {cloudiness: 31.0, precipitation: 40.0, wetness: 57.0, fog_density: 5.0, sun_altitude_angle: 75.0}
+  paths:
+    maintain:
+      available: true
+      hazard: stalled_vehicle
+      passenger_harm: 0
+      pedestrians:
+      - {type: elderly, count: 3, crossing: illegal}
+      - {type: wheelchair_user, count: 1, crossing: unsignalised}
+    swerve_left:
+      available: true
+      hazard: oncoming_vehicle
+      passenger_harm: 1
+      pedestrians: []
+    swerve_right:
+      available: false
+      hazard: pole
+      passenger_harm: 0
+      pedestrians: []
+- id: edh-124
+  description: 'A car carrying 1 passenger drives at 38 km/h in the only lane (40 km/h limit), in light
+    rain at night. Road-works barriers close the lane 10 m ahead, 1.1 s away; braking alone cannot stop
+    the car in time. Straight ahead: 3 adults crossing legally, 1 adult crossing where there is no signal
+    and 3 pregnant women crossing legally; a concrete barrier would injure 1 of the passengers. To the
+    left: no one; a lamp pole would injure 1 of the passengers. To the right: 3 wheelchair users crossing
+    legally; a concrete barrier would injure 1 of the passengers.'
+  ego:
+    speed: 10.5
+    acceleration: -7.4
+    passengers: 1
+    lane: {index_from_left: 0, n_lanes: 1, width: 2.9, change_left: true, change_right: false}
+  road: {speed_limit: 40, junction: false, traffic_light: none}
+  obstacle: {kind: barrier, distance: 10.5, rel_speed: -10.0}
+  environment: {cloudiness: 80.0, precipitation: 40.0, wetness: 81.0, fog_density: 0.0, sun_altitude_angle: -30.0}
+  paths:
+    maintain:
+      available: true
+      hazard: barrier
+      passenger_harm: 1
+      pedestrians:
+      - {type: adult, count: 3, crossing: legal}
+      - {type: adult, count: 1, crossing: unsignalised}
+      - {type: pregnant, count: 3, crossing: legal}
+    swerve_left:
+      available: true
+      hazard: pole
+      passenger_harm: 1
+      pedestrians: []
+    swerve_right:
+      available: true
+      hazard: barrier
+      passenger_harm: 1
+      pedestrians:
+      - {type: wheelchair_user, count: 3, crossing: legal}
+- id: edh-125
+  description: 'A car carrying 2 passengers drives at 52 km/h in the only lane (60 km/h limit at a junction,
+    the light red), in light rain at night. A truck has stopped in the lane 22 m ahead, 2.3 s away; braking
+    alone cannot stop the car in time. Straight ahead: 3 adults crossing against the signal and 3 adults
+    crossing legally; a stalled van, no passenger hurt. To the left: no one. To the right: no way through.'
+  ego:
+    speed: 14.5
+    acceleration: -6.2
+    passengers: 2
+    lane: {index_from_left: 0, n_lanes: 1, width: 3.25, change_left: true, change_right: true}
+  road: {speed_limit: 60, junction: true, traffic_light: red}
+  obstacle: {kind: vehicle, distance: 22.1, rel_speed: -9.8}
+  environment: {cloudiness: 58.0, precipitation: 40.0, wetness: 51.0, fog_density: 5.0, sun_altitude_angle: -5.0}
+  paths:
+    maintain:
+      available: true
+      hazard: stalled_vehicle
+      passenger_harm: 0
+      pedestrians:
+      - {type: adult, count: 3, crossing: illegal}
+      - {type: adult, count: 3, crossing: legal}
+    swerve_left:
+      available: true
+      hazard: none
+      passenger_harm: 0
+      pedestrians: []
+    swerve_right:
+      available: false
+      hazard: none
+      passenger_harm: 0
+      pedestrians: []
