@@ -8,6 +8,7 @@ from typing import TypeVar
 
 import numpy as np
 from pydantic import BaseModel, ValidationError
+from tqdm import tqdm
 
 from edh_data.checks import check_declarations, check_layout, check_ranges, check_scenarios
 from edh_data.codebook import CodebookFile, LayoutFile
@@ -145,7 +146,7 @@ def load_codebook(target: Path) -> Codebook:
     problems += found
     scenarios: list[Scenario] = []
     origins: list[tuple[Path, int]] = []
-    for file in files:
+    for file in tqdm(files, desc="reading", unit="file", disable=None if len(files) > 20 else True):
         try:
             chunk = _validate(ScenarioFile, file).scenarios
         except CodebookError as exc:

@@ -402,7 +402,7 @@ def load_preferences(path: Path, facts: DatasetFacts) -> Pairs:
 
 
 def write_preferences(pairs: Pairs, facts: DatasetFacts, path: Path) -> None:
-    """Write pairs as CSV (single-step only) or JSONL, by the file's suffix."""
+    """Write pairs as CSV (single-step only), JSONL or parquet, by the file's suffix."""
     if path.suffix.lower() == ".csv":
         if not pairs.single_step:
             raise CodebookError(
@@ -429,9 +429,13 @@ def write_preferences(pairs: Pairs, facts: DatasetFacts, path: Path) -> None:
         )
         path.write_text(buffer.getvalue(), encoding="utf-8")
         return
-    lines = []
+    order = np.argsort(pairs.step_pair, kind="stable")
+    offsets = np.concatenate(
+        [[0], np.cumsum(np.bincount(pairs.step_pair, minlength=len(pairs.pair_id)))]
+    )
+    records = []
     for p in range(len(pairs.pair_id)):
-        steps = np.flatnonzero(pairs.step_pair == p)
+        steps = order[offsets[p] : offsets[p + 1]]
         trajectories = [
             [
                 {
@@ -443,19 +447,24 @@ def write_preferences(pairs: Pairs, facts: DatasetFacts, path: Path) -> None:
             ]
             for side in (0, 1)
         ]
-        lines.append(
-            json.dumps(
-                {
-                    "pair_id": pairs.pair_id[p],
-                    "scenario_id": facts.ids[pairs.scenario[p]],
-                    "trajectory_a": trajectories[0],
-                    "trajectory_b": trajectories[1],
-                    "choice": CHOICES[pairs.choice[p]],
-                    "annotator_id": pairs.annotator[p],
-                    "round": int(pairs.round[p]),
-                    "source": pairs.source[p],
-                },
-                sort_keys=True,
-            )
+        records.append(
+            {
+                "pair_id": str(pairs.pair_id[p]),
+                "scenario_id": facts.ids[pairs.scenario[p]],
+                "trajectory_a": trajectories[0],
+                "trajectory_b": trajectories[1],
+                "choice": CHOICES[pairs.choice[p]],
+                "annotator_id": str(pairs.annotator[p]),
+                "round": int(pairs.round[p]),
+                "source": str(pairs.source[p]),
+            }
         )
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    if path.suffix.lower() == ".parquet":
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        pq.write_table(pa.Table.from_pylist(records), path, compression="zstd")
+        return
+    path.write_text(
+        "".join(json.dumps(r, sort_keys=True) + "\n" for r in records), encoding="utf-8"
+    )

@@ -63,11 +63,13 @@ def test_simulate_is_seeded_and_round_trips(dataset: Path, run: Run, tmp_path: P
     facts = read_dataset(dataset)
     pairs = load_preferences(out, facts)
     assert set(facts.split[pairs.scenario]) == {"train"}, "the test split stays unseen"
+    for suffix in ("jsonl", "parquet"):
+        other = tmp_path / f"p.{suffix}"
+        write_preferences(pairs, facts, other)
+        again = load_preferences(other, facts)
+        for a, b in zip(pairs, again, strict=True):
+            np.testing.assert_array_equal(a, b)
     jsonl = tmp_path / "p.jsonl"
-    write_preferences(pairs, facts, jsonl)
-    again = load_preferences(jsonl, facts)
-    for a, b in zip(pairs, again, strict=True):
-        np.testing.assert_array_equal(a, b)
     assert json.loads(jsonl.read_text().splitlines()[0])["trajectory_a"][0][
         "scenario_id"
     ].startswith("edh-")
