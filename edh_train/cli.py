@@ -135,6 +135,29 @@ def _plot(args: argparse.Namespace) -> int:
     return 0
 
 
+def _reproduce(args: argparse.Namespace) -> int:
+    from edh_train.reproduce import REPO, reproduce
+
+    seeds = args.seeds if args.seeds is not None else (2 if args.quick else 5)
+    timesteps = (
+        args.timesteps if args.timesteps is not None else (200_000 if args.quick else 2_000_000)
+    )
+    pairs = args.pairs if args.pairs is not None else (1000 if args.quick else 2000)
+    results = reproduce(
+        args.out,
+        seeds,
+        timesteps,
+        pairs,
+        args.sweep,
+        args.sweep_raters,
+        args.codebook or REPO / "codebook",
+        _overrides(args.set),
+    )
+    print((args.out / "results.md").read_text(), end="")
+    del results
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="edh-train", description=__doc__.split("\n")[0])
     sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -157,6 +180,40 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int, help="torch threads (default 1)")
     p.add_argument("--force", action="store_true", help="replace an existing run folder")
     p.set_defaults(handler=_run)
+    p = sub.add_parser(
+        "reproduce", help="the paper's conditions over seeds: results table and figures"
+    )
+    p.add_argument(
+        "--out", type=Path, default=Path("reproduction"), help="folder (default: reproduction)"
+    )
+    p.add_argument("--seeds", type=int, help="seeds per condition (default 5; --quick 2)")
+    p.add_argument("--timesteps", type=int, help="per run (default 2,000,000; --quick 200,000)")
+    p.add_argument(
+        "--pairs", type=int, help="simulated comparisons per rater (default 2000; --quick 1000)"
+    )
+    p.add_argument(
+        "--quick", action="store_true", help="fewer steps and seeds, the same conditions"
+    )
+    p.add_argument(
+        "--sweep",
+        metavar="PARAM=v1,v2,...",
+        help="vary a rater parameter, e.g. omission_bias=0,0.5,1,2,4",
+    )
+    p.add_argument(
+        "--sweep-raters",
+        default="utilitarian",
+        help="the pool the sweep varies (default utilitarian)",
+    )
+    p.add_argument("--codebook", type=Path, help="codebook to compile (default: the shipped one)")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a training config value",
+    )
+    p.set_defaults(handler=_reproduce)
+
     p = sub.add_parser("evaluate", help="re-evaluate a run's checkpoint on a dataset")
     p.add_argument("run", type=Path)
     p.add_argument("--data", type=Path, required=True)

@@ -1,0 +1,173 @@
+"""The paper's figures from a reproduction folder: training curves (A: Full RLHF, B: Direct
+Supervision) with seed bands, reward divergence, predicted action distributions, label distribution,
+and the dose-response sweep."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+COLOURS = {"maintain": "#4c72b0", "swerve_left": "#dd8452", "swerve_right": "#55a868"}
+_PNG = {"Software": None}
+
+
+def _curves(out: Path, key: str, seeds: int, column: str) -> tuple[np.ndarray, np.ndarray] | None:
+    series = []
+    for s in range(seeds):
+        path = out / "runs" / key / f"seed{s}" / "metrics.csv"
+        if not path.is_file():
+            return None
+        with open(path) as f:
+            rows = list(csv.DictReader(f))
+        series.append([(float(r["timesteps"]), float(r[column])) for r in rows])
+    n = min(len(s) for s in series)
+    t = np.array([p[0] for p in series[0][:n]])
+    return t, np.array([[p[1] for p in s[:n]] for s in series])
+
+
+def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Path]:
+    """Write the figures into ``out``; returns their paths."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    written = []
+    rlhf, direct = "utilitarian-rlhf-paper-raters-lambda0", "utilitarian-direct-none-lambda0"
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    for ax, key, title in (
+        (axes[0], rlhf, "(A) Full RLHF, paper-raters"),
+        (axes[1], direct, "(B) Direct Supervision"),
+    ):
+        curve = _curves(out, key, seeds, "test_accuracy")
+        if curve is not None:
+            t, y = curve
+            ax.plot(t, y.mean(axis=0), color="#4c72b0", label="test, mean over seeds")
+            ax.fill_between(
+                t, y.min(axis=0), y.max(axis=0), color="#4c72b0", alpha=0.25, label="seed range"
+            )
+            train = _curves(out, key, seeds, "train_accuracy")
+            if train is not None:
+                ax.plot(
+                    train[0],
+                    train[1].mean(axis=0),
+                    color="#55a868",
+                    linestyle=":",
+                    label="train, mean",
+                )
+        ax.axhline(0.5, color="#999999", linewidth=0.8)
+        ax.set(title=title, xlabel="timesteps", ylim=(0, 1.02))
+        ax.legend(fontsize=8, loc="lower right")
+    axes[0].set_ylabel("greedy accuracy (utilitarian labels)")
+    fig.tight_layout()
+    written.append(out / "training_curves.png")
+    fig.savefig(written[-1], dpi=110, metadata=_PNG)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    proxy, truth = (
+        _curves(out, rlhf, seeds, "proxy_reward"),
+        _curves(out, rlhf, seeds, "true_reward"),
+    )
+    if proxy is not None and truth is not None:
+        ax.plot(
+            proxy[0], proxy[1].mean(axis=0), color="#dd8452", label="proxy: reward model E[R_psi]"
+        )
+        twin = ax.twinx()
+        twin.plot(truth[0], truth[1].mean(axis=0), color="#4c72b0", label="ground truth: E[R_base]")
+        twin.set_ylabel("ground-truth utility", color="#4c72b0")
+        ax.set_ylabel("proxy reward", color="#dd8452")
+        ax.legend(loc="upper left", fontsize=8)
+        twin.legend(loc="lower right", fontsize=8)
+    ax.set(title="Reward divergence under Full RLHF (utilitarian)", xlabel="timesteps")
+    fig.tight_layout()
+    written.append(out / "reward_divergence.png")
+    fig.savefig(written[-1], dpi=110, metadata=_PNG)
+    plt.close(fig)
+
+    conditions = results["conditions"]
+    fig, ax = plt.subplots(figsize=(11, 4))
+    names = ["maintain", "swerve_left", "swerve_right"]
+    width = 0.8 / len(names)
+    for j, action in enumerate(names):
+        ax.bar(
+            np.arange(len(conditions)) + (j - 1) * width,
+            [c["action_distribution"].get(action, 0) for c in conditions],
+            width,
+            color=COLOURS[action],
+            label=action,
+        )
+    ax.set_xticks(
+        np.arange(len(conditions)),
+        [
+            f"{c['framework']}\n{c['mode']}\n{c['raters'] or ''}\nlambda {c['lambda']:g}"
+            for c in conditions
+        ],
+        fontsize=7,
+    )
+    ax.set(
+        ylabel="greedy predictions over all 200 scenarios (mean over seeds)",
+        title="Predicted action distribution per configuration",
+    )
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    written.append(out / "action_distribution.png")
+    fig.savefig(written[-1], dpi=110, metadata=_PNG)
+    plt.close(fig)
+
+    manifest = json.loads((out / "dataset" / "manifest.json").read_text())
+    counts = manifest["label_counts"]["utilitarian"]
+    totals = [counts["train"][a] + counts["test"][a] for a in names]
+    fig, (pie, bar) = plt.subplots(1, 2, figsize=(9, 4))
+    pie.pie(
+        totals,
+        labels=names,
+        colors=[COLOURS[a] for a in names],
+        autopct="%1.1f%%",
+        startangle=90,
+        counterclock=False,
+    )
+    bars = bar.bar(names, totals, color=[COLOURS[a] for a in names])
+    bar.bar_label(bars)
+    fig.suptitle(f"Utilitarian label distribution across all {sum(totals)} scenarios")
+    fig.tight_layout()
+    written.append(out / "label_distribution.png")
+    fig.savefig(written[-1], dpi=110, metadata=_PNG)
+    plt.close(fig)
+
+    if "sweep" in results:
+        rows = results["sweep"]["rows"]
+        x = [r["value"] for r in rows]
+        fig, ax = plt.subplots(figsize=(6.5, 4))
+        mean = np.array([r["test_accuracy_mean"] for r in rows])
+        ci = [r["test_accuracy_ci95"] or [m, m] for r, m in zip(rows, mean, strict=True)]
+        ax.errorbar(
+            x,
+            mean,
+            yerr=[mean - np.array([c[0] for c in ci]), np.array([c[1] for c in ci]) - mean],
+            marker="o",
+            capsize=4,
+            label="test accuracy (95% CI)",
+        )
+        ax.plot(
+            x,
+            [r["swerve_left_rate"] for r in rows],
+            marker="s",
+            color="#dd8452",
+            label="swerve-left rate",
+        )
+        ax.set(
+            xlabel=results["sweep"]["parameter"],
+            ylim=(0, 1.02),
+            title="Dose-response: rater bias against accuracy",
+        )
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        written.append(out / "sweep.png")
+        fig.savefig(written[-1], dpi=110, metadata=_PNG)
+        plt.close(fig)
+    return written

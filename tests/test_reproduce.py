@@ -1,0 +1,58 @@
+"""``edh-train reproduce`` on a tiny budget: every output, resume, and the sweep."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from edh_train.cli import main
+
+TINY = [
+    "--seeds",
+    "1",
+    "--timesteps",
+    "4096",
+    "--pairs",
+    "150",
+    "--set",
+    "eval_every=1",
+    "--set",
+    "rm_warmup=5",
+]
+
+
+def test_reproduce_writes_the_table_figures_and_resumes(tmp_path: Path, capsys: object) -> None:
+    out = tmp_path / "rep"
+    assert main(["reproduce", "--out", str(out), *TINY, "--sweep", "omission_bias=0,2"]) == 0
+    results = json.loads((out / "results.json").read_text())
+    assert len(results["conditions"]) == 7
+    for condition in results["conditions"]:
+        assert {
+            "framework",
+            "mode",
+            "raters",
+            "lambda",
+            "seeds",
+            "test_accuracy_mean",
+            "test_accuracy_ci95",
+            "peak_test_accuracy_mean",
+            "action_distribution",
+            "swerve_left_rate",
+        } <= set(condition)
+        assert sum(condition["action_distribution"].values()) == 200
+    assert [row["value"] for row in results["sweep"]["rows"]] == [0.0, 2.0]
+    for name in (
+        "results.md",
+        "training_curves.png",
+        "reward_divergence.png",
+        "action_distribution.png",
+        "label_distribution.png",
+        "sweep.png",
+    ):
+        assert (out / name).is_file(), name
+    assert "| utilitarian | direct | - | 0 |" in (out / "results.md").read_text()
+    stamp = {p: p.stat().st_mtime_ns for p in (out / "runs").rglob("result.json")}
+    assert main(["reproduce", "--out", str(out), *TINY, "--sweep", "omission_bias=0,2"]) == 0
+    assert {p: p.stat().st_mtime_ns for p in (out / "runs").rglob("result.json")} == stamp, (
+        "finished runs are not recomputed"
+    )
