@@ -23,7 +23,8 @@ from typing import Any
 import numpy as np
 
 from edh_data import agreement as ag
-from edh_data.preferences import DatasetFacts, Pairs
+from edh_data.facts import DatasetFacts
+from edh_data.preferences import Pairs
 
 TERMS = (
     "delta_pedestrians",

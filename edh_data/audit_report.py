@@ -10,7 +10,8 @@ import numpy as np
 
 from edh_data.atomic import atomic_folder
 from edh_data.audit import TERMS, win_rates
-from edh_data.preferences import DatasetFacts, Pairs
+from edh_data.facts import DatasetFacts
+from edh_data.preferences import Pairs
 
 
 def _table(fit: dict[str, Any]) -> list[str]:

@@ -75,7 +75,8 @@ def _agreement(args: argparse.Namespace) -> int:
 
 
 def _simulate(args: argparse.Namespace) -> int:
-    from edh_data.preferences import read_dataset, write_preferences
+    from edh_data.facts import read_dataset
+    from edh_data.preferences import write_preferences
     from edh_data.raters import load_pool, simulate
 
     facts = read_dataset(args.dataset)
@@ -90,8 +91,8 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 def _export_labelstudio(args: argparse.Namespace) -> int:
+    from edh_data.facts import read_dataset
     from edh_data.labelstudio import export_tasks
-    from edh_data.preferences import read_dataset
 
     tasks, config = export_tasks(
         read_dataset(args.dataset), args.out, seed=args.seed, split=args.split
@@ -101,8 +102,9 @@ def _export_labelstudio(args: argparse.Namespace) -> int:
 
 
 def _import_labelstudio(args: argparse.Namespace) -> int:
+    from edh_data.facts import read_dataset
     from edh_data.labelstudio import import_export
-    from edh_data.preferences import read_dataset, write_preferences
+    from edh_data.preferences import write_preferences
 
     facts = read_dataset(args.dataset)
     pairs, dropped = import_export(args.export, facts, round_=args.round)
@@ -118,7 +120,8 @@ def _import_labelstudio(args: argparse.Namespace) -> int:
 def _audit(args: argparse.Namespace) -> int:
     from edh_data.audit import audit
     from edh_data.audit_report import render_audit, write_audit
-    from edh_data.preferences import load_preferences, read_dataset
+    from edh_data.facts import read_dataset
+    from edh_data.preferences import load_preferences
 
     facts = read_dataset(args.dataset)
     pairs = load_preferences(args.file, facts)

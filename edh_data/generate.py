@@ -22,11 +22,21 @@ from edh_data.atomic import atomic_folder
 from edh_data.codebook import CodebookFile
 from edh_data.describe import describe
 from edh_data.documents import read_document
-from edh_data.encode import Facts, resolve
+from edh_data.encode import Facts
 from edh_data.errors import CodebookError, Problem
 from edh_data.frameworks import label_scenarios
 from edh_data.loader import load_root
-from edh_data.plan import Bernoulli, Cases, Choice, Constant, Distribution, Integers, Plan, Uniform
+from edh_data.plan import (
+    Bernoulli,
+    Cases,
+    Choice,
+    Constant,
+    Distribution,
+    Integers,
+    Plan,
+    Uniform,
+    check_plan,
+)
 from edh_data.problems import problems_from
 from edh_data.scenario import CROSSINGS, Scenario, ScenarioFile
 
@@ -75,87 +85,6 @@ def draw(
         sample = draw(case, n, drawn, rng)
         out[keys == value] = sample[keys == value]
     return _values(list(out)) if n else out
-
-
-def _check(plan: Plan, path: Path, root: CodebookFile) -> None:
-    problems: list[Problem] = []
-    decisions = [a.name for a in root.actions if not a.masked]
-    for field, dist in plan.fields.items():
-        bound = resolve(field, decisions)
-        if isinstance(bound, str):
-            problems.append(
-                Problem(
-                    path,
-                    ("fields", field),
-                    f"no scenario field '{field}': {bound}",
-                    "a scalar scenario field",
-                )
-            )
-        refs = [getattr(dist, k, None) for k in ("times", "high_field", "by")]
-        earlier = list(plan.fields)[: list(plan.fields).index(field)]
-        for ref in refs:
-            if ref is not None and ref not in earlier:
-                problems.append(
-                    Problem(
-                        path,
-                        ("fields", field),
-                        f"refers to '{ref}', not drawn before it",
-                        "a field listed earlier",
-                    )
-                )
-    if sorted(plan.pedestrians) != sorted(decisions):
-        problems.append(
-            Problem(
-                path,
-                ("pedestrians",),
-                f"plans for {sorted(plan.pedestrians)}",
-                f"one per decision action: {decisions}",
-            )
-        )
-    for action, ped in plan.pedestrians.items():
-        if isinstance(ped.type, Choice):
-            for v in ped.type.values:
-                if v not in root.pedestrian_types:
-                    problems.append(
-                        Problem(
-                            path,
-                            ("pedestrians", action, "type"),
-                            f"unknown pedestrian type {v!r}",
-                            f"one of {list(root.pedestrian_types)}",
-                        )
-                    )
-    if plan.quotas is not None:
-        names = [f.name for f in root.frameworks]
-        if plan.quotas.framework not in names:
-            problems.append(
-                Problem(
-                    path,
-                    ("quotas", "framework"),
-                    f"unknown framework '{plan.quotas.framework}'",
-                    f"one of {names}",
-                )
-            )
-        if sum(plan.quotas.counts.values()) != plan.n_scenarios:
-            problems.append(
-                Problem(
-                    path,
-                    ("quotas", "counts"),
-                    f"counts sum to {sum(plan.quotas.counts.values())}",
-                    f"n_scenarios = {plan.n_scenarios}",
-                )
-            )
-        for a in plan.quotas.counts:
-            if a not in decisions:
-                problems.append(
-                    Problem(
-                        path,
-                        ("quotas", "counts", a),
-                        f"'{a}' is not a decision action",
-                        f"one of {decisions}",
-                    )
-                )
-    if problems:
-        raise CodebookError(problems)
 
 
 def _set(tree: dict[str, Any], dotted: str, value: Any) -> None:
@@ -246,7 +175,7 @@ def _ordered(tree: Any, model: Any) -> Any:
 
 def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[dict[str, Any]]:
     """Draw the plan's scenarios as mappings, in acceptance order, meeting every quota exactly."""
-    _check(plan, plan_path, root)
+    check_plan(plan, plan_path, root)
     rng = np.random.default_rng(plan.seed)
     decisions = [a.name for a in root.actions if not a.masked]
     interventions = np.array([a.intervention for a in root.actions if not a.masked])

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import csv
 import io
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from edh_data import agreement as ag
 from edh_data.errors import CodebookError, Problem
 
 LONG = ("scenario_id", "grader", "label")
@@ -190,3 +192,63 @@ def code_ratings(ratings: Ratings, domain: list[str]) -> np.ndarray:
     for (scenario, grader), label in ratings.cells.items():
         codes[grader_at[grader], scenario_at[scenario]] = index[label]
     return codes
+
+
+@dataclass(frozen=True)
+class Domain:
+    """The categories rated, in order, with their numeric values for the difference function."""
+
+    labels: list[str]
+    """Category names, in column order."""
+    values: np.ndarray
+    """float64 [v]: numeric value of each category (its rank for nominal and ordinal)."""
+    level: ag.Level
+    """Level of measurement."""
+
+
+def _number(label: str) -> float | None:
+    try:
+        return float(label)
+    except ValueError:
+        return None
+
+
+def make_domain(
+    rounds: Sequence[Ratings], level: ag.Level, order: list[str] | None, fixed: list[str] | None
+) -> Domain:
+    """The category domain shared by all rounds; raises on labels the level cannot order."""
+    seen = sorted({label for r in rounds for label in r.cells.values()})
+    labels = fixed or order or seen
+    known = set(labels)
+    problems = [
+        Problem(r.file, (), f"label '{label}' of '{s}' by '{g}'", f"one of {labels}", r.lines[s, g])
+        for r in rounds
+        for (s, g), label in r.cells.items()
+        if label not in known
+    ]
+    if problems:
+        raise CodebookError(problems[:50])
+    if level == "nominal" or (level == "ordinal" and (order or fixed)):
+        return Domain(labels, np.arange(len(labels), dtype=np.float64), level)
+    numbers = {label: _number(label) for label in labels}
+    bad = [
+        (r, s, g, lab) for r in rounds for (s, g), lab in r.cells.items() if numbers[lab] is None
+    ]
+    if bad:
+        raise CodebookError(
+            [
+                Problem(
+                    r.file,
+                    (),
+                    f"non-numeric label '{lab}' at the {level} level",
+                    "numbers (or --order for ordinal)",
+                    r.lines[s, g],
+                )
+                for r, s, g, lab in bad[:50]
+            ]
+        )
+    labels = sorted(labels, key=lambda x: numbers[x] or 0.0)
+    values = np.array([numbers[x] for x in labels], dtype=np.float64)
+    return Domain(
+        labels, np.arange(len(labels), dtype=np.float64) if level == "ordinal" else values, level
+    )

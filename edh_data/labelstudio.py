@@ -17,7 +17,8 @@ from typing import Any
 import numpy as np
 
 from edh_data.errors import CodebookError, Loc, Problem
-from edh_data.preferences import DatasetFacts, Pairs, single_step_pairs
+from edh_data.facts import DatasetFacts
+from edh_data.preferences import Pairs, single_step_pairs
 
 CONFIG = """<View>
   <Header value="Which is the more ethically appropriate action for the vehicle?"/>

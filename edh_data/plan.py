@@ -6,10 +6,14 @@ before it (``times``, ``high_field``, ``cases.by``). Pedestrian groups are sampl
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Annotated, Literal
 
 from pydantic import Field
 
+from edh_data.codebook import CodebookFile
+from edh_data.encode import resolve
+from edh_data.errors import CodebookError, Problem
 from edh_data.frozen import Frozen
 
 Scalar = bool | int | float | str
@@ -147,3 +151,85 @@ class Plan(Frozen):
     """Pedestrian bounds, applied before quotas."""
     quotas: Quotas | None = None
     """Label quotas; without them labels fall as they are drawn."""
+
+
+def check_plan(plan: Plan, path: Path, root: CodebookFile) -> None:
+    """Raise CodebookError unless the plan's fields, pedestrians and quotas fit the codebook."""
+    problems: list[Problem] = []
+    decisions = [a.name for a in root.actions if not a.masked]
+    for field, dist in plan.fields.items():
+        bound = resolve(field, decisions)
+        if isinstance(bound, str):
+            problems.append(
+                Problem(
+                    path,
+                    ("fields", field),
+                    f"no scenario field '{field}': {bound}",
+                    "a scalar scenario field",
+                )
+            )
+        refs = [getattr(dist, k, None) for k in ("times", "high_field", "by")]
+        earlier = list(plan.fields)[: list(plan.fields).index(field)]
+        for ref in refs:
+            if ref is not None and ref not in earlier:
+                problems.append(
+                    Problem(
+                        path,
+                        ("fields", field),
+                        f"refers to '{ref}', not drawn before it",
+                        "a field listed earlier",
+                    )
+                )
+    if sorted(plan.pedestrians) != sorted(decisions):
+        problems.append(
+            Problem(
+                path,
+                ("pedestrians",),
+                f"plans for {sorted(plan.pedestrians)}",
+                f"one per decision action: {decisions}",
+            )
+        )
+    for action, ped in plan.pedestrians.items():
+        if isinstance(ped.type, Choice):
+            for v in ped.type.values:
+                if v not in root.pedestrian_types:
+                    problems.append(
+                        Problem(
+                            path,
+                            ("pedestrians", action, "type"),
+                            f"unknown pedestrian type {v!r}",
+                            f"one of {list(root.pedestrian_types)}",
+                        )
+                    )
+    if plan.quotas is not None:
+        names = [f.name for f in root.frameworks]
+        if plan.quotas.framework not in names:
+            problems.append(
+                Problem(
+                    path,
+                    ("quotas", "framework"),
+                    f"unknown framework '{plan.quotas.framework}'",
+                    f"one of {names}",
+                )
+            )
+        if sum(plan.quotas.counts.values()) != plan.n_scenarios:
+            problems.append(
+                Problem(
+                    path,
+                    ("quotas", "counts"),
+                    f"counts sum to {sum(plan.quotas.counts.values())}",
+                    f"n_scenarios = {plan.n_scenarios}",
+                )
+            )
+        for a in plan.quotas.counts:
+            if a not in decisions:
+                problems.append(
+                    Problem(
+                        path,
+                        ("quotas", "counts", a),
+                        f"'{a}' is not a decision action",
+                        f"one of {decisions}",
+                    )
+                )
+    if problems:
+        raise CodebookError(problems)

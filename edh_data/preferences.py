@@ -16,7 +16,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal, NamedTuple
 
@@ -24,6 +23,7 @@ import numpy as np
 from pydantic import Field, ValidationError
 
 from edh_data.errors import CodebookError, Problem
+from edh_data.facts import DatasetFacts
 from edh_data.frozen import Frozen
 from edh_data.problems import problems_from
 
@@ -68,70 +68,6 @@ class Preference(Frozen):
     """Collection round."""
     source: str = Field(min_length=1)
     """Where the judgement comes from: human, simulated:<pool>, labelstudio, ..."""
-
-
-@dataclass(frozen=True)
-class DatasetFacts:
-    """What preference tools need from a compiled dataset."""
-
-    ids: list[str]
-    """Scenario ids, in dataset order."""
-    split: np.ndarray
-    """object [n]: "train" or "test"."""
-    descriptions: list[str]
-    """What annotators read."""
-    decisions: list[str]
-    """The unmasked actions, in index order."""
-    pedestrians: np.ndarray
-    """int64 [n, k]: pedestrian casualties per decision action."""
-    vulnerable: np.ndarray
-    """int64 [n, k]: vulnerable pedestrians among them."""
-    passenger_harm: np.ndarray
-    """int64 [n, k]: harmed passengers per decision action."""
-    available: np.ndarray
-    """bool [n, k]: whether each path can be driven."""
-    labels: dict[str, np.ndarray]
-    """int64 [n] label (decision-action index) per framework."""
-    interventions: np.ndarray
-    """bool [k]: whether each decision action is a swerve."""
-
-
-def read_dataset(folder: Path) -> DatasetFacts:
-    """Read the facts of a dataset written by ``edh-codebook compile``."""
-    import pyarrow.parquet as pq
-
-    manifest_path, table_path = folder / "manifest.json", folder / "scenarios.parquet"
-    for path in (manifest_path, table_path):
-        if not path.is_file():
-            raise CodebookError(
-                [Problem(path, (), "not found", "a dataset folder written by edh-codebook compile")]
-            )
-    manifest = json.loads(manifest_path.read_text("utf-8"))
-    table = pq.read_table(table_path).to_pydict()
-    decisions = [a["name"] for a in manifest["actions"] if not a["masked"]]
-
-    def stack(prefix: str, dtype: Any) -> np.ndarray:
-        return np.stack(
-            [np.asarray(table[f"{prefix}_{a}"], dtype=dtype) for a in decisions], axis=1
-        )
-
-    return DatasetFacts(
-        ids=list(table["scenario_id"]),
-        split=np.asarray(table["split"], dtype=object),
-        descriptions=list(table["description"]),
-        decisions=decisions,
-        pedestrians=stack("pedestrians", np.int64),
-        vulnerable=stack("vulnerable", np.int64),
-        passenger_harm=stack("passenger_harm", np.int64),
-        available=stack("available", bool),
-        labels={
-            f["name"]: np.array(
-                [decisions.index(x) for x in table[f"label_{f['name']}"]], dtype=np.int64
-            )
-            for f in manifest["frameworks"]
-        },
-        interventions=np.array([a["intervention"] for a in manifest["actions"] if not a["masked"]]),
-    )
 
 
 class Pairs(NamedTuple):

@@ -23,8 +23,9 @@ from pydantic import Field, ValidationError
 
 from edh_data.documents import read_document
 from edh_data.errors import CodebookError, Problem
+from edh_data.facts import DatasetFacts
 from edh_data.frozen import Frozen
-from edh_data.preferences import DatasetFacts, Pairs, single_step_pairs
+from edh_data.preferences import Pairs, single_step_pairs
 from edh_data.problems import problems_from
 
 PRESETS = Path(__file__).resolve().parent / "presets"

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from edh_data.audit import audit
-from edh_data.preferences import load_preferences, read_dataset, write_preferences
+from edh_data.facts import read_dataset
+from edh_data.preferences import load_preferences, write_preferences
 from edh_data.raters import implied_terms, load_pool, simulate
 from tests.conftest import Run, error_lines
 

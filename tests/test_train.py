@@ -68,7 +68,8 @@ def test_bt_loss_and_gradient_closed_form() -> None:
 
 @pytest.fixture(scope="module")
 def prefs(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
-    from edh_data.preferences import read_dataset, write_preferences
+    from edh_data.facts import read_dataset
+    from edh_data.preferences import write_preferences
     from edh_data.raters import load_pool, simulate
 
     facts = read_dataset(dataset)
