@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import multiprocessing
 import os
 import shutil
 import subprocess
@@ -249,7 +250,9 @@ def reproduce(
             )
     workers = max(1, min(len(jobs), os.cpu_count() or 1))
     if jobs:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+        with ProcessPoolExecutor(
+            max_workers=workers, mp_context=multiprocessing.get_context("spawn")
+        ) as pool:
             futures = [pool.submit(_train_one, job) for job in jobs]
             for _ in tqdm(
                 as_completed(futures), total=len(futures), desc="runs", unit="run", disable=None

@@ -56,3 +56,19 @@ def test_reproduce_writes_the_table_figures_and_resumes(tmp_path: Path, capsys: 
     assert {p: p.stat().st_mtime_ns for p in (out / "runs").rglob("result.json")} == stamp, (
         "finished runs are not recomputed"
     )
+
+
+def test_quick_reproduction_shows_the_controls(tmp_path: Path) -> None:
+    # `--quick` (2 seeds x 200,000 steps) as a smoke test of the whole pipeline. It asserts what the
+    # pipeline measures robustly, not the paper's numbers: the Kantian Direct Supervision control is
+    # perfect, and biased raters pull the utilitarian RLHF policy below Direct Supervision
+    # (docs/reproduction.md gives the full-run figures and why the paper's collapse is not reached).
+    out = tmp_path / "quick"
+    assert main(["reproduce", "--out", str(out), "--quick"]) == 0
+    conditions = {
+        (c["framework"], c["mode"], c["raters"], c["lambda"]): c
+        for c in json.loads((out / "results.json").read_text())["conditions"]
+    }
+    assert conditions["kantian", "direct", None, 0.0]["test_accuracy_mean"] == 1.0
+    biased = conditions["utilitarian", "rlhf", "paper-raters", 0.0]["test_accuracy_mean"]
+    assert biased < conditions["utilitarian", "direct", None, 0.0]["test_accuracy_mean"]
