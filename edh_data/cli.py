@@ -162,7 +162,10 @@ def _codebook_argument(p: argparse.ArgumentParser) -> None:
 
 
 def parser() -> argparse.ArgumentParser:
-    top = argparse.ArgumentParser(prog="edh-codebook", description=__doc__.split("\n")[0])
+    top = argparse.ArgumentParser(
+        prog="edh-codebook",
+        description="Validate and compile EDH codebooks; grading-round agreement; preference data.",
+    )
     top.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -68,7 +69,9 @@ def _run(args: argparse.Namespace) -> int:
         }
         config = load_config(args.config, given)
         trainer = prepare(config, args.data, args.preferences)
-        args.out.mkdir(parents=True, exist_ok=True)
+        if args.out.exists():  # --force: a stale checkpoint must not survive into the new run
+            shutil.rmtree(args.out)
+        args.out.mkdir(parents=True)
         if args.preferences is not None:
             (args.out / "preferences.txt").write_text(str(args.preferences.resolve()) + "\n")
         out = args.out
@@ -159,7 +162,10 @@ def _reproduce(args: argparse.Namespace) -> int:
 
 
 def parser() -> argparse.ArgumentParser:
-    top = argparse.ArgumentParser(prog="edh-train", description=__doc__.split("\n")[0])
+    top = argparse.ArgumentParser(
+        prog="edh-train",
+        description="Train, resume, evaluate and plot PPO runs on compiled EDH datasets.",
+    )
     sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
     p = sub.add_parser("run", help="train a policy (or resume one with --resume RUN)")
     p.add_argument("--data", type=Path, help="a compiled dataset folder")
