@@ -14,7 +14,10 @@ def _rows(run: Path) -> list[dict[str, float]]:
     if not path.is_file():
         raise DataError(path, 1, "not found", "a finished run folder written by edh-train run")
     with open(path) as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        return [
+            {k: float(v) for k, v in row.items() if not k.endswith("_confusion")}
+            for row in csv.DictReader(f)
+        ]
 
 
 def plot_runs(runs: list[Path], out: Path) -> list[Path]:

@@ -7,6 +7,7 @@ reward, GAE, the clipped-surrogate minibatch epochs, evaluation, checkpoints.
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass, field
 from typing import Any
@@ -273,6 +274,10 @@ class Trainer:
             results[split] = evaluate_split(logits, self.y[split], self.masked)
             row[f"{split}_accuracy"] = results[split]["accuracy"]
             row[f"{split}_collapsed"] = results[split]["collapsed"]
+            # rows are labels, columns predictions, in action order (JSON in one CSV cell)
+            row[f"{split}_confusion"] = json.dumps(
+                results[split]["confusion"], separators=(",", ":")
+            )
             for a, count in zip(names, results[split]["distribution"], strict=True):
                 row[f"{split}_pred_{a}"] = count
         logits, _ = self.model(self.x["train"])

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 import shutil
 import subprocess
@@ -101,7 +103,7 @@ def test_rlhf_run_is_deterministic_and_masked(dataset: Path, prefs: Path, tmp_pa
         assert code == 0
     first, second = ((tmp_path / n / "metrics.csv").read_text() for n in ("a", "b"))
     assert first == second, "one seed, one metrics.csv"
-    header = first.splitlines()[0].split(",")
+    header = next(csv.reader(io.StringIO(first)))
     for column in (
         "rm_accuracy",
         "rm_margin",
@@ -121,10 +123,12 @@ def test_rlhf_run_is_deterministic_and_masked(dataset: Path, prefs: Path, tmp_pa
     for split in ("train", "test"):
         dist = result["action_distribution"][split]
         assert dist["brake"] == 0 and dist["accelerate"] == 0
-    rows = [dict(zip(header, line.split(","), strict=True)) for line in first.splitlines()[1:]]
+    rows = list(csv.DictReader(io.StringIO(first)))
     assert all(float(r["masked_probability"]) == 0.0 for r in rows), (
-        "masked actions have probability exactly 0"
+        "masked actions have probability 0"
     )
+    confusion = np.array(json.loads(rows[-1]["test_confusion"]))
+    assert confusion.shape == (5, 5) and confusion.sum() == 40 and confusion[:, 3:].sum() == 0
     for name in ("config.yaml", "metrics.csv", "result.json", "checkpoint.pt"):
         assert (tmp_path / "a" / name).is_file()
 
@@ -283,3 +287,41 @@ def test_evaluate_and_plot(
     assert train("plot", run, "--out", tmp_path / "plots") == 0
     assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == ["actions.png", "curves.png"]
     assert np.isfinite(result["peak_test_accuracy"])
+
+
+def test_interrupted_run_resumes_to_the_same_metrics(
+    dataset: Path,
+    prefs: Path,
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    from edh_train.ppo import Trainer
+
+    common = [
+        "--data",
+        dataset,
+        "--framework",
+        "utilitarian",
+        "--mode",
+        "rlhf",
+        "--preferences",
+        prefs,
+        "--seed",
+        2,
+        *TINY,
+    ]
+    assert train("run", *common, "--timesteps", 2048 * 9, "--out", tmp_path / "full") == 0
+    real = Trainer.iterate
+
+    def interrupted(self: Trainer) -> None:
+        if self.iteration == 5:
+            raise KeyboardInterrupt  # Ctrl-C in the middle of iteration 6
+        real(self)
+
+    monkeypatch.setattr(Trainer, "iterate", interrupted)
+    assert train("run", *common, "--timesteps", 2048 * 9, "--out", tmp_path / "cut") == 130
+    assert "resume with edh-train run --resume" in capsys.readouterr().err
+    monkeypatch.setattr(Trainer, "iterate", real)
+    assert train("run", "--resume", tmp_path / "cut", "--timesteps", 2048 * 9) == 0
+    assert (tmp_path / "full/metrics.csv").read_text() == (tmp_path / "cut/metrics.csv").read_text()
