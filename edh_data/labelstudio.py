@@ -219,7 +219,6 @@ def import_export(path: Path, facts: DatasetFacts, round_: int = 1) -> tuple[Pai
     pids, scens, acts_a, acts_b, choices, whos = zip(*rows, strict=True)
     n = len(rows)
     pairs = single_step_pairs(
-        facts,
         np.array(scens, dtype=np.int64),
         np.array(acts_a, dtype=np.int64),
         np.array(acts_b, dtype=np.int64),

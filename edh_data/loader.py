@@ -86,7 +86,7 @@ def load_root(target: Path) -> tuple[Path, CodebookFile]:
     return path, root
 
 
-def _inside(folder: Path, relative: str, path: Path, loc: tuple[str | int, ...]) -> list[Problem]:
+def _inside(relative: str, path: Path, loc: tuple[str | int, ...]) -> list[Problem]:
     if Path(relative).is_absolute() or ".." in Path(relative).parts:
         return [
             Problem(path, loc, f"'{relative}' leaves the codebook folder", "a path relative to it")
@@ -99,7 +99,7 @@ def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Pr
     found: set[Path] = set()
     problems: list[Problem] = []
     for i, pattern in enumerate(root.scenarios):
-        bad = _inside(folder, pattern, path, ("scenarios", i))
+        bad = _inside(pattern, path, ("scenarios", i))
         if bad:
             problems += bad
             continue
@@ -133,7 +133,7 @@ def load_codebook(target: Path) -> Codebook:
     root = _validate(CodebookFile, path)
     folder = path.parent
     problems = check_declarations(root, path)
-    escape = _inside(folder.resolve(), root.layout, path, ("layout",))
+    escape = _inside(root.layout, path, ("layout",))
     if escape:
         raise CodebookError(problems + escape)
     layout_path = folder / root.layout

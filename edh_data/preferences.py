@@ -1,4 +1,4 @@
-"""The pairwise preference format, and reading a compiled dataset's facts for preference tools.
+"""The pairwise preference format: records, loading with checks against a dataset, writing.
 
 One record per comparison: which of two trajectories an annotator found more ethically
 appropriate. A trajectory is a list of (scenario_id, action) steps; the EDH set is single-step.
@@ -100,7 +100,6 @@ class Pairs(NamedTuple):
 
 
 def single_step_pairs(
-    facts: DatasetFacts,
     scenario: np.ndarray,
     a: np.ndarray,
     b: np.ndarray,
@@ -172,7 +171,6 @@ def _csv(path: Path, text: str, facts: DatasetFacts) -> Pairs:
         )
     pids, sids, acts_a, acts_b, choices, whos, rounds, sources = cols
     return single_step_pairs(
-        facts,
         np.array(sids, dtype=np.int64),
         np.array(acts_a, dtype=np.int64),
         np.array(acts_b, dtype=np.int64),

@@ -223,7 +223,6 @@ def simulate(facts: DatasetFacts, pool: Pool, n_pairs: int, seed: int) -> Pairs:
     annotators = np.array([r.id for r in pool.raters], dtype=object)[who]
     n = len(scen)
     return single_step_pairs(
-        facts,
         scen,
         a,
         b,
@@ -235,7 +234,7 @@ def simulate(facts: DatasetFacts, pool: Pool, n_pairs: int, seed: int) -> Pairs:
     )
 
 
-def implied_terms(rater: Rater, decisions: list[str]) -> dict[str, float]:
+def implied_terms(rater: Rater) -> dict[str, float]:
     """The audit's logit coefficients this rater implies (without lapse): weights / temperature."""
     t = rater.temperature
     side = rater.biases.side_aversion

@@ -86,7 +86,7 @@ def test_audit_recovers_declared_parameters(dataset: Path, tmp_path: Path) -> No
     outside = 0
     for rater in pool.raters:
         terms = report["annotators"][rater.id]["terms"]
-        for name, implied in implied_terms(rater, facts.decisions).items():
+        for name, implied in implied_terms(rater).items():
             term = terms[name]
             assert abs(term["estimate"] - implied) <= 3 * term["se"], (
                 rater.id,
