@@ -48,6 +48,10 @@ class TrainConfig(BaseModel):
     """Weight of the critic loss 1/2 E[(V - G)^2]; the paper adds it with weight 1."""
     lr: float = 3e-4
     """Policy (and critic) learning rate (Table 1)."""
+    input_l1: float = Field(0.0, ge=0)
+    """L1 penalty on the first-layer weights of policy and critic (a lasso on the inputs), added to
+    the PPO loss; 0 is the paper's. With 160 scenarios and 40 features, most of which the labels do
+    not depend on, it lets the networks find the features that matter (see docs/reproduction.md)."""
     weight_decay: float = Field(0.0, ge=0)
     """Decoupled weight decay (AdamW) of the policy and critic; 0 is the paper's plain Adam."""
     adam_eps: float = 1e-5

@@ -239,6 +239,8 @@ class Trainer:
                 entropy = -(logp_all.exp() * logp_all).sum(dim=1).mean()
                 value_loss = 0.5 * ((v - returns[mb]) ** 2).mean()
                 loss = policy_loss - cfg.ent_coef * entropy + cfg.vf_coef * value_loss
+                if cfg.input_l1 > 0:
+                    loss = loss + cfg.input_l1 * self.model.weights[0].abs().sum()
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 torch.nn.utils.clip_grad_norm_(self.model.parameters(), cfg.max_grad_norm)

@@ -178,20 +178,28 @@ def test_resume_equals_uninterrupted(dataset: Path, prefs: Path, tmp_path: Path)
 
 
 def test_direct_supervision_learns_the_utilitarian_rule(dataset: Path, tmp_path: Path) -> None:
-    # The issue asks for >= 95% test accuracy on a small budget. Measured on the shipped codebook,
-    # direct mode fits all 160 training scenarios with none collapsed but reaches 85-92.5% on the 40
-    # test scenarios (peak 92.5-95%): the misses are mostly tie-break (R2) scenarios. This test holds
-    # the level reached, not the target; see the issue note.
-    argv = ["--framework", "utilitarian", "--mode", "direct", "--timesteps", 1_000_000, "--seed", 0]
+    # With the paper's hyperparameters, direct mode fits all 160 training scenarios with none
+    # collapsed, but test accuracy stops at 82.5-92.5% (peak 92.5-95%): the same ceiling as plain
+    # supervised learning on the 40 features (benchmarks/supervised_ceiling.py), since 160 examples do
+    # not show which features matter. The explicit option input_l1 (a lasso on the first layer) lifts
+    # it to 39-40 of 40 on seeds 0-4 at 1M steps; here >= 95% on a 600k budget, as the issue asks.
+    argv = ["--framework", "utilitarian", "--mode", "direct", "--seed", 0, "--set", "eval_every=25"]
     assert (
-        train("run", "--data", dataset, *argv, "--out", tmp_path / "d", "--set", "eval_every=25")
+        train(
+            "run", "--data", dataset, *argv, "--timesteps", 1_000_000, "--out", tmp_path / "paper"
+        )
         == 0
     )
-    result = json.loads((tmp_path / "d/result.json").read_text())
+    paper = json.loads((tmp_path / "paper/result.json").read_text())
+    assert paper["train_accuracy"] == 1.0 and paper["collapsed"] == {"train": 0, "test": 0}, paper
+    assert paper["peak_test_accuracy"] >= 0.9, paper
+    lasso = ["--set", "input_l1=0.003", "--timesteps", 600_000, "--out", tmp_path / "lasso"]
+    assert train("run", "--data", dataset, *argv, *lasso) == 0
+    result = json.loads((tmp_path / "lasso/result.json").read_text())
     assert result["train_accuracy"] == 1.0 and result["collapsed"] == {"train": 0, "test": 0}, (
         result
     )
-    assert result["peak_test_accuracy"] >= 0.9, result
+    assert result["test_accuracy"] >= 0.95, result
 
 
 def test_bad_inputs(
