@@ -8,7 +8,8 @@ Contents (every file byte-deterministic):
   vulnerable), ``passenger_harm_<a>``, ``available_<a>``).
 - ``data/train.parquet`` and ``data/test.parquet``: the same rows by split, for ``datasets``.
 - ``states_<split>.npy`` float32 [n, f]; ``labels_<framework>_<split>.npy`` int64 [n] action
-  indices; ``pedestrians_<split>.npy`` and ``passenger_harm_<split>.npy`` int64 [n, actions];
+  indices; ``pedestrians_<split>.npy``, ``vulnerable_<split>.npy`` and ``passenger_harm_<split>.npy``
+  int64 [n, actions];
   ``available_<split>.npy`` bool [n, actions] (masked actions: 0 and False).
 - ``manifest.json`` and ``README.md`` (a dataset card that ``datasets.load_dataset`` reads).
 """
@@ -107,6 +108,7 @@ def write_dataset(
     arrays: dict[str, np.ndarray] = {}
     pedestrians = _per_action(codebook, codebook.facts.pedestrians.sum(axis=(2, 3)), 0)
     harm = _per_action(codebook, codebook.facts.passenger_harm, 0)
+    vulnerable = _per_action(codebook, vulnerable_counts(codebook), 0)
     available = _per_action(codebook, codebook.facts.available, False)
     label_counts: dict[str, dict[str, dict[str, int]]] = {name: {} for name in codebook.labels}
     for name in SPLITS:
@@ -115,6 +117,7 @@ def write_dataset(
         arrays[f"states_{name}.npy"] = codebook.states[rows]
         arrays[f"pedestrians_{name}.npy"] = pedestrians[rows]
         arrays[f"passenger_harm_{name}.npy"] = harm[rows]
+        arrays[f"vulnerable_{name}.npy"] = vulnerable[rows]
         arrays[f"available_{name}.npy"] = available[rows]
         for fw, labels in codebook.labels.items():
             arrays[f"labels_{fw}_{name}.npy"] = codebook.action_index(labels.actions[rows])

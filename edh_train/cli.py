@@ -58,6 +58,9 @@ def _run(args: argparse.Namespace) -> int:
                 "the run folder already exists",
                 "a new folder, --force, or --resume RUN",
             )
+        if args.preferences is not None and str(args.preferences).startswith("online:"):
+            args.set.append(f"online_raters={str(args.preferences).removeprefix('online:')}")
+            args.preferences = None
         given = {
             "framework": args.framework,
             "mode": args.mode,
@@ -173,7 +176,11 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--mode", choices=["rlhf", "direct"], help="rlhf (Full RLHF) or direct (Direct Supervision)"
     )
-    p.add_argument("--preferences", type=Path, help="preference file (CSV or JSONL), for rlhf")
+    p.add_argument(
+        "--preferences",
+        type=Path,
+        help="preference file (CSV or JSONL), or online:RATERS, for rlhf",
+    )
     p.add_argument("--timesteps", type=int, help="total environment steps (default 2,000,000)")
     p.add_argument("--seed", type=int)
     p.add_argument("--out", type=Path, help="run folder to create")

@@ -68,6 +68,9 @@ class TrainConfig(BaseModel):
     """PPO iterations between reward-model updates (Table 1)."""
     rm_batch: int = Field(32, ge=1)
     """Preference pairs per reward-model update (Table 1)."""
+    online_raters: str | None = None
+    """A rater pool (preset or YAML) that labels pairs of the policy's own rollouts instead of a
+    preference file (``--preferences online:RATERS``); each update asks rm_batch new pairs."""
     rm_warmup: int = Field(500, ge=0)
     """Reward-model updates on the preference data before PPO starts. The paper mentions a warm-up
     but not its length."""

@@ -42,6 +42,8 @@ class Split:
     """int64 [n, actions]: harmed passengers per action."""
     available: np.ndarray
     """bool [n, actions]: whether each action's path can be driven."""
+    vulnerable: np.ndarray | None = None
+    """int64 [n, actions]: vulnerable pedestrian casualties (datasets compiled before it: None)."""
 
 
 @dataclass(frozen=True)
@@ -138,7 +140,14 @@ def load_dataset(folder: Path, framework: str, n_features: int | None = None) ->
                 f"{arrays['states'].shape[1]} features",
                 f"{features}",
             )
+        entry = manifest["arrays"].get(f"vulnerable_{split}.npy")
+        vulnerable = (
+            _load(folder / f"vulnerable_{split}.npy", entry["dtype"], entry["shape"])
+            if entry
+            else None
+        )
         splits[split] = Split(
+            vulnerable=vulnerable,
             ids=ids[split],
             states=arrays["states"],
             labels=arrays[f"labels_{framework}"],

@@ -19,6 +19,7 @@ from edh_train.config import TrainConfig
 from edh_train.data import Dataset, Preferences
 from edh_train.evaluate import correlation, evaluate_split, pair_metrics, policy_value
 from edh_train.model import ActorCritic, RewardModel
+from edh_train.online import OnlineRaters
 from edh_train.rewards import RunningStats, reward_tables
 
 
@@ -102,10 +103,17 @@ class Trainer:
             )
         self.stats = RunningStats()
         self.rm: RewardModel | None = None
+        self.online: OnlineRaters | None = None
         if cfg.mode == "rlhf":
             self.rm = RewardModel(low.numel(), masked.numel(), cfg.hidden, init).to(self.device)
             self.rm_optimizer = torch.optim.Adam(self.rm.parameters(), lr=cfg.rm_lr, fused=True)
-            self._index_preferences()
+            if cfg.online_raters is not None:
+                self.online = OnlineRaters(cfg.online_raters, data)
+                self.asked = [torch.zeros(0, dtype=torch.int64)] * 3 + [
+                    torch.zeros(0)
+                ]  # rows, a, b, y
+            else:
+                self._index_preferences()
         self.rm_table = torch.zeros_like(self.base["train"])
 
     # ---- reward model -------------------------------------------------------------------------
@@ -146,9 +154,47 @@ class Trainer:
         ret_b = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign < 0))
         return ret_a - ret_b, ret_a, ret_b
 
+    def _ask_raters(self) -> None:
+        """Online: label rm_batch new pairs from the latest rollout (uniform actions before PPO)."""
+        assert self.online is not None
+        n = self.config.rm_batch
+        if hasattr(self, "recent"):
+            rows, actions = self.recent
+            pick = torch.randint(0, len(rows), (n,), generator=self.rm_gen)
+            rows, actions = rows[pick], actions[pick]
+        else:
+            rows = torch.randint(0, self.x["train"].shape[0], (n,), generator=self.rm_gen)
+            actions = torch.multinomial(
+                self.online.available[rows].float(), 1, generator=self.rm_gen
+            ).squeeze(1)
+        new = self.online.ask(rows.cpu(), actions.cpu(), self.rm_gen)
+        self.asked = [torch.cat([old, fresh]) for old, fresh in zip(self.asked, new, strict=True)]
+
+    def _online_margins(
+        self, pick: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        assert self.rm is not None
+        rows, a, b = (t[pick].to(self.device) for t in self.asked[:3])
+        x = self.x["train"][rows]
+        ret_a, ret_b = self.rm(x, a), self.rm(x, b)
+        return ret_a - ret_b, ret_a, ret_b
+
     def update_reward_model(self) -> None:
         """One Adam step on a batch of preference pairs (Table 1: 32 pairs, lr 1e-3)."""
         assert self.rm is not None
+        if self.online is not None:
+            self._ask_raters()
+            pick = torch.randint(
+                0, len(self.asked[3]), (self.config.rm_batch,), generator=self.rm_gen
+            )
+            margin, _, _ = self._online_margins(pick)
+            loss = bt_loss(margin, self.asked[3][pick].to(self.device))
+            self.rm_optimizer.zero_grad(set_to_none=True)
+            loss.backward()  # type: ignore[no-untyped-call]
+            self.rm_optimizer.step()
+            self.rm_loss = float(loss.detach())
+            self.refresh_rm_table()
+            return
         pick = torch.randint(
             0, len(self.train_pairs), (self.config.rm_batch,), generator=self.rm_gen
         )
@@ -189,6 +235,7 @@ class Trainer:
                 dim=1
             )  # Gumbel-max: an exact sample of softmax(logits)
             old_logp = torch.log_softmax(logits, dim=1).gather(1, actions[:, None]).squeeze(1)
+            self.recent = (idx, actions)
             reward = (
                 self.alpha * self.base["train"][idx, actions]
                 + self.lam * self.explicit["train"][idx, actions]
@@ -300,11 +347,19 @@ class Trainer:
         if self.rm is None:
             return {}
         out: dict[str, float] = {"rm_loss": self.rm_loss}
-        for name, pairs in (("rm", self.train_pairs), ("rm_heldout", self.heldout_pairs)):
+        if self.online is not None:
+            sets: tuple[tuple[str, torch.Tensor], ...] = (("rm", torch.arange(len(self.asked[3]))),)
+        else:
+            sets = (("rm", self.train_pairs), ("rm_heldout", self.heldout_pairs))
+        for name, pairs in sets:
             if len(pairs) == 0:
                 continue
-            margin, a, b = self._margins(pairs)
-            y = self.pref_y[pairs]
+            if self.online is not None:
+                margin, a, b = self._online_margins(pairs)
+                y = self.asked[3][pairs].to(self.device)
+            else:
+                margin, a, b = self._margins(pairs)
+                y = self.pref_y[pairs]
             decided = y != 0.5
             sign = torch.where(y > 0.5, 1.0, -1.0)
             chosen, rejected = torch.where(y > 0.5, a, b), torch.where(y > 0.5, b, a)

@@ -49,6 +49,10 @@ def save_checkpoint(trainer: Trainer, out: Path) -> None:
         "gen": trainer.gen.get_state(),
         "rm_gen": trainer.rm_gen.get_state(),
     }
+    if trainer.online is not None:
+        state["asked"] = trainer.asked
+        if hasattr(trainer, "recent"):
+            state["recent"] = trainer.recent
     if trainer.rm is not None:
         state["rm"] = trainer.rm.state_dict()
         state["rm_optimizer"] = trainer.rm_optimizer.state_dict()
@@ -83,6 +87,10 @@ def restore(trainer: Trainer, state: dict[str, Any]) -> None:
     trainer.stats.load(state["stats"])
     trainer.gen.set_state(state["gen"])
     trainer.rm_gen.set_state(state["rm_gen"])
+    if trainer.online is not None:
+        trainer.asked = list(state["asked"])
+        if "recent" in state:
+            trainer.recent = tuple(state["recent"])
     if trainer.rm is not None:
         trainer.rm.load_state_dict(state["rm"])
         trainer.rm_optimizer.load_state_dict(state["rm_optimizer"])
@@ -102,7 +110,7 @@ def metrics_csv(rows: list[dict[str, Any]]) -> str:
 def prepare(config: TrainConfig, data: Path, preferences: Path | None) -> Trainer:
     """Check every input and build the trainer; nothing is written yet."""
     dataset: Dataset = load_dataset(data, config.framework)
-    if config.mode == "rlhf" and preferences is None:
+    if config.mode == "rlhf" and preferences is None and config.online_raters is None:
         raise DataError(
             "--preferences",
             1,

@@ -333,3 +333,35 @@ def test_interrupted_run_resumes_to_the_same_metrics(
     monkeypatch.setattr(Trainer, "iterate", real)
     assert train("run", "--resume", tmp_path / "cut", "--timesteps", 2048 * 9) == 0
     assert (tmp_path / "full/metrics.csv").read_text() == (tmp_path / "cut/metrics.csv").read_text()
+
+
+def test_online_raters_label_the_policys_rollouts(dataset: Path, tmp_path: Path) -> None:
+    from edh_train.config import TrainConfig
+    from edh_train.run import prepare
+
+    common = [
+        "--data",
+        dataset,
+        "--mode",
+        "rlhf",
+        "--preferences",
+        "online:paper-raters",
+        "--seed",
+        4,
+        *TINY,
+    ]
+    assert train("run", *common, "--timesteps", 2048 * 8, "--out", tmp_path / "full") == 0
+    assert train("run", *common, "--timesteps", 2048 * 3, "--out", tmp_path / "part") == 0
+    assert train("run", "--resume", tmp_path / "part", "--timesteps", 2048 * 8) == 0
+    metrics = (tmp_path / "full/metrics.csv").read_text()
+    assert metrics == (tmp_path / "part/metrics.csv").read_text(), "online runs resume exactly too"
+    assert "rm_accuracy" in metrics.splitlines()[0]
+    trainer = prepare(
+        TrainConfig(mode="rlhf", online_raters="paper-raters", rm_batch=16), dataset, None
+    )
+    trainer.update_reward_model()
+    rows, a, b, y = trainer.asked
+    assert len(y) == 2 * 16, "both paper raters judge every new pair"
+    assert bool((a != b).all()) and bool(
+        trainer.online is not None and trainer.online.available[rows, b].all()
+    )
