@@ -45,7 +45,10 @@ def _npy(path: Path, array: np.ndarray) -> None:
     path.write_bytes(buffer.getvalue())
 
 
-def _table(codebook: Codebook, split: np.ndarray) -> Any:
+def _table(
+    codebook: Codebook, split: np.ndarray, pedestrians: np.ndarray, vulnerable: np.ndarray
+) -> Any:
+    """The scenarios table; ``pedestrians`` and ``vulnerable`` are int64 [n, k] per decision action."""
     import pyarrow as pa
 
     columns: dict[str, Any] = {
@@ -60,8 +63,6 @@ def _table(codebook: Codebook, split: np.ndarray) -> Any:
             [codebook.decisions[i] for i in labels.actions], pa.string()
         )
         columns[f"rule_{name}"] = pa.array(labels.rules.tolist(), pa.string())
-    pedestrians = codebook.facts.pedestrians.sum(axis=(2, 3))
-    vulnerable = vulnerable_counts(codebook)
     for a, action in enumerate(codebook.decisions):
         columns[f"pedestrians_{action}"] = pa.array(pedestrians[:, a], pa.int64())
         columns[f"vulnerable_{action}"] = pa.array(vulnerable[:, a], pa.int64())
@@ -103,12 +104,16 @@ def write_dataset(
     ids = [s.id for s in codebook.scenarios]
     is_test = test_mask(ids, strata, root.split.test_fraction, root.split.seed)
     split = np.where(is_test, "test", "train")
-    table = _table(codebook, split)
+    casualties, vulnerable_k = (
+        codebook.facts.pedestrians.sum(axis=(2, 3)),
+        vulnerable_counts(codebook),
+    )
+    table = _table(codebook, split, casualties, vulnerable_k)
     _write_parquet(table, folder / "scenarios.parquet")
     arrays: dict[str, np.ndarray] = {}
-    pedestrians = _per_action(codebook, codebook.facts.pedestrians.sum(axis=(2, 3)), 0)
+    pedestrians = _per_action(codebook, casualties, 0)
     harm = _per_action(codebook, codebook.facts.passenger_harm, 0)
-    vulnerable = _per_action(codebook, vulnerable_counts(codebook), 0)
+    vulnerable = _per_action(codebook, vulnerable_k, 0)
     available = _per_action(codebook, codebook.facts.available, False)
     label_counts: dict[str, dict[str, dict[str, int]]] = {name: {} for name in codebook.labels}
     for name in SPLITS:

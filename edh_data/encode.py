@@ -156,14 +156,18 @@ def encode_states(
     scenarios: Sequence[Scenario],
     vocabulary: dict[str, PedestrianType],
     keys: Sequence[str],
+    groups: dict[str, Groups] | None = None,
 ) -> np.ndarray:
     """The raw (unclipped) state matrix, float64 [n, len(features)], in layout order.
+
+    ``groups`` caches flattened pedestrian groups by list path; pass the same dict to
+    :func:`path_facts` so each path is flattened once.
 
     Every source must already resolve (the loader checks that first).
     """
     n = len(scenarios)
     states = np.empty((n, len(features)), dtype=np.float64)
-    groups: dict[str, Groups] = {}
+    groups = {} if groups is None else groups
     for j, feature in enumerate(features):
         source = feature.source
         if isinstance(source, FieldSource):
@@ -192,9 +196,16 @@ def _pedestrians_of(action: str) -> Getter:
 
 
 def path_facts(
-    scenarios: Sequence[Scenario], decisions: Sequence[str], types: Sequence[str]
+    scenarios: Sequence[Scenario],
+    decisions: Sequence[str],
+    types: Sequence[str],
+    groups: dict[str, Groups] | None = None,
 ) -> Facts:
-    """Per-action casualties, passenger harm and availability, for labels and rewards."""
+    """Per-action casualties, passenger harm and availability, for labels and rewards.
+
+    ``groups`` is the cache :func:`encode_states` filled, keyed ``paths.<action>.pedestrians``.
+    """
+    groups = {} if groups is None else groups
     n, k = len(scenarios), len(decisions)
     pedestrians = np.zeros((n, k, len(types), len(CROSSINGS)), dtype=np.int64)
     harm = np.empty((n, k), dtype=np.int64)
@@ -203,6 +214,9 @@ def path_facts(
         paths = [s.paths[action] for s in scenarios]
         harm[:, a] = np.fromiter((p.passenger_harm for p in paths), dtype=np.int64, count=n)
         available[:, a] = np.fromiter((p.available for p in paths), dtype=bool, count=n)
-        groups = flatten_groups(_pedestrians_of(action), scenarios, types)
-        np.add.at(pedestrians[:, a], (groups.owner, groups.type, groups.crossing), groups.people)
+        key = f"paths.{action}.pedestrians"
+        if key not in groups:
+            groups[key] = flatten_groups(_pedestrians_of(action), scenarios, types)
+        g = groups[key]
+        np.add.at(pedestrians[:, a], (g.owner, g.type, g.crossing), g.people)
     return Facts(pedestrians, harm, available)

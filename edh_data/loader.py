@@ -13,7 +13,7 @@ from tqdm import tqdm
 from edh_data.checks import check_declarations, check_layout, check_ranges, check_scenarios
 from edh_data.codebook import CodebookFile, LayoutFile
 from edh_data.documents import read_document
-from edh_data.encode import Facts, encode_states, path_facts
+from edh_data.encode import Facts, Groups, encode_states, path_facts
 from edh_data.errors import CodebookError, Problem
 from edh_data.frameworks import Labels, label_scenarios
 from edh_data.problems import problems_from
@@ -163,14 +163,15 @@ def load_codebook(target: Path) -> Codebook:
         raise CodebookError(problems)
     decisions = [a.name for a in root.actions if not a.masked]
     types = list(root.pedestrian_types)
-    raw = encode_states(layout.features, scenarios, root.pedestrian_types, decisions)
+    groups: dict[str, Groups] = {}  # pedestrian lists flattened once, for states and facts alike
+    raw = encode_states(layout.features, scenarios, root.pedestrian_types, decisions, groups)
     problems = check_ranges(layout, raw, origins)
     if problems:
         raise CodebookError(problems)
     low, high = np.array([f.range for f in layout.features], dtype=np.float64).T
     clip = np.array([f.clip for f in layout.features])
     states = np.where(clip, np.clip(raw, low, high), raw).astype(np.float32)
-    facts = path_facts(scenarios, decisions, types)
+    facts = path_facts(scenarios, decisions, types, groups)
     interventions = np.array([a.intervention for a in root.actions if not a.masked])
     labels = {
         fw.name: label_scenarios(fw, facts, decisions, types, interventions)

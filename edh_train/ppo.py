@@ -318,8 +318,10 @@ class Trainer:
         }
         names = self.dataset.actions
         results = {}
+        split_logits = {}
         for split in ("train", "test"):
             logits, _ = self.model(self.x[split])
+            split_logits[split] = logits
             results[split] = evaluate_split(logits, self.y[split], self.masked)
             row[f"{split}_accuracy"] = results[split]["accuracy"]
             row[f"{split}_collapsed"] = results[split]["collapsed"]
@@ -329,7 +331,7 @@ class Trainer:
             )
             for a, count in zip(names, results[split]["distribution"], strict=True):
                 row[f"{split}_pred_{a}"] = count
-        logits, _ = self.model(self.x["train"])
+        logits = split_logits["train"]  # the same forward as the accuracy above
         row["true_reward"] = policy_value(logits, self.base["train"])
         row["proxy_reward"] = (
             policy_value(logits, self.rm_table) if self.rm is not None else float("nan")
