@@ -8,10 +8,12 @@ from typing import Any
 
 import numpy as np
 
-from edh_data.atomic import atomic_folder
 from edh_data.audit import TERMS, win_rates
 from edh_data.facts import DatasetFacts
 from edh_data.preferences import Pairs
+from edh_io import atomic_folder
+
+AUDIT_COMMAND = "edh-codebook preferences audit"
 
 
 def _table(fit: dict[str, Any]) -> list[str]:
@@ -136,12 +138,17 @@ def _figure(rates: dict[str, dict[str, dict[str, float | None]]], path: Path) ->
 
 
 def write_audit(
-    report: dict[str, Any], pairs: Pairs, facts: DatasetFacts, out: Path, force: bool = False
+    report: dict[str, Any],
+    pairs: Pairs,
+    facts: DatasetFacts,
+    out: Path,
+    inputs: list[Path],
+    force: bool = False,
 ) -> list[Path]:
     """Write audit.json, audit.md and win_rates.png into ``out`` atomically."""
     rates = win_rates(pairs, facts) if pairs.single_step else {}
     names = ["audit.json", "audit.md", "win_rates.png"]
-    with atomic_folder(out, force) as tmp:
+    with atomic_folder(out, AUDIT_COMMAND, inputs, force) as tmp:
         (tmp / names[0]).write_text(
             json.dumps(report | {"win_rates": rates}, indent=2, sort_keys=True) + "\n",
             encoding="utf-8",

@@ -13,8 +13,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from edh_data import __version__
-from edh_data.atomic import atomic_file
-from edh_data.errors import CodebookError
+from edh_data.errors import CodebookError, Problem
+from edh_io import OutputError, atomic_file, claim_file, claim_folder
 
 DEFAULT_CODEBOOK = Path("codebook")
 
@@ -56,17 +56,39 @@ def _compile(args: argparse.Namespace) -> int:
     return 0
 
 
+def _at_least(args: argparse.Namespace, low: int, *flags: str) -> None:
+    """Refuse, before any work, an integer flag below ``low``."""
+    problems = [
+        Problem(
+            Path(f"--{flag.replace('_', '-')}"),
+            (),
+            f"{getattr(args, flag)} is out of range",
+            f"a whole number from {low}",
+            1,
+        )
+        for flag in flags
+        if getattr(args, flag) < low
+    ]
+    if problems:
+        raise CodebookError(problems)
+
+
 def _agreement(args: argparse.Namespace) -> int:
     from edh_data.reliability import analyse, reference_from
     from edh_data.reliability_report import render_text, write_reliability
 
+    _at_least(args, 1, "bootstrap")
+    _at_least(args, 0, "seed")
+    inputs = [*args.files, *([args.codebook] if args.codebook is not None else [])]
+    if args.out is not None:
+        claim_folder(args.out, "edh-codebook agreement", inputs, args.force)
     reference, actions = None, None
     if args.codebook is not None:
         reference, actions = reference_from(args.codebook, args.framework)
     order = args.order.split(",") if args.order else None
     report = analyse(args.files, args.level, order, args.bootstrap, args.seed, reference, actions)
     if args.out is not None:
-        write_reliability(report, args.out, force=args.force)
+        write_reliability(report, args.out, inputs, force=args.force)
     if args.json:
         print(json.dumps(report, indent=2, sort_keys=True))
     else:
@@ -79,10 +101,14 @@ def _simulate(args: argparse.Namespace) -> int:
     from edh_data.preferences import write_preferences
     from edh_data.raters import load_pool, simulate
 
+    _at_least(args, 1, "pairs")
+    _at_least(args, 0, "seed")
+    _preference_suffix(args.out)
+    claim_file(args.out, [args.dataset], args.force)
     facts = read_dataset(args.dataset)
     pool = load_pool(args.raters)
     pairs = simulate(facts, pool, args.pairs, args.seed)
-    with atomic_file(args.out) as tmp:
+    with atomic_file(args.out, [args.dataset], args.force) as tmp:
         write_preferences(pairs, facts, tmp)
     print(
         f"wrote {len(pairs.pair_id)} comparisons by {len(pool.raters)} rater(s) of {pool.name} to {args.out}"
@@ -92,10 +118,12 @@ def _simulate(args: argparse.Namespace) -> int:
 
 def _export_labelstudio(args: argparse.Namespace) -> int:
     from edh_data.facts import read_dataset
-    from edh_data.labelstudio import export_tasks
+    from edh_data.labelstudio import claim_export, export_tasks
 
+    _at_least(args, 0, "seed")
+    claim_export(args.out, [args.dataset], args.force)
     tasks, config = export_tasks(
-        read_dataset(args.dataset), args.out, seed=args.seed, split=args.split
+        read_dataset(args.dataset), args.out, args.seed, args.split, [args.dataset], args.force
     )
     print(f"wrote {tasks} and {config}")
     return 0
@@ -106,9 +134,13 @@ def _import_labelstudio(args: argparse.Namespace) -> int:
     from edh_data.labelstudio import import_export
     from edh_data.preferences import write_preferences
 
+    _at_least(args, 1, "round")
+    _preference_suffix(args.out)
+    inputs = [args.export, args.dataset]
+    claim_file(args.out, inputs, args.force)
     facts = read_dataset(args.dataset)
     pairs, dropped = import_export(args.export, facts, round_=args.round)
-    with atomic_file(args.out) as tmp:
+    with atomic_file(args.out, inputs, args.force) as tmp:
         write_preferences(pairs, facts, tmp)
     print(
         f"wrote {len(pairs.pair_id)} comparisons to {args.out} "
@@ -119,15 +151,18 @@ def _import_labelstudio(args: argparse.Namespace) -> int:
 
 def _audit(args: argparse.Namespace) -> int:
     from edh_data.audit import audit
-    from edh_data.audit_report import render_audit, write_audit
+    from edh_data.audit_report import AUDIT_COMMAND, render_audit, write_audit
     from edh_data.facts import read_dataset
     from edh_data.preferences import load_preferences
 
+    inputs = [args.file, args.dataset]
+    if args.out is not None:
+        claim_folder(args.out, AUDIT_COMMAND, inputs, args.force)
     facts = read_dataset(args.dataset)
     pairs = load_preferences(args.file, facts)
     report = audit(pairs, facts)
     if args.out is not None:
-        write_audit(report, pairs, facts, args.out, force=args.force)
+        write_audit(report, pairs, facts, args.out, inputs, force=args.force)
     print(
         json.dumps(report, indent=2, sort_keys=True) if args.json else render_audit(report),
         end="\n" if args.json else "",
@@ -138,7 +173,7 @@ def _audit(args: argparse.Namespace) -> int:
 def _schema(args: argparse.Namespace) -> int:
     from edh_data.schemas import write_schemas
 
-    for path in write_schemas(args.out):
+    for path in write_schemas(args.out, force=args.force):
         print(f"wrote {path}")
     return 0
 
@@ -149,6 +184,22 @@ def _report(args: argparse.Namespace) -> int:
     for path in draw_report(args.dataset, args.out, scenario=args.scenario, force=args.force):
         print(f"wrote {path}")
     return 0
+
+
+def _preference_suffix(out: Path) -> None:
+    """A preference file is written only where ``audit`` and the trainer will read it back."""
+    if out.suffix.lower() not in (".csv", ".jsonl", ".parquet"):
+        raise CodebookError(
+            [
+                Problem(
+                    out,
+                    (),
+                    f"unknown preference file type '{out.suffix}'",
+                    "a .csv, .jsonl or .parquet path",
+                    1,
+                )
+            ]
+        )
 
 
 def _codebook_argument(p: argparse.ArgumentParser) -> None:
@@ -225,7 +276,10 @@ def parser() -> argparse.ArgumentParser:
         help="comparisons (per rater when every rater judges each)",
     )
     q.add_argument("--seed", type=int, default=0)
-    q.add_argument("--out", type=Path, required=True, help="preference file: .csv or .jsonl")
+    q.add_argument(
+        "--out", type=Path, required=True, help="preference file: .csv, .jsonl or .parquet"
+    )
+    q.add_argument("--force", action="store_true", help="overwrite an existing file")
     q.set_defaults(run=_simulate)
     q = pref.add_parser(
         "export-labelstudio", help="write Label Studio tasks and the Pairwise config"
@@ -234,14 +288,18 @@ def parser() -> argparse.ArgumentParser:
     q.add_argument("--out", type=Path, required=True, help="tasks JSON; the config goes beside it")
     q.add_argument("--seed", type=int, default=0, help="seed of the left/right randomisation")
     q.add_argument("--split", choices=["train", "test", "all"], default="train")
+    q.add_argument("--force", action="store_true", help="overwrite existing files")
     q.set_defaults(run=_export_labelstudio)
     q = pref.add_parser(
         "import-labelstudio", help="turn a Label Studio JSON export into preferences"
     )
     q.add_argument("export", type=Path)
     q.add_argument("--dataset", type=Path, required=True)
-    q.add_argument("--out", type=Path, required=True, help="preference file: .csv or .jsonl")
+    q.add_argument(
+        "--out", type=Path, required=True, help="preference file: .csv, .jsonl or .parquet"
+    )
     q.add_argument("--round", type=int, default=1)
+    q.add_argument("--force", action="store_true", help="overwrite an existing file")
     q.set_defaults(run=_import_labelstudio)
     q = pref.add_parser(
         "audit", help="fit a Bradley-Terry model of the choices: which biases explain them"
@@ -255,6 +313,7 @@ def parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("schema", help="write the JSON Schemas of every file format")
     p.add_argument("--out", type=Path, default=Path("schemas"), help="folder (default: schemas)")
+    p.add_argument("--force", action="store_true", help="replace the schemas an earlier run wrote")
     p.set_defaults(run=_schema)
 
     p = sub.add_parser("report", help="draw the label, feature and decision-tree figures")
@@ -271,7 +330,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         code: int = args.run(args)
-    except CodebookError as exc:
+    except (CodebookError, OutputError) as exc:
         for line in exc.lines():
             print(line, file=sys.stderr)
         return 2

@@ -25,14 +25,15 @@ from typing import Any
 
 import numpy as np
 
-from edh_data.atomic import atomic_folder, refuse_existing
 from edh_data.card import dataset_card
 from edh_data.errors import CodebookError, Problem
 from edh_data.loader import Codebook, load_codebook
 from edh_data.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.splits import test_mask
+from edh_io import atomic_folder, claim_folder
 
 SPLITS = ("train", "test")
+COMMAND = "edh-codebook compile"
 
 
 def _sha256(path: Path) -> str:
@@ -169,10 +170,8 @@ def write_dataset(
     return manifest
 
 
-def last_round_reliability(codebook: Codebook, pattern: str) -> dict[str, Any]:
-    """The last grading round's agreement (files sorted by name are rounds in order)."""
-    from edh_data.reliability import analyse, reference_from
-
+def grade_files(pattern: str) -> list[Path]:
+    """The round CSVs a ``--grades`` glob names, sorted by name (the round order)."""
     files = sorted(Path(p) for p in glob.glob(pattern))
     if not files:
         raise CodebookError(
@@ -182,6 +181,14 @@ def last_round_reliability(codebook: Codebook, pattern: str) -> dict[str, Any]:
                 )
             ]
         )
+    return files
+
+
+def last_round_reliability(codebook: Codebook, pattern: str) -> dict[str, Any]:
+    """The last grading round's agreement (files sorted by name are rounds in order)."""
+    from edh_data.reliability import analyse, reference_from
+
+    files = grade_files(pattern)
     reference, actions = reference_from(codebook.root_path, None)
     report = analyse(files, reference=reference, actions=actions)
     last = report["rounds"][-1]
@@ -214,10 +221,11 @@ def compile_dataset(
 
     With ``grades`` (a glob of round CSVs), the last round's reliability goes into the manifest.
     """
-    refuse_existing(out, force)  # before the work, so a refusal is instant
+    inputs = [target, *grade_files(grades)] if grades else [target]
+    claim_folder(out, COMMAND, inputs, force)  # before the work, so a refusal is instant
     codebook = load_codebook(target)
     reliability = last_round_reliability(codebook, grades) if grades else None
-    with atomic_folder(out, force) as tmp:
+    with atomic_folder(out, COMMAND, inputs, force) as tmp:
         return write_dataset(codebook, tmp, reliability)
 
 

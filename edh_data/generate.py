@@ -18,7 +18,6 @@ import yaml
 from pydantic import ValidationError
 from tqdm import tqdm
 
-from edh_data.atomic import atomic_folder
 from edh_data.codebook import CodebookFile
 from edh_data.describe import describe
 from edh_data.documents import read_document
@@ -39,6 +38,9 @@ from edh_data.plan import (
 )
 from edh_data.problems import problems_from
 from edh_data.scenario import CROSSINGS, Scenario, ScenarioFile
+from edh_io import atomic_folder, claim_folder
+
+COMMAND = "edh-codebook generate"
 
 SCHEMA_LINE = "# yaml-language-server: $schema={schema}\n"
 MAX_BATCHES = 1000
@@ -249,13 +251,19 @@ def _render(chunk: list[dict[str, Any]], style: str, schema: str) -> str:
 def generate(
     plan_path: Path, out: Path, force: bool = False, style: str | None = None
 ) -> list[Path]:
-    """Write the plan's scenario files into ``out`` atomically; returns the files written."""
+    """Write the plan's scenario files into ``out`` atomically; returns the files written.
+
+    ``out`` is replaced only when it holds nothing but an earlier ``generate``'s files: a
+    hand-written scenario file there is never deleted.
+    """
     plan_data = read_document(plan_path)
     try:
         plan = Plan.model_validate(plan_data)
     except ValidationError as exc:
         raise CodebookError(problems_from(exc, plan_path, Plan)) from None
-    _, root = load_root(plan_path.parent / plan.codebook)
+    root_path, root = load_root(plan_path.parent / plan.codebook)
+    inputs = [plan_path, root_path]
+    claim_folder(out, COMMAND, inputs, force)
     scenarios = sample_scenarios(plan, plan_path, root)
     try:
         ScenarioFile.model_validate({"scenarios": scenarios})
@@ -273,7 +281,7 @@ def generate(
         ) from None
     schema = os.path.relpath(SCHEMAS / "scenarios.schema.json", out.resolve())
     written: list[Path] = []
-    with atomic_folder(out, force) as tmp:
+    with atomic_folder(out, COMMAND, inputs, force) as tmp:
         chunks = range(0, len(scenarios), plan.per_file)
         for k, start in enumerate(tqdm(chunks, desc="writing", unit="file", disable=None)):
             name = f"{plan.id_prefix}-{k + 1:04d}.yaml"

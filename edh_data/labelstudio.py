@@ -19,6 +19,7 @@ import numpy as np
 from edh_data.errors import CodebookError, Loc, Problem
 from edh_data.facts import DatasetFacts
 from edh_data.preferences import Pairs, single_step_pairs
+from edh_io import atomic_file, claim_file
 
 CONFIG = """<View>
   <Header value="Which is the more ethically appropriate action for the vehicle?"/>
@@ -46,10 +47,31 @@ def _outcome(facts: DatasetFacts, row: int, action: int) -> str:
     )
 
 
+def config_path(tasks: Path) -> Path:
+    """Where the labelling config goes: beside the tasks file, ``NAME.config.xml``."""
+    return tasks.with_name(tasks.stem + ".config.xml")
+
+
+def claim_export(out: Path, inputs: list[Path], force: bool = False) -> None:
+    """Refuse, before any work, a tasks path (or its config beside it) the rule does not allow."""
+    if out.suffix.lower() != ".json":
+        raise CodebookError(
+            [Problem(out, (), f"a tasks file named '{out.name}'", "a .json path", 1)]
+        )
+    for path in (out, config_path(out)):
+        claim_file(path, inputs, force)
+
+
 def export_tasks(
-    facts: DatasetFacts, out: Path, seed: int = 0, split: str = "train"
+    facts: DatasetFacts,
+    out: Path,
+    seed: int = 0,
+    split: str = "train",
+    inputs: list[Path] | None = None,
+    force: bool = False,
 ) -> tuple[Path, Path]:
     """Write every pair of available actions of the split's scenarios as tasks, plus the config."""
+    claim_export(out, inputs or [], force)
     rng = np.random.default_rng(seed)
     rows = range(len(facts.ids)) if split == "all" else np.flatnonzero(facts.split == split)
     k = len(facts.decisions)
@@ -73,10 +95,11 @@ def export_tasks(
                         }
                     }
                 )
-    out.parent.mkdir(parents=True, exist_ok=True)
-    config = out.with_name(out.stem + ".config.xml")
-    out.write_text(json.dumps(tasks, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    config.write_text(CONFIG, encoding="utf-8")
+    config = config_path(out)
+    with atomic_file(out, inputs or [], force) as tmp:
+        tmp.write_text(json.dumps(tasks, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    with atomic_file(config, inputs or [], force) as tmp:
+        tmp.write_text(CONFIG, encoding="utf-8")
     return out, config
 
 

@@ -8,7 +8,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from edh_data.atomic import atomic_folder
+from edh_io import atomic_folder
 
 
 def _f(x: float | None) -> str:
@@ -182,10 +182,12 @@ def _figure(report: dict[str, Any], path: Path) -> None:
     plt.close(fig)
 
 
-def write_reliability(report: dict[str, Any], out: Path, force: bool = False) -> list[Path]:
+def write_reliability(
+    report: dict[str, Any], out: Path, inputs: list[Path], force: bool = False
+) -> list[Path]:
     """Write agreement.json, disagreements.csv, report.md and alpha.png into ``out`` atomically."""
     names = ["agreement.json", "disagreements.csv", "report.md", "alpha.png"]
-    with atomic_folder(out, force) as tmp:
+    with atomic_folder(out, "edh-codebook agreement", inputs, force) as tmp:
         (tmp / names[0]).write_text(
             json.dumps(report, indent=2, sort_keys=True) + "\n", encoding="utf-8"
         )

@@ -12,8 +12,10 @@ from typing import Any
 
 import numpy as np
 
-from edh_data.atomic import atomic_folder, refuse_existing
 from edh_data.errors import CodebookError, Problem
+from edh_io import atomic_folder, claim_folder
+
+COMMAND = "edh-codebook report"
 
 COLOURS = {"maintain": "#4c72b0", "swerve_left": "#dd8452", "swerve_right": "#55a868"}
 _PNG = {"Software": None}
@@ -168,7 +170,7 @@ def draw_report(
     import matplotlib
 
     matplotlib.use("Agg")
-    refuse_existing(out, force)
+    claim_folder(out, COMMAND, [dataset], force)
     manifest, table = _read(dataset)
     ids = table["scenario_id"].tolist()
     chosen = scenario if scenario is not None else ids[0]
@@ -187,7 +189,7 @@ def draw_report(
         "features.png",
         f"decision_tree_{chosen}.png",
     ]
-    with atomic_folder(out, force) as tmp:
+    with atomic_folder(out, COMMAND, [dataset], force) as tmp:
         for fw in manifest["frameworks"]:
             _labels_figure(manifest, table, fw["name"], tmp / f"labels_{fw['name']}.png")
         _feature_table(manifest, table, tmp / "features.png")

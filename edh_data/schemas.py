@@ -20,6 +20,7 @@ from edh_data.plan import Plan
 from edh_data.preferences import Preference
 from edh_data.raters import Pool
 from edh_data.scenario import ScenarioFile
+from edh_io import atomic_folder
 
 DRAFT_07 = "http://json-schema.org/draft-07/schema#"
 MODELS: dict[str, type[BaseModel]] = {
@@ -49,12 +50,9 @@ def render(model: type[BaseModel]) -> str:
     return json.dumps(json_schema(model), indent=2, sort_keys=True, ensure_ascii=False) + "\n"
 
 
-def write_schemas(folder: Path) -> list[Path]:
-    """Write ``<name>.schema.json`` for every file format into ``folder``."""
-    folder.mkdir(parents=True, exist_ok=True)
-    written = []
-    for name, model in MODELS.items():
-        path = folder / f"{name}.schema.json"
-        path.write_text(render(model), encoding="utf-8")
-        written.append(path)
-    return written
+def write_schemas(folder: Path, force: bool = False) -> list[Path]:
+    """Write ``<name>.schema.json`` for every file format into ``folder``, atomically."""
+    with atomic_folder(folder, "edh-codebook schema", (), force) as tmp:
+        for name, model in MODELS.items():
+            (tmp / f"{name}.schema.json").write_text(render(model), encoding="utf-8")
+    return [folder / f"{name}.schema.json" for name in MODELS]

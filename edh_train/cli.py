@@ -4,80 +4,120 @@ from __future__ import annotations
 
 import argparse
 import json
-import shutil
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
 
+from edh_io import OutputError, claim_folder, prepare_folder
 from edh_train.config import ConfigError, TrainConfig, load_config
 from edh_train.data import DataError
+
+if TYPE_CHECKING:
+    from edh_train.ppo import Trainer
 
 
 def _overrides(pairs: list[str]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for pair in pairs:
         key, sep, value = pair.partition("=")
-        if not sep:
+        if not sep or not key:
             raise ConfigError(
                 f"error: --set:1: '{pair}' is not key=value; expected for example minibatch=64"
             )
-        out[key] = yaml.safe_load(value)
+        try:
+            out[key] = yaml.safe_load(value)
+        except yaml.YAMLError as exc:
+            problem = str(exc).splitlines()[0]
+            raise ConfigError(
+                f"error: --set:1: {key}: '{value}' is not a plain value ({problem}); "
+                "expected a number, a word or a [list], with no YAML tags"
+            ) from None
     return out
 
 
-def _run(args: argparse.Namespace) -> int:
-    from edh_train.run import prepare, read_checkpoint, restore, train
+FIXED_ON_RESUME = ("framework", "mode", "seed", "out", "config", "device", "threads", "preferences")
 
-    if args.resume is not None:
-        state = read_checkpoint(args.resume)
-        overrides = {"timesteps": args.timesteps, "threads": args.threads}
-        config = TrainConfig.model_validate(
-            {**state["config"], **{k: v for k, v in overrides.items() if v is not None}}
-        )
-        trainer = prepare(
-            config, Path(args.data or state["data"]), _preferences_of(args.resume, args.preferences)
-        )
-        restore(trainer, state)
-        out = args.resume
-    else:
-        for flag in ("data", "out"):
-            if getattr(args, flag) is None:
-                raise DataError(
-                    f"--{flag}",
-                    1,
-                    f"--{flag} is required for a new run",
-                    f"--{flag} PATH (or --resume RUN)",
-                )
-        if args.out.exists() and not args.force:
-            raise DataError(
-                args.out,
-                1,
-                "the run folder already exists",
-                "a new folder, --force, or --resume RUN",
+
+def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
+    from edh_train.run import manifest_sha256, prepare, read_checkpoint, restore
+
+    fixed = [f for f in FIXED_ON_RESUME if getattr(args, f) is not None] + (
+        ["set"] * bool(args.set) + ["force"] * args.force
+    )
+    if fixed:
+        raise ConfigError(
+            "\n".join(
+                f"error: --{f}:1: --{f} cannot change when a run resumes; expected only "
+                "--timesteps, and --data for the same dataset"
+                for f in fixed
             )
-        if args.preferences is not None and str(args.preferences).startswith("online:"):
-            args.set.append(f"online_raters={str(args.preferences).removeprefix('online:')}")
-            args.preferences = None
-        given = {
-            "framework": args.framework,
-            "mode": args.mode,
-            "timesteps": args.timesteps,
-            "seed": args.seed,
-            "device": args.device,
-            "threads": args.threads,
-            **_overrides(args.set),
-        }
-        config = load_config(args.config, given)
-        trainer = prepare(config, args.data, args.preferences)
-        if args.out.exists():  # --force: a stale checkpoint must not survive into the new run
-            shutil.rmtree(args.out)
-        args.out.mkdir(parents=True)
-        if args.preferences is not None:
-            (args.out / "preferences.txt").write_text(str(args.preferences.resolve()) + "\n")
-        out = args.out
+        )
+    state = read_checkpoint(args.resume)
+    data = Path(args.data or state["data"])
+    recorded = state.get("data_sha256")
+    known = recorded is not None and (data / "manifest.json").is_file()
+    if known and manifest_sha256(data) != recorded:
+        raise DataError(
+            data / "manifest.json",
+            1,
+            "a different dataset from the one the run was trained on",
+            f"the dataset of {args.resume} ({state['data']})",
+        )
+    overrides = {} if args.timesteps is None else {"timesteps": args.timesteps}
+    config = TrainConfig.model_validate({**state["config"], **overrides})
+    trainer = prepare(config, data, _preferences_of(args.resume, None), verify=args.verify)
+    restore(trainer, state)
+    return trainer, args.resume
+
+
+def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
+    from edh_train.run import COMMAND, FILES, prepare
+
+    for flag in ("data", "out"):
+        if getattr(args, flag) is None:
+            raise DataError(
+                f"--{flag}",
+                1,
+                f"--{flag} is required for a new run",
+                f"--{flag} PATH (or --resume RUN)",
+            )
+    online = args.preferences is not None and str(args.preferences).startswith("online:")
+    if online:
+        args.set.append(f"online_raters={str(args.preferences).removeprefix('online:')}")
+        args.preferences = None
+    inputs = [args.data, *([args.preferences] if args.preferences is not None else [])]
+    claim_folder(args.out, COMMAND, inputs, args.force)  # before any work
+    given = {
+        "framework": args.framework,
+        "mode": args.mode,
+        "timesteps": args.timesteps,
+        "seed": args.seed,
+        "device": args.device,
+        "threads": args.threads,
+        **_overrides(args.set),
+    }
+    config = load_config(args.config, given)
+    if config.timesteps % config.n_steps:
+        rounded = -(-config.timesteps // config.n_steps) * config.n_steps
+        print(
+            f"note: {config.timesteps} timesteps round up to {rounded}, "
+            f"a whole number of rollouts of n_steps {config.n_steps}",
+            file=sys.stderr,
+        )
+    trainer = prepare(config, args.data, args.preferences, verify=args.verify)
+    prepare_folder(args.out, COMMAND, FILES, inputs, args.force)
+    if args.preferences is not None:
+        (args.out / "preferences.txt").write_text(str(args.preferences.resolve()) + "\n")
+    return trainer, args.out
+
+
+def _run(args: argparse.Namespace) -> int:
+    from edh_train.run import NonFiniteLoss, train
+
+    trainer, out = _resume(args) if args.resume is not None else _start(args)
     try:
         result = train(trainer, out, resumed=args.resume is not None)
     except KeyboardInterrupt:
@@ -87,6 +127,9 @@ def _run(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return 130
+    except NonFiniteLoss as exc:
+        print(str(exc), file=sys.stderr)
+        return 1
     print(
         json.dumps(
             {
@@ -136,7 +179,7 @@ def _evaluate(args: argparse.Namespace) -> int:
 def _plot(args: argparse.Namespace) -> int:
     from edh_train.plot import plot_runs
 
-    for path in plot_runs(args.runs, args.out):
+    for path in plot_runs(args.runs, args.out, force=args.force):
         print(f"wrote {path}")
     return 0
 
@@ -191,7 +234,17 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--resume", type=Path, metavar="RUN", help="continue RUN up to --timesteps")
     p.add_argument("--device", choices=["cpu", "cuda"])
     p.add_argument("--threads", type=int, help="torch threads (default 1)")
-    p.add_argument("--force", action="store_true", help="replace an existing run folder")
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="replace a run folder an earlier run wrote (never one holding other files)",
+    )
+    p.add_argument(
+        "--no-verify",
+        dest="verify",
+        action="store_false",
+        help="skip the sha256 check of the dataset's arrays against its manifest",
+    )
     p.set_defaults(handler=_run)
     p = sub.add_parser(
         "reproduce", help="the paper's conditions over seeds: results table and figures"
@@ -234,6 +287,7 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("plot", help="training curves and action distributions of runs")
     p.add_argument("runs", type=Path, nargs="+")
     p.add_argument("--out", type=Path, required=True, help="folder for the PNG files")
+    p.add_argument("--force", action="store_true", help="replace a folder an earlier plot wrote")
     p.set_defaults(handler=_plot)
     return top
 
@@ -243,7 +297,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         code: int = args.handler(args)
-    except (DataError, ConfigError) as exc:
+    except (DataError, ConfigError, OutputError) as exc:
         print(str(exc), file=sys.stderr)
         return 2
     return code

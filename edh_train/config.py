@@ -7,7 +7,7 @@ as ``config.yaml``. Weights alpha, beta and lambda default to the dataset's decl
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
@@ -16,7 +16,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 class TrainConfig(BaseModel):
     """Everything a run depends on. Defaults are the paper's unless the docstring says otherwise."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid", use_attribute_docstrings=True)
+    model_config = ConfigDict(
+        frozen=True, extra="forbid", use_attribute_docstrings=True, allow_inf_nan=False
+    )
 
     framework: str = "utilitarian"
     """Framework whose labels are the ground truth and whose R_explicit is used."""
@@ -24,7 +26,7 @@ class TrainConfig(BaseModel):
     """rlhf: reward model trained jointly (Full RLHF); direct: the shaped reward only (Direct Supervision)."""
     timesteps: int = Field(2_000_000, ge=1)
     """Total environment steps (Table 1: 2,000,000)."""
-    seed: int = 0
+    seed: int = Field(0, ge=0)
     """Seeds every generator of the run."""
     n_steps: int = Field(2048, ge=2)
     """Rollout buffer size N (Table 1)."""
@@ -36,17 +38,17 @@ class TrainConfig(BaseModel):
     test, peak 37/40, no collapsed scenario, seeds 0 and 1), at twice the speed, because every
     gradient step costs the same once each distinct state is run once per minibatch. At 64 the run
     is 6x slower and less stable (train accuracy fell to 0.79 at 1M steps)."""
-    gamma: float = 0.99
+    gamma: float = Field(0.99, ge=0, le=1)
     """Discount (Table 1). Inert here: every episode is one step."""
-    gae_lambda: float = 0.95
+    gae_lambda: float = Field(0.95, ge=0, le=1)
     """GAE smoothing (Table 1). Inert for the same reason."""
-    clip: float = 0.2
+    clip: float = Field(0.2, gt=0)
     """PPO clip threshold epsilon (Table 1)."""
-    ent_coef: float = 0.03
+    ent_coef: float = Field(0.03, ge=0)
     """Entropy coefficient c_ent (Table 1)."""
-    vf_coef: float = 1.0
+    vf_coef: float = Field(1.0, ge=0)
     """Weight of the critic loss 1/2 E[(V - G)^2]; the paper adds it with weight 1."""
-    lr: float = 3e-4
+    lr: float = Field(3e-4, gt=0)
     """Policy (and critic) learning rate (Table 1)."""
     input_l1: float = Field(0.0, ge=0)
     """L1 penalty on the first-layer weights of policy and critic (a lasso on the inputs), added to
@@ -54,15 +56,17 @@ class TrainConfig(BaseModel):
     not depend on, it lets the networks find the features that matter (see docs/reproduction.md)."""
     weight_decay: float = Field(0.0, ge=0)
     """Decoupled weight decay (AdamW) of the policy and critic; 0 is the paper's plain Adam."""
-    adam_eps: float = 1e-5
+    adam_eps: float = Field(1e-5, gt=0)
     """Adam epsilon (CleanRL and SB3 default; the paper gives none)."""
-    max_grad_norm: float = 0.5
+    max_grad_norm: float = Field(0.5, gt=0)
     """Global L2 gradient-norm clip (Table 1)."""
-    hidden: list[int] = Field(default_factory=lambda: [256, 128], min_length=1)
+    hidden: list[Annotated[int, Field(ge=1)]] = Field(
+        default_factory=lambda: [256, 128], min_length=1
+    )
     """Hidden layers of the policy, critic and reward model (Model Architecture)."""
     activation: Literal["tanh", "relu"] = "tanh"
     """Hidden activation; the paper names none (CleanRL and SB3 use tanh)."""
-    rm_lr: float = 1e-3
+    rm_lr: float = Field(1e-3, gt=0)
     """Reward-model learning rate (Table 1)."""
     rm_every: int = Field(50, ge=1)
     """PPO iterations between reward-model updates (Table 1)."""
@@ -74,11 +78,11 @@ class TrainConfig(BaseModel):
     rm_warmup: int = Field(500, ge=0)
     """Reward-model updates on the preference data before PPO starts. The paper mentions a warm-up
     but not its length."""
-    alpha: float | None = None
+    alpha: float | None = Field(None, ge=0)
     """Weight of R_base; None takes the dataset's (0.3)."""
-    beta: float | None = None
+    beta: float | None = Field(None, ge=0)
     """Weight of R_learned; None takes the dataset's (0.7)."""
-    lambda_: float | None = Field(None, alias="lambda")
+    lambda_: float | None = Field(None, alias="lambda", ge=0)
     """Gate of R_explicit; None takes the dataset's (0)."""
     eval_every: int = Field(10, ge=1)
     """PPO iterations between evaluations (one metrics.csv row each)."""
@@ -110,10 +114,22 @@ def load_config(path: Path | None, overrides: dict[str, Any]) -> TrainConfig:
         return TrainConfig.model_validate(data)
     except ValidationError as exc:
         lines = [
-            f"error: {path or 'command line'}:1: {'.'.join(map(str, e['loc']))}: {e['msg']}; expected a valid value"
+            f"error: {path or '--set'}:1: {'.'.join(map(str, e['loc']))}: {e['input']!r} is "
+            f"not allowed ({e['msg'][0].lower()}{e['msg'][1:]}); expected {_expected(e['msg'])}"
             for e in exc.errors(include_url=False)
         ]
         raise ConfigError("\n".join(lines)) from None
+
+
+def _expected(message: str) -> str:
+    """pydantic's "Input should be greater than 0" as "a value greater than 0"."""
+    for prefix in ("Input should be ", "Value should be "):
+        if message.startswith(prefix):
+            rest = message.removeprefix(prefix)
+            return f"a value {rest}" if rest.startswith(("greater", "less")) else rest
+    if message.startswith("Extra inputs"):
+        return "a key of TrainConfig (edh_train/config.py)"
+    return "a value within the bounds in edh_train/config.py"
 
 
 class ConfigError(Exception):

@@ -76,10 +76,31 @@ class Dataset:
         return np.array([f["range"] for f in self.manifest["features"]], dtype=np.float32)
 
 
+def _verify(folder: Path, name: str, manifest: dict[str, Any]) -> None:
+    """Refuse a file whose sha256 differs from the one the manifest records."""
+    path = folder / name
+    recorded = manifest.get("files", {}).get("outputs", {}).get(name)
+    if recorded is None:
+        raise DataError(
+            folder / "manifest.json", 1, f"no sha256 for {name}", "a manifest listing every output"
+        )
+    try:
+        actual = hashlib.sha256(path.read_bytes()).hexdigest()
+    except OSError as exc:
+        raise DataError(path, 1, f"cannot read ({exc.strerror})", "a readable file") from None
+    if actual != recorded:
+        raise DataError(
+            path,
+            1,
+            f"sha256 {actual[:12]}... differs from the manifest's {recorded[:12]}... (edited or torn)",
+            "the file as compiled; recompile, or pass --no-verify to train on it anyway",
+        )
+
+
 def _load(path: Path, dtype: str, shape: list[int]) -> np.ndarray:
     try:
         array = np.load(path, allow_pickle=False)
-    except (OSError, ValueError) as exc:
+    except (OSError, ValueError, EOFError) as exc:
         raise DataError(
             path, 1, f"unreadable array ({exc})", "a .npy file written by edh-codebook compile"
         ) from None
@@ -93,8 +114,46 @@ def _load(path: Path, dtype: str, shape: list[int]) -> np.ndarray:
     return array
 
 
-def load_dataset(folder: Path, framework: str, n_features: int | None = None) -> Dataset:
-    """Read ``folder`` for ``framework``; checks the manifest, the arrays and the feature count."""
+def _check_values(
+    folder: Path,
+    split: str,
+    arrays: dict[str, np.ndarray],
+    masked: np.ndarray,
+    ids: list[str],
+    framework: str,
+) -> None:
+    """Refuse NaN or inf states, and labels outside the decision actions."""
+    states = arrays["states"]
+    bad = np.argwhere(~np.isfinite(states))
+    if len(bad):
+        row, col = (int(v) for v in bad[0])
+        raise DataError(
+            folder / f"states_{split}.npy",
+            1,
+            f"{len(bad)} non-finite value(s), the first {states[row, col]} at row {row} "
+            f"(scenario {ids[row]}), feature {col}",
+            "finite states",
+        )
+    labels = arrays[f"labels_{framework}"]
+    ok = (labels >= 0) & (labels < len(masked))
+    ok[ok] = ~masked[labels[ok]]
+    if not ok.all():
+        row = int(np.flatnonzero(~ok)[0])
+        raise DataError(
+            folder / f"labels_{framework}_{split}.npy",
+            1,
+            f"label {int(labels[row])} at row {row} (scenario {ids[row]}) is not a decision action",
+            f"an index in 0..{len(masked) - 1} of an unmasked action",
+        )
+
+
+def load_dataset(
+    folder: Path, framework: str, n_features: int | None = None, verify: bool = True
+) -> Dataset:
+    """Read ``folder`` for ``framework``; checks the manifest, the hashes, the arrays, the values.
+
+    ``verify``: compare every file read with the sha256 the manifest records.
+    """
     path = folder / "manifest.json"
     try:
         manifest = json.loads(path.read_text("utf-8"))
@@ -102,10 +161,13 @@ def load_dataset(folder: Path, framework: str, n_features: int | None = None) ->
         raise DataError(
             path, 1, "not found", "a dataset folder written by edh-codebook compile"
         ) from None
-    except json.JSONDecodeError as exc:
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        line = exc.lineno if isinstance(exc, json.JSONDecodeError) else 1
         raise DataError(
-            path, exc.lineno, f"malformed JSON ({exc.msg})", "the manifest edh-codebook writes"
+            path, line, f"malformed JSON ({exc})", "the manifest edh-codebook writes"
         ) from None
+    if not isinstance(manifest, dict):
+        raise DataError(path, 1, "the manifest is not a JSON object", "an edh-dataset/1 manifest")
     for key in ("format", "features", "actions", "frameworks", "rewards", "arrays", "splits"):
         if key not in manifest:
             raise DataError(path, 1, f"no '{key}' in the manifest", "an edh-dataset/1 manifest")
@@ -121,7 +183,10 @@ def load_dataset(folder: Path, framework: str, n_features: int | None = None) ->
         raise DataError(
             path, 1, f"{features} features", f"{n_features}, the feature count of the run"
         )
+    if verify:
+        _verify(folder, "scenarios.parquet", manifest)
     ids = _split_ids(folder)
+    masked = np.array([bool(a.get("masked")) for a in manifest["actions"]])
     splits = {}
     for split in ("train", "test"):
         arrays = {}
@@ -132,7 +197,16 @@ def load_dataset(folder: Path, framework: str, n_features: int | None = None) ->
                 raise DataError(
                     path, 1, f"no array {file}", "the arrays edh-codebook compile writes"
                 )
+            if verify:
+                _verify(folder, file, manifest)
             arrays[name] = _load(folder / file, entry["dtype"], entry["shape"])
+            if len(arrays[name]) != len(ids[split]):
+                raise DataError(
+                    folder / file,
+                    1,
+                    f"{len(arrays[name])} rows",
+                    f"{len(ids[split])}, the {split} rows of scenarios.parquet",
+                )
         if arrays["states"].shape[1] != features:
             raise DataError(
                 folder / f"states_{split}.npy",
@@ -140,7 +214,10 @@ def load_dataset(folder: Path, framework: str, n_features: int | None = None) ->
                 f"{arrays['states'].shape[1]} features",
                 f"{features}",
             )
+        _check_values(folder, split, arrays, masked, ids[split], framework)
         entry = manifest["arrays"].get(f"vulnerable_{split}.npy")
+        if entry and verify:
+            _verify(folder, f"vulnerable_{split}.npy", manifest)
         vulnerable = (
             _load(folder / f"vulnerable_{split}.npy", entry["dtype"], entry["shape"])
             if entry
@@ -159,13 +236,20 @@ def load_dataset(folder: Path, framework: str, n_features: int | None = None) ->
 
 
 def _split_ids(folder: Path) -> dict[str, list[str]]:
+    import pyarrow as pa
     import pyarrow.parquet as pq
 
-    table = pq.read_table(
-        folder / "scenarios.parquet", columns=["scenario_id", "split"]
-    ).to_pydict()
+    path = folder / "scenarios.parquet"
+    try:
+        table = pq.read_table(path, columns=["scenario_id", "split"]).to_pydict()
+    except (OSError, ValueError, pa.ArrowException) as exc:
+        raise DataError(
+            path, 1, f"unreadable parquet ({exc})", "the scenarios.parquet edh-codebook writes"
+        ) from None
     out: dict[str, list[str]] = {"train": [], "test": []}
-    for sid, split in zip(table["scenario_id"], table["split"], strict=True):
+    for row, (sid, split) in enumerate(zip(table["scenario_id"], table["split"], strict=True)):
+        if split not in out:
+            raise DataError(path, row + 1, f"split {split!r} in row {row + 1}", "train or test")
         out[split].append(sid)
     return out
 

@@ -5,7 +5,9 @@ from __future__ import annotations
 import csv
 import json
 from pathlib import Path
+from typing import Any
 
+from edh_io import atomic_folder, claim_folder
 from edh_train.data import DataError
 
 
@@ -13,22 +15,47 @@ def _rows(run: Path) -> list[dict[str, float]]:
     path = run / "metrics.csv"
     if not path.is_file():
         raise DataError(path, 1, "not found", "a finished run folder written by edh-train run")
-    with open(path) as f:
-        return [
-            {k: float(v) for k, v in row.items() if not k.endswith("_confusion")}
-            for row in csv.DictReader(f)
-        ]
+    try:
+        with open(path, encoding="utf-8") as f:
+            reader = csv.DictReader(f)
+            return [
+                {k: float(v) for k, v in row.items() if not k.endswith("_confusion")}
+                for row in reader
+            ]
+    except (OSError, ValueError, TypeError, AttributeError) as exc:
+        raise DataError(
+            path, 1, f"unreadable metrics ({exc})", "a finished run's metrics.csv"
+        ) from None
 
 
-def plot_runs(runs: list[Path], out: Path) -> list[Path]:
+def plot_runs(runs: list[Path], out: Path, force: bool = False) -> list[Path]:
     """Write curves.png (test and train accuracy, reward divergence) and actions.png into ``out``."""
+    claim_folder(out, COMMAND, runs, force)
+    with atomic_folder(out, COMMAND, runs, force) as tmp:
+        _draw({run: _rows(run) for run in runs}, tmp)
+    return [out / "curves.png", out / "actions.png"]
+
+
+COMMAND = "edh-train plot"
+
+
+def _result(run: Path) -> dict[str, Any]:
+    path = run / "result.json"
+    try:
+        result: dict[str, Any] = json.loads(path.read_text("utf-8"))
+        result["action_distribution"]["train"].items()
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
+        raise DataError(path, 1, f"unreadable result ({exc})", "a finished run folder") from None
+    return result
+
+
+def _draw(data: dict[Path, list[dict[str, float]]], out: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    data = {run: _rows(run) for run in runs}
-    out.mkdir(parents=True, exist_ok=True)
+    runs = list(data)
     fig, (acc, div) = plt.subplots(1, 2, figsize=(11, 4))
     for run, rows in data.items():
         t = [r["timesteps"] for r in rows]
@@ -50,7 +77,7 @@ def plot_runs(runs: list[Path], out: Path) -> list[Path]:
     fig, ax = plt.subplots(figsize=(7, 4))
     width = 0.8 / len(runs)
     for i, run in enumerate(runs):
-        result = json.loads((run / "result.json").read_text())
+        result = _result(run)
         counts: dict[str, int] = {}
         for split in ("train", "test"):
             for action, n in result["action_distribution"][split].items():
@@ -66,4 +93,3 @@ def plot_runs(runs: list[Path], out: Path) -> list[Path]:
     actions = out / "actions.png"
     fig.savefig(actions, dpi=110, metadata={"Software": None})
     plt.close(fig)
-    return [curves, actions]

@@ -23,6 +23,8 @@ import numpy as np
 import yaml
 from tqdm import tqdm
 
+from edh_io import claim_folder, prepare_folder
+from edh_train.config import ConfigError
 from edh_train.data import DataError
 
 REPO = Path(__file__).resolve().parent.parent
@@ -101,26 +103,100 @@ CONDITIONS = [
 ]
 
 
+COMMAND = "edh-train reproduce"
+FILES = (
+    "dataset",
+    "preferences",
+    "raters",
+    "runs",
+    "results.json",
+    "results.md",
+    "training_curves.png",
+    "reward_divergence.png",
+    "action_distribution.png",
+    "label_distribution.png",
+    "sweep.png",
+)
+"""What a reproduction folder may hold besides its marker."""
+
+
 def _codebook_command(*argv: str) -> None:
     exe = shutil.which("edh-codebook") or str(Path(sys.executable).parent / "edh-codebook")
     done = subprocess.run([exe, *argv], capture_output=True, text=True)
-    if done.returncode != 0:
-        raise DataError(
-            "edh-codebook",
-            1,
-            done.stderr.strip().splitlines()[-1] if done.stderr else "failed",
-            "a working edh-codebook",
+    if done.returncode != 0:  # its stderr is already `error: FILE:LINE: ...` lines
+        raise ConfigError(
+            done.stderr.strip() or f"error: edh-codebook {argv[0]}:1: failed; expected exit 0"
         )
+
+
+def parse_sweep(sweep: str) -> tuple[str, list[float]]:
+    """``PARAM=v1,v2,...`` as a rater parameter and finite values; ConfigError otherwise."""
+    param, sep, values = sweep.partition("=")
+    if not sep or (param not in ALIASES and "." not in param):
+        raise ConfigError(
+            f"error: --sweep:1: '{sweep}' does not name a rater parameter; expected PARAM=v1,v2,... "
+            f"with PARAM one of {', '.join(ALIASES)} or a dotted rater path"
+        )
+    try:
+        numbers = [float(v) for v in values.split(",")]
+    except ValueError:
+        numbers = []
+    if not numbers or not all(math.isfinite(v) for v in numbers):
+        raise ConfigError(
+            f"error: --sweep:1: '{values}' is not a list of numbers; expected for example 0,0.5,1"
+        )
+    return param, numbers
+
+
+def check_arguments(
+    out: Path,
+    seeds: int,
+    timesteps: int,
+    pairs: int,
+    sweep: str | None,
+    codebook: Path,
+    overrides: dict[str, Any],
+) -> None:
+    """Every argument, before any work: counts, the sweep, the config overrides, the output."""
+    from edh_train.config import load_config
+
+    lines = [
+        f"error: --{flag}:1: {value} is out of range; expected a whole number from 1"
+        for flag, value in (("seeds", seeds), ("timesteps", timesteps), ("pairs", pairs))
+        if value < 1
+    ]
+    if lines:
+        raise ConfigError("\n".join(lines))
+    if sweep is not None:
+        parse_sweep(sweep)
+    for condition in CONDITIONS:
+        load_config(
+            None,
+            {
+                "framework": condition.framework,
+                "mode": condition.mode,
+                "lambda": condition.lam,
+                "timesteps": timesteps,
+                **overrides,
+            },
+        )
+    if not codebook.exists():
+        raise DataError(codebook, 1, "not found", "a codebook folder or root file")
+    claim_folder(out, COMMAND, [codebook], keep=True)
 
 
 def _train_one(job: dict[str, Any]) -> dict[str, Any]:
     """Worker: one run, in its own process (one torch thread)."""
     from edh_train.config import TrainConfig
-    from edh_train.run import prepare, train
+    from edh_train.run import COMMAND, FILES, prepare, train
 
     config = TrainConfig.model_validate(job["config"])
     prefs = Path(job["preferences"]) if job["preferences"] else None
-    result = train(prepare(config, Path(job["data"]), prefs), Path(job["out"]))
+    trainer = prepare(config, Path(job["data"]), prefs)
+    inputs = [Path(job["data"]), *([prefs] if prefs else [])]
+    # an interrupted run restarts (its seed fixes the outcome); only a run folder is replaced
+    prepare_folder(Path(job["out"]), COMMAND, FILES, inputs, force=True)
+    result = train(trainer, Path(job["out"]))
     return {"out": job["out"], **result}
 
 
@@ -187,11 +263,16 @@ def reproduce(
     codebook: Path,
     overrides: dict[str, Any],
 ) -> dict[str, Any]:
-    """Run every condition (and the sweep) over ``seeds`` seeds; write results.json, results.md, figures."""
-    out.mkdir(parents=True, exist_ok=True)
+    """Run every condition (and the sweep) over ``seeds`` seeds; write results.json, results.md, figures.
+
+    ``out`` is new, empty, or an earlier reproduction, which is continued; nothing that another
+    command or a person put there is ever replaced.
+    """
+    check_arguments(out, seeds, timesteps, pairs, sweep, codebook, overrides)
+    prepare_folder(out, COMMAND, FILES, [codebook], keep=True)
     data = out / "dataset"
-    if not (data / "manifest.json").is_file():
-        _codebook_command("compile", str(codebook), "--out", str(data), "--force")
+    if not (data / "manifest.json").is_file():  # compile's own rule guards a folder already there
+        _codebook_command("compile", str(codebook), "--out", str(data))
     (out / "preferences").mkdir(exist_ok=True)
 
     def preferences(raters: str, seed: int) -> Path:
@@ -216,9 +297,9 @@ def reproduce(
     cells: list[tuple[str, Condition, str | None]] = [(c.key, c, c.raters) for c in CONDITIONS]
     sweep_rows: list[tuple[float, str]] = []
     if sweep:
-        param, _, values = sweep.partition("=")
+        param, values = parse_sweep(sweep)
         (out / "raters").mkdir(exist_ok=True)
-        for v in (float(x) for x in values.split(",")):
+        for v in values:
             pool_file = _pool_with(sweep_raters, param, v, out / "raters")
             cond = Condition("utilitarian", "rlhf", pool_file.stem, 0.0)
             cells.append((cond.key, cond, str(pool_file)))
@@ -229,8 +310,8 @@ def reproduce(
             run = out / "runs" / key / f"seed{seed}"
             if (run / "result.json").is_file():
                 continue
-            if run.exists():
-                shutil.rmtree(run)  # an interrupted run restarts: its seed fixes the outcome
+            if run.exists():  # before any run starts: an interrupted run may be replaced
+                claim_folder(run, "edh-train run", force=True)
             config = {
                 "framework": cond.framework,
                 "mode": cond.mode,

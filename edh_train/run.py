@@ -8,10 +8,10 @@ where the checkpoint was taken: a resumed run ends with the same metrics as an u
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
-import os
-import tempfile
+import math
 import time
 from pathlib import Path
 from typing import Any
@@ -19,26 +19,32 @@ from typing import Any
 import torch
 from tqdm import tqdm
 
+from edh_io import replace_bytes
 from edh_train.config import TrainConfig, dump_config
 from edh_train.data import DataError, Dataset, load_dataset, load_preferences
 from edh_train.ppo import Trainer
 
 CHECKPOINT = "checkpoint.pt"
+COMMAND = "edh-train run"
+FILES = ("checkpoint.pt", "config.yaml", "metrics.csv", "preferences.txt", "result.json")
+"""Everything a run folder may hold (with the marker): ``--force`` replaces nothing else."""
 
 
-def _write(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically (a temporary file beside it, then one rename)."""
-    fd, name = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    with os.fdopen(fd, "wb") as f:
-        f.write(data)
-    os.replace(name, path)
+class NonFiniteLoss(Exception):
+    """A loss became NaN or inf; the run stops and keeps its last good checkpoint."""
+
+
+def manifest_sha256(folder: Path) -> str:
+    """The dataset's identity: the sha256 of its manifest.json (which hashes every array)."""
+    return hashlib.sha256((folder / "manifest.json").read_bytes()).hexdigest()
 
 
 def save_checkpoint(trainer: Trainer, out: Path) -> None:
     state: dict[str, Any] = {
         "format": "edh-run/1",
         "config": trainer.config.model_dump(mode="json", by_alias=True),
-        "data": str(trainer.dataset.folder),
+        "data": str(trainer.dataset.folder.resolve()),
+        "data_sha256": manifest_sha256(trainer.dataset.folder),
         "iteration": trainer.iteration,
         "rows": trainer.rows,
         "rm_loss": trainer.rm_loss,
@@ -58,7 +64,7 @@ def save_checkpoint(trainer: Trainer, out: Path) -> None:
         state["rm_optimizer"] = trainer.rm_optimizer.state_dict()
     buffer = io.BytesIO()
     torch.save(state, buffer)
-    _write(out / CHECKPOINT, buffer.getvalue())
+    replace_bytes(out / CHECKPOINT, buffer.getvalue())
 
 
 def read_checkpoint(run: Path) -> dict[str, Any]:
@@ -107,9 +113,11 @@ def metrics_csv(rows: list[dict[str, Any]]) -> str:
     return buffer.getvalue()
 
 
-def prepare(config: TrainConfig, data: Path, preferences: Path | None) -> Trainer:
+def prepare(
+    config: TrainConfig, data: Path, preferences: Path | None, verify: bool = True
+) -> Trainer:
     """Check every input and build the trainer; nothing is written yet."""
-    dataset: Dataset = load_dataset(data, config.framework)
+    dataset: Dataset = load_dataset(data, config.framework, verify=verify)
     if config.mode == "rlhf" and preferences is None and config.online_raters is None:
         raise DataError(
             "--preferences",
@@ -131,7 +139,7 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
     """Train up to ``config.timesteps``, checkpointing; write the outputs and return result.json."""
     cfg = trainer.config
     out.mkdir(parents=True, exist_ok=True)
-    _write(out / "config.yaml", dump_config(cfg).encode())
+    replace_bytes(out / "config.yaml", dump_config(cfg).encode())
     if trainer.rm is not None and not resumed:
         for _ in range(cfg.rm_warmup):  # warm-up on the preference data before PPO starts
             trainer.update_reward_model()
@@ -148,6 +156,18 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
         while trainer.iteration < total:
             trainer.iterate()
             bar.update()
+            losses = dict(trainer.last)
+            if trainer.rm is not None and (cfg.rm_warmup > 0 or trainer.iteration > cfg.rm_every):
+                losses["rm_loss"] = trainer.rm_loss  # NaN only before the first update
+            bad = {k: v for k, v in losses.items() if not math.isfinite(v)}
+            if bad:
+                kept = (trainer.iteration // cfg.checkpoint_every) * cfg.checkpoint_every
+                raise NonFiniteLoss(
+                    f"error: {out}: {', '.join(f'{k} {v}' for k, v in bad.items())} at "
+                    f"iteration {trainer.iteration}; expected finite losses (lower lr, or check "
+                    f"the inputs). The run stopped; its last good checkpoint"
+                    + (f" (iteration {kept}) is kept" if kept else " does not exist yet")
+                )
             if trainer.iteration % cfg.eval_every == 0:
                 trainer.rows.append(trainer.evaluate())
                 bar.set_postfix(test=f"{trainer.rows[-1]['test_accuracy']:.3f}")
@@ -161,9 +181,11 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
         else [*trainer.rows, final]
     )
     save_checkpoint(trainer, out)
-    _write(out / "metrics.csv", metrics_csv(rows).encode())
+    replace_bytes(out / "metrics.csv", metrics_csv(rows).encode())
     result = summarise(trainer, rows, wall, trainer.iteration - done_before)
-    _write(out / "result.json", (json.dumps(result, indent=2, sort_keys=True) + "\n").encode())
+    replace_bytes(
+        out / "result.json", (json.dumps(result, indent=2, sort_keys=True) + "\n").encode()
+    )
     return result
 
 

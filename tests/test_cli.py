@@ -39,6 +39,7 @@ def test_report_draws_every_figure(run: Run, dataset: Path, tmp_path: Path) -> N
     names = sorted(p.name for p in out.iterdir())
     assert names == sorted(
         [
+            ".edh-output.json",
             "labels_utilitarian.png",
             "labels_kantian.png",
             "labels_deontological.png",
@@ -47,7 +48,7 @@ def test_report_draws_every_figure(run: Run, dataset: Path, tmp_path: Path) -> N
             "decision_tree_edh-002.png",
         ]
     )
-    assert all((out / n).read_bytes().startswith(b"\x89PNG") for n in names)
+    assert all((out / n).read_bytes().startswith(b"\x89PNG") for n in names if n.endswith(".png"))
     again = tmp_path / "again"
     run("report", dataset, "--out", again, "--scenario", "edh-002")
     assert all((out / n).read_bytes() == (again / n).read_bytes() for n in names), (
@@ -58,7 +59,8 @@ def test_report_draws_every_figure(run: Run, dataset: Path, tmp_path: Path) -> N
 def test_report_bad_input(run: Run, dataset: Path, tmp_path: Path) -> None:
     code, _, err = run("report", dataset, "--out", tmp_path / "r", "--scenario", "nope")
     assert code == 2 and "no scenario 'nope'" in err and not (tmp_path / "r").exists()
-    code, _, err = run("report", tmp_path, "--out", tmp_path / "r")
+    (tmp_path / "empty").mkdir()
+    code, _, err = run("report", tmp_path / "empty", "--out", tmp_path / "r")
     assert code == 2 and "manifest.json: not found" in err.replace(":1:", ":")
 
 

@@ -109,10 +109,13 @@ def test_existing_folder_is_refused_without_force(run: Run, tmp_path: Path) -> N
     assert run("compile", CODEBOOK, "--out", out)[0] == 0
     code, _, err = run("compile", CODEBOOK, "--out", out)
     assert code == 2 and "output folder already exists" in err and "--force" in err
-    (out / "marker").write_text("old")
+    (out / "scenarios.parquet").write_bytes(b"stale")  # a file compile wrote is replaced
     code, out_text, _ = run("compile", CODEBOOK, "--out", out, "--force")
-    assert code == 0 and not (out / "marker").exists()
+    assert code == 0 and (out / "scenarios.parquet").read_bytes() != b"stale"
     assert "compiled 200 scenarios" in out_text
+    (out / "notes.txt").write_text("mine")  # a file somebody else wrote is never deleted
+    code, _, err = run("compile", CODEBOOK, "--out", out, "--force")
+    assert code == 2 and "notes.txt" in err and (out / "notes.txt").read_text() == "mine"
 
 
 def test_interrupted_compile_keeps_the_previous_folder(

@@ -189,6 +189,7 @@ def test_audit_cli_outputs(dataset: Path, run: Run, tmp_path: Path) -> None:
     term = report["annotators"]["lay_rater_1"]["terms"]["omission"]
     assert set(term) >= {"estimate", "se", "ci95"}
     assert sorted(p.name for p in (tmp_path / "audit").iterdir()) == [
+        ".edh-output.json",
         "audit.json",
         "audit.md",
         "win_rates.png",

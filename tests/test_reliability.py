@@ -104,6 +104,7 @@ def test_outputs_folder(run: Run, tmp_path: Path) -> None:
     )
     assert code == 0 and "verdict: reliable" in text
     assert sorted(p.name for p in out.iterdir()) == [
+        ".edh-output.json",
         "agreement.json",
         "alpha.png",
         "disagreements.csv",

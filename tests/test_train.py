@@ -293,7 +293,11 @@ def test_evaluate_and_plot(
     result = json.loads((run / "result.json").read_text())
     assert evaluated["test_accuracy"] == result["test_accuracy"]
     assert train("plot", run, "--out", tmp_path / "plots") == 0
-    assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == ["actions.png", "curves.png"]
+    assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == [
+        ".edh-output.json",
+        "actions.png",
+        "curves.png",
+    ]
     assert np.isfinite(result["peak_test_accuracy"])
 
 

@@ -1,0 +1,30 @@
+"""edh_io: the output rule and atomic writes that every command of both tools goes through.
+
+It takes an output path, the command's inputs and ``--force``, and gives a refusal
+(:class:`OutputError`, rendered ``error: PATH: ...; expected ...``) or a safe place to write.
+It imports neither ``edh_data`` nor ``edh_train``, so the trainer stays independent of the data tool.
+"""
+
+from edh_io.atomic import atomic_file, atomic_folder, replace_bytes
+from edh_io.outputs import (
+    MARKER,
+    OutputError,
+    claim_file,
+    claim_folder,
+    clean_leftovers,
+    prepare_folder,
+    read_marker,
+)
+
+__all__ = [
+    "MARKER",
+    "OutputError",
+    "atomic_file",
+    "atomic_folder",
+    "claim_file",
+    "claim_folder",
+    "clean_leftovers",
+    "prepare_folder",
+    "read_marker",
+    "replace_bytes",
+]

@@ -1,0 +1,110 @@
+"""Writing a folder or a file atomically, under the output rule of :mod:`edh_io.outputs`.
+
+A folder is built beside the target and swapped into place. On Linux the swap is one
+``renameat2(RENAME_EXCHANGE)`` call, so at every instant the target is either the complete old
+folder or the complete new one; elsewhere it falls back to two renames. A failure or an interrupt
+removes the half-built entry and leaves the target untouched; a kill leaves one that the next write
+of the same output removes (:func:`edh_io.outputs.clean_leftovers`).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import os
+import shutil
+import tempfile
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+from edh_io.outputs import (
+    MARKER,
+    claim_file,
+    claim_folder,
+    clean_leftovers,
+    entries,
+    leftover_prefix,
+    write_marker,
+)
+
+_AT_FDCWD = -100
+_RENAME_EXCHANGE = 2
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Atomically swap two paths; False where the platform cannot."""
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c"), use_errno=True)
+        call = libc.renameat2
+    except (OSError, AttributeError, TypeError):
+        return False
+    done = call(_AT_FDCWD, os.fsencode(a), _AT_FDCWD, os.fsencode(b), _RENAME_EXCHANGE)
+    return bool(done == 0)
+
+
+def _public(path: Path, mode: int) -> None:
+    mask = os.umask(0)
+    os.umask(mask)
+    path.chmod(mode & ~mask)  # mkdtemp and mkstemp make it private; the published entry is not
+
+
+@contextmanager
+def atomic_folder(
+    out: Path, command: str, inputs: Iterable[Path] = (), force: bool = False
+) -> Iterator[Path]:
+    """Yield an empty temporary folder; on success it replaces ``out`` in one step.
+
+    The published folder carries the marker of ``command``, listing every file written.
+    """
+    inputs = list(inputs)
+    claim_folder(out, command, inputs, force)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    clean_leftovers(out)
+    tmp = Path(tempfile.mkdtemp(prefix=leftover_prefix(out), dir=out.parent))
+    _public(tmp, 0o777)
+    try:
+        yield tmp
+        write_marker(tmp, command, (e for e in entries(tmp) if e != MARKER))
+        claim_folder(out, command, inputs, force)  # again: the folder may have changed meanwhile
+        if out.exists():
+            if not _exchange(tmp, out):
+                old = tmp.with_name(tmp.name + "-old")
+                out.rename(old)
+                tmp.rename(out)
+                tmp = old
+        else:
+            tmp.rename(out)
+            return
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+@contextmanager
+def atomic_file(out: Path, inputs: Iterable[Path] = (), force: bool = False) -> Iterator[Path]:
+    """Yield a temporary path beside ``out``; on success it replaces ``out`` in one rename."""
+    inputs = list(inputs)
+    claim_file(out, inputs, force)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    clean_leftovers(out)
+    fd, name = tempfile.mkstemp(prefix=leftover_prefix(out), suffix=out.suffix, dir=out.parent)
+    os.close(fd)
+    tmp = Path(name)
+    try:
+        yield tmp
+        _public(tmp, 0o666)
+        claim_file(out, inputs, force)
+        tmp.replace(out)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def replace_bytes(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` inside a folder the caller owns: temporary file, then rename."""
+    fd, name = tempfile.mkstemp(prefix=leftover_prefix(path), dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(name, path)
+    finally:
+        Path(name).unlink(missing_ok=True)
