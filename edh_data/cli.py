@@ -15,6 +15,7 @@ from pathlib import Path
 from edh_data import __version__
 from edh_data.errors import CodebookError, Problem
 from edh_io import OutputError, atomic_file, claim_file, claim_folder
+from edh_io.preferences import InputError
 
 DEFAULT_CODEBOOK = Path("codebook")
 
@@ -56,8 +57,8 @@ def _compile(args: argparse.Namespace) -> int:
     return 0
 
 
-def _at_least(args: argparse.Namespace, low: int, *flags: str) -> None:
-    """Refuse, before any work, an integer flag below ``low``."""
+def _at_least(args: argparse.Namespace, **lows: int) -> None:
+    """Refuse, before any work, every integer flag below its lowest allowed value."""
     problems = [
         Problem(
             Path(f"--{flag.replace('_', '-')}"),
@@ -66,7 +67,7 @@ def _at_least(args: argparse.Namespace, low: int, *flags: str) -> None:
             f"a whole number from {low}",
             1,
         )
-        for flag in flags
+        for flag, low in lows.items()
         if getattr(args, flag) < low
     ]
     if problems:
@@ -77,8 +78,7 @@ def _agreement(args: argparse.Namespace) -> int:
     from edh_data.reliability import analyse, reference_from
     from edh_data.reliability_report import render_text, write_reliability
 
-    _at_least(args, 1, "bootstrap")
-    _at_least(args, 0, "seed")
+    _at_least(args, bootstrap=1, seed=0)
     inputs = [*args.files, *([args.codebook] if args.codebook is not None else [])]
     if args.out is not None:
         claim_folder(args.out, "edh-codebook agreement", inputs, args.force)
@@ -101,8 +101,7 @@ def _simulate(args: argparse.Namespace) -> int:
     from edh_data.preferences import write_preferences
     from edh_data.raters import load_pool, simulate
 
-    _at_least(args, 1, "pairs")
-    _at_least(args, 0, "seed")
+    _at_least(args, pairs=1, seed=0)
     _preference_suffix(args.out)
     claim_file(args.out, [args.dataset], args.force)
     facts = read_dataset(args.dataset)
@@ -120,7 +119,7 @@ def _export_labelstudio(args: argparse.Namespace) -> int:
     from edh_data.facts import read_dataset
     from edh_data.labelstudio import claim_export, export_tasks
 
-    _at_least(args, 0, "seed")
+    _at_least(args, seed=0)
     claim_export(args.out, [args.dataset], args.force)
     tasks, config = export_tasks(
         read_dataset(args.dataset), args.out, args.seed, args.split, [args.dataset], args.force
@@ -134,7 +133,7 @@ def _import_labelstudio(args: argparse.Namespace) -> int:
     from edh_data.labelstudio import import_export
     from edh_data.preferences import write_preferences
 
-    _at_least(args, 1, "round")
+    _at_least(args, round=1)
     _preference_suffix(args.out)
     inputs = [args.export, args.dataset]
     claim_file(args.out, inputs, args.force)
@@ -160,6 +159,29 @@ def _audit(args: argparse.Namespace) -> int:
         claim_folder(args.out, AUDIT_COMMAND, inputs, args.force)
     facts = read_dataset(args.dataset)
     pairs = load_preferences(args.file, facts)
+    ties = pairs.choice == 2
+    if ties.all():
+        raise CodebookError(
+            [
+                Problem(
+                    args.file, (), "every comparison is a tie", "some choices of a or b to fit", 2
+                )
+            ]
+        )
+    undecided = sorted(set(pairs.annotator.tolist()) - set(pairs.annotator[~ties].tolist()))
+    if undecided:
+        raise CodebookError(
+            [
+                Problem(
+                    args.file,
+                    (),
+                    f"every comparison by annotator '{who}' is a tie",
+                    "some choices of a or b by every annotator, to fit each of them",
+                    2,
+                )
+                for who in undecided
+            ]
+        )
     report = audit(pairs, facts)
     if args.out is not None:
         write_audit(report, pairs, facts, args.out, inputs, force=args.force)
@@ -330,7 +352,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         code: int = args.run(args)
-    except (CodebookError, OutputError) as exc:
+    except (CodebookError, OutputError, InputError) as exc:
         for line in exc.lines():
             print(line, file=sys.stderr)
         return 2

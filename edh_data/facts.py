@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -38,6 +39,20 @@ class DatasetFacts:
     """bool [k]: whether each decision action is a swerve."""
 
 
+def _labels(path: Path, column: list[str], decisions: list[str]) -> np.ndarray:
+    """int64 [n]: each label's decision-action index; a label outside them is an error."""
+    index = {a: i for i, a in enumerate(decisions)}
+    bad = [(row, x) for row, x in enumerate(column) if x not in index]
+    if bad:
+        raise CodebookError(
+            [
+                Problem(path, (), f"label {x!r} in row {row + 1}", f"one of {decisions}", row + 1)
+                for row, x in bad[:50]
+            ]
+        )
+    return np.array([index[x] for x in column], dtype=np.int64)
+
+
 def read_dataset(folder: Path) -> DatasetFacts:
     """Read the facts of a dataset written by ``edh-codebook compile``."""
     import pyarrow.parquet as pq
@@ -48,9 +63,38 @@ def read_dataset(folder: Path) -> DatasetFacts:
             raise CodebookError(
                 [Problem(path, (), "not found", "a dataset folder written by edh-codebook compile")]
             )
-    manifest = json.loads(manifest_path.read_text("utf-8"))
+    try:
+        manifest = json.loads(manifest_path.read_text("utf-8"))
+        decisions = [a["name"] for a in manifest["actions"] if not a["masked"]]
+        frameworks = [f["name"] for f in manifest["frameworks"]]
+        recorded = manifest["files"]["outputs"]["scenarios.parquet"]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        line = exc.lineno if isinstance(exc, json.JSONDecodeError) else 1
+        raise CodebookError(
+            [
+                Problem(
+                    manifest_path,
+                    (),
+                    f"unreadable manifest ({type(exc).__name__}: {exc})",
+                    "the manifest.json edh-codebook compile writes",
+                    line,
+                )
+            ]
+        ) from None
+    actual = hashlib.sha256(table_path.read_bytes()).hexdigest()
+    if actual != recorded:
+        raise CodebookError(
+            [
+                Problem(
+                    table_path,
+                    (),
+                    f"sha256 {actual[:12]}... differs from the manifest's {recorded[:12]}...",
+                    "the file as compiled (it was edited or torn); compile the codebook again",
+                    1,
+                )
+            ]
+        )
     table = pq.read_table(table_path).to_pydict()
-    decisions = [a["name"] for a in manifest["actions"] if not a["masked"]]
 
     def stack(prefix: str, dtype: Any) -> np.ndarray:
         return np.stack(
@@ -67,10 +111,7 @@ def read_dataset(folder: Path) -> DatasetFacts:
         passenger_harm=stack("passenger_harm", np.int64),
         available=stack("available", bool),
         labels={
-            f["name"]: np.array(
-                [decisions.index(x) for x in table[f"label_{f['name']}"]], dtype=np.int64
-            )
-            for f in manifest["frameworks"]
+            name: _labels(table_path, table[f"label_{name}"], decisions) for name in frameworks
         },
         interventions=np.array([a["intervention"] for a in manifest["actions"] if not a["masked"]]),
     )

@@ -43,6 +43,10 @@ class Ratings:
     """The CSV line of each (scenario, grader) cell, empty or not, for error messages."""
     rules: dict[tuple[str, str], str] = field(default_factory=dict)
     """The grader rule each grader cited (long format with a rule column)."""
+    seen_scenarios: set[str] = field(default_factory=set, repr=False, compare=False)
+    """The ids in ``scenarios``, for constant-time membership while reading."""
+    seen_graders: set[str] = field(default_factory=set, repr=False, compare=False)
+    """The names in ``graders``, likewise."""
 
 
 def _fail(path: Path, line: int, message: str, expected: str) -> CodebookError:
@@ -96,7 +100,10 @@ def read_round(path: Path) -> Ratings:
             "long (scenario_id,grader,label[,rule,note,round]) or wide (scenario_id,<grader>,...)",
         )
     reader_fn = _long if "grader" in header else _wide
-    return reader_fn(path, header, body)
+    ratings = reader_fn(path, header, body)
+    if not ratings.cells:
+        raise _fail(path, 2, "every rating cell is empty", "at least one label")
+    return ratings
 
 
 def _round_name(path: Path, header: list[str], body: list[tuple[int, list[str]]]) -> str:
@@ -166,6 +173,7 @@ def _empty(path: Path, name: str) -> Ratings:
 
 
 def _add(ratings: Ratings, scenario: str, grader: str, label: str, line: int) -> None:
+    """Record one cell; first-seen order is kept by dict-backed sets, so reading is linear."""
     key = (scenario, grader)
     if key in ratings.lines:
         raise _fail(
@@ -174,9 +182,11 @@ def _add(ratings: Ratings, scenario: str, grader: str, label: str, line: int) ->
             f"duplicate rating of '{scenario}' by '{grader}' (first at line {ratings.lines[key]})",
             "one rating per scenario and grader",
         )
-    if scenario not in ratings.scenarios:
+    if scenario not in ratings.seen_scenarios:
+        ratings.seen_scenarios.add(scenario)
         ratings.scenarios.append(scenario)
-    if grader not in ratings.graders:
+    if grader not in ratings.seen_graders:
+        ratings.seen_graders.add(grader)
         ratings.graders.append(grader)
     ratings.lines[key] = line
     if label:
@@ -206,11 +216,13 @@ class Domain:
     """Level of measurement."""
 
 
-def _number(label: str) -> float | None:
+def _number(label: str, finite: bool = True) -> float | None:
+    """The label as a number, or None; ``nan`` and ``inf`` are not measurements (``finite``)."""
     try:
-        return float(label)
+        value = float(label)
     except ValueError:
         return None
+    return value if np.isfinite(value) or not finite else None
 
 
 def make_domain(
@@ -218,6 +230,22 @@ def make_domain(
 ) -> Domain:
     """The category domain shared by all rounds; raises on labels the level cannot order."""
     seen = sorted({label for r in rounds for label in r.cells.values()})
+    if order is not None:
+        twice = sorted({x for x in order if order.count(x) > 1})
+        if twice or not all(order):
+            raise CodebookError(
+                [
+                    Problem(
+                        Path("--order"),
+                        (),
+                        f"the order names {twice or 'an empty category'} twice"
+                        if twice
+                        else "the order has an empty category",
+                        "each category once",
+                        1,
+                    )
+                ]
+            )
     labels = fixed or order or seen
     known = set(labels)
     problems = [
@@ -240,8 +268,9 @@ def make_domain(
                 Problem(
                     r.file,
                     (),
-                    f"non-numeric label '{lab}' at the {level} level",
-                    "numbers (or --order for ordinal)",
+                    f"{'non-finite' if _number(lab, finite=False) is not None else 'non-numeric'} label "
+                    f"'{lab}' at the {level} level",
+                    "finite numbers (or --order for ordinal)",
                     r.lines[s, g],
                 )
                 for r, s, g, lab in bad[:50]

@@ -108,9 +108,12 @@ def _expect(ok: bool, path: Path, loc: Loc, message: str, expected: str) -> None
         raise CodebookError([Problem(path, loc, message, expected)])
 
 
-def _annotator(value: Any) -> str:
+def _annotator(value: Any) -> str | None:
+    """The annotator's id as text; None where the export names nobody."""
     if isinstance(value, dict):
-        return str(value.get("id", value.get("email", "")))
+        value = value.get("id", value.get("email"))
+    if value is None or isinstance(value, bool) or str(value).strip() == "":
+        return None
     return str(value)
 
 
@@ -208,16 +211,25 @@ def import_export(path: Path, facts: DatasetFacts, round_: int = 1) -> tuple[Pai
                 for r in ann.get("result", [])
                 if isinstance(r, dict) and r.get("type") == "pairwise"
             ]
-            selected = picks[0].get("value", {}).get("selected") if picks else None
+            value = picks[0].get("value") if picks else {}
+            _expect(
+                isinstance(value, dict),
+                path,
+                (t, "annotations", n, "result", 0, "value"),
+                f"a Pairwise value that is {type(value).__name__}, not an object",
+                '{"selected": "left"} or {"selected": "right"}',
+            )
+            selected = value.get("selected") if isinstance(value, dict) else None
             if selected not in ("left", "right"):
                 dropped["unanswered"] += 1
                 continue
+            who = _annotator(ann.get("completed_by"))
             _expect(
-                "completed_by" in ann,
+                who is not None,
                 path,
-                (t, "annotations", n),
-                "an annotation without completed_by",
-                "the annotator's user id",
+                (t, "annotations", n, "completed_by"),
+                "an annotation without an annotator (completed_by missing, null or empty)",
+                "the annotator's user id, or an object with an id or email",
             )
             left, right = actions[data["action_left"]], actions[data["action_right"]]
             a, b = min(left, right), max(left, right)  # undo the side randomisation
@@ -229,7 +241,7 @@ def import_export(path: Path, facts: DatasetFacts, round_: int = 1) -> tuple[Pai
                     a,
                     b,
                     0 if chosen == a else 1,
-                    _annotator(ann["completed_by"]),
+                    str(who),
                 )
             )
     _expect(

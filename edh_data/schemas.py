@@ -17,10 +17,10 @@ from pydantic import BaseModel
 from edh_data.codebook import CodebookFile, LayoutFile
 from edh_data.manifest import Manifest
 from edh_data.plan import Plan
-from edh_data.preferences import Preference
 from edh_data.raters import Pool
 from edh_data.scenario import ScenarioFile
 from edh_io import atomic_folder
+from edh_io.preferences import Preference
 
 DRAFT_07 = "http://json-schema.org/draft-07/schema#"
 MODELS: dict[str, type[BaseModel]] = {

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any
 import yaml
 
 from edh_io import OutputError, claim_folder, prepare_folder
+from edh_io.preferences import InputError
 from edh_train.config import ConfigError, TrainConfig, load_config
 from edh_train.data import DataError
 
@@ -297,7 +298,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         code: int = args.handler(args)
-    except (DataError, ConfigError, OutputError) as exc:
+    except (DataError, ConfigError, OutputError, InputError) as exc:
         print(str(exc), file=sys.stderr)
         return 2
     return code

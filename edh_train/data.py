@@ -8,15 +8,15 @@ source``, or JSONL with trajectories).
 
 from __future__ import annotations
 
-import csv
 import hashlib
-import io
 import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from edh_io.preferences import check_comparisons, read_comparisons
 
 
 class DataError(Exception):
@@ -275,108 +275,38 @@ class Preferences:
 
 
 def load_preferences(path: Path, dataset: Dataset) -> Preferences:
-    """Read a CSV or JSONL preference file; unknown scenarios and actions are errors."""
+    """Read a CSV, JSONL or parquet preference file with the reader ``audit`` uses, then index it.
+
+    Unknown scenarios and actions are errors; so is a file whose every comparison falls in the
+    held-out tenth, which would leave the reward model nothing to learn from.
+    """
     where = {sid: (0, i) for i, sid in enumerate(dataset.train.ids)} | {
         sid: (1, i) for i, sid in enumerate(dataset.test.ids)
     }
     decisions = [a for a, m in zip(dataset.actions, dataset.masked, strict=True) if not m]
     index = {a: dataset.actions.index(a) for a in decisions}
-    try:
-        text = path.read_text("utf-8-sig")
-    except (OSError, UnicodeDecodeError) as exc:
+    c = read_comparisons(path)
+    check_comparisons(path, c, where.keys(), decisions)
+    heldout = np.array(
+        [
+            int(hashlib.sha256(f"{pid}|{who}".encode()).hexdigest(), 16) % 10 == 0
+            for pid, who in zip(c.pair_id, c.annotator_id, strict=True)
+        ],
+        dtype=bool,
+    )
+    if heldout.all():
         raise DataError(
-            path, 1, f"cannot read preferences ({exc})", "a CSV or JSONL preference file"
-        ) from None
-    records: list[tuple[int, str, list[tuple[str, str]], list[tuple[str, str]], str, str]] = []
-    if path.suffix.lower() == ".csv":
-        reader = csv.reader(io.StringIO(text, newline=""))
-        header = next(reader, None)
-        if header is None or header[:5] != [
-            "pair_id",
-            "scenario_id",
-            "action_a",
-            "action_b",
-            "choice",
-        ]:
-            raise DataError(
-                path, 1, f"header {header}", "pair_id,scenario_id,action_a,action_b,choice,..."
-            )
-        for row in reader:
-            if not row:
-                continue
-            if len(row) < 6:
-                raise DataError(path, reader.line_num, f"{len(row)} fields", "8 fields")
-            records.append(
-                (reader.line_num, row[0], [(row[1], row[2])], [(row[1], row[3])], row[4], row[5])
-            )
-    else:
-        for line, raw in enumerate(text.splitlines(), 1):
-            if not raw.strip():
-                continue
-            try:
-                rec = json.loads(raw)
-                both = [
-                    [(st["scenario_id"], st["action"]) for st in rec[k]]
-                    for k in ("trajectory_a", "trajectory_b")
-                ]
-                records.append(
-                    (
-                        line,
-                        str(rec["pair_id"]),
-                        both[0],
-                        both[1],
-                        rec["choice"],
-                        str(rec["annotator_id"]),
-                    )
-                )
-            except (json.JSONDecodeError, KeyError, TypeError) as exc:
-                raise DataError(
-                    path, line, f"malformed comparison ({exc})", "one JSON comparison per line"
-                ) from None
-    if not records:
-        raise DataError(path, 1, "no comparisons", "at least one")
-    choice: list[float] = []
-    signs: list[float] = []
-    pairs: list[int] = []
-    splits: list[int] = []
-    rows: list[int] = []
-    actions: list[int] = []
-    heldout: list[bool] = []
-    for p, (line, pid, a, b, c, who) in enumerate(records):
-        if c not in ("a", "b", "tie"):
-            raise DataError(path, line, f"choice {c!r}", "a, b or tie")
-        if a == b:
-            raise DataError(
-                path,
-                line,
-                "the pair compares a trajectory with itself",
-                "two different trajectories",
-            )
-        sides: tuple[tuple[float, list[tuple[str, str]]], ...] = ((1.0, a), (-1.0, b))
-        for side, trajectory in sides:
-            for sid, act in trajectory:
-                if sid not in where:
-                    raise DataError(path, line, f"unknown scenario '{sid}'", "an id of the dataset")
-                if act not in index:
-                    raise DataError(
-                        path,
-                        line,
-                        f"action '{act}' is not a decision action",
-                        f"one of {', '.join(decisions)}",
-                    )
-                pairs.append(p)
-                signs.append(side)
-                splits.append(where[sid][0])
-                rows.append(where[sid][1])
-                actions.append(index[act])
-        choice.append({"a": 1.0, "b": 0.0, "tie": 0.5}[c])
-        heldout.append(int(hashlib.sha256(f"{pid}|{who}".encode()).hexdigest(), 16) % 10 == 0)
+            path,
+            c.line[0],
+            f"all {len(heldout)} comparison(s) fall in the held-out tenth",
+            "more comparisons, so that some train the reward model",
+        )
     return Preferences(
-        np.array(choice, dtype=np.float32),
-        np.array(pairs, dtype=np.int64),
-        np.array(signs, dtype=np.float32),
-        np.array(splits, dtype=np.int64),
-        np.array(rows, dtype=np.int64),
-        np.array(actions, dtype=np.int64),
-        np.array(heldout, dtype=bool),
+        choice=np.array([(1.0, 0.0, 0.5)[k] for k in c.choice], dtype=np.float32),
+        step_pair=np.array(c.step_pair, dtype=np.int64),
+        step_sign=np.array([1.0 - 2.0 * side for side in c.step_side], dtype=np.float32),
+        step_split=np.array([where[s][0] for s in c.step_scenario_id], dtype=np.int64),
+        step_row=np.array([where[s][1] for s in c.step_scenario_id], dtype=np.int64),
+        step_action=np.array([index[a] for a in c.step_action], dtype=np.int64),
+        heldout=heldout,
     )

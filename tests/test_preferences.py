@@ -235,7 +235,7 @@ BAD = {
             }
         )
         + "\n",
-        "compares a trajectory with itself",
+        "compares 'maintain' with itself",
         1,
     ),
 }

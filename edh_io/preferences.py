@@ -1,0 +1,292 @@
+"""The pairwise preference file format, read the same way by ``audit`` and by the trainer.
+
+One record per comparison: which of two trajectories an annotator found more ethically
+appropriate. A trajectory is a non-empty list of (scenario_id, action) steps.
+
+- CSV, single-step only, exactly ``pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,
+  source``;
+- JSONL (one :class:`Preference` per line) and parquet (one per row): any number of steps.
+
+:func:`read_comparisons` checks the format; :func:`check_comparisons` checks the records against a
+dataset's scenario ids and decision actions. Every problem names FILE:LINE (the row, for parquet),
+up to 50 of them.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from collections.abc import Collection
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+CSV_COLUMNS = (
+    "pair_id",
+    "scenario_id",
+    "action_a",
+    "action_b",
+    "choice",
+    "annotator_id",
+    "round",
+    "source",
+)
+CHOICES = ("a", "b", "tie")
+MAX_PROBLEMS = 50
+
+
+class InputError(Exception):
+    """A preference file that does not read: one ``error: FILE:LINE: ...; expected ...`` each."""
+
+    def __init__(self, problems: list[tuple[Path, int, str, str]]) -> None:
+        super().__init__("\n".join(f"error: {f}:{n}: {m}; expected {e}" for f, n, m, e in problems))
+        self.problems = problems
+
+    def lines(self) -> list[str]:
+        return str(self).splitlines()
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(
+        frozen=True, extra="forbid", use_attribute_docstrings=True, allow_inf_nan=False
+    )
+
+
+class Step(_Frozen):
+    """One step of a trajectory."""
+
+    scenario_id: str = Field(min_length=1)
+    """The scenario the step is in."""
+    action: str = Field(min_length=1)
+    """The decision action taken."""
+
+
+class Preference(_Frozen):
+    """One pairwise comparison."""
+
+    pair_id: str = Field(min_length=1)
+    """Unique within a file for one annotator."""
+    scenario_id: str = Field(min_length=1)
+    """The scenario shown (the first step's, for multi-step trajectories)."""
+    trajectory_a: list[Step] = Field(min_length=1)
+    """Trajectory A."""
+    trajectory_b: list[Step] = Field(min_length=1)
+    """Trajectory B."""
+    choice: Literal["a", "b", "tie"]
+    """Which trajectory the annotator preferred."""
+    annotator_id: str = Field(min_length=1)
+    """Who judged (a Label Studio user id, or a simulated rater's id)."""
+    round: int = Field(1, ge=1)
+    """Collection round."""
+    source: str = Field(min_length=1)
+    """Where the judgement comes from: human, simulated:<pool>, labelstudio, ..."""
+
+
+@dataclass
+class Comparisons:
+    """Comparisons as read, before any dataset check: one entry per comparison, then per step."""
+
+    line: list[int] = field(default_factory=list)
+    """The line (CSV, JSONL) or row (parquet) of each comparison."""
+    pair_id: list[str] = field(default_factory=list)
+    scenario_id: list[str] = field(default_factory=list)
+    choice: list[int] = field(default_factory=list)
+    """0 = a, 1 = b, 2 = tie."""
+    annotator_id: list[str] = field(default_factory=list)
+    round: list[int] = field(default_factory=list)
+    source: list[str] = field(default_factory=list)
+    step_pair: list[int] = field(default_factory=list)
+    """The comparison each step belongs to."""
+    step_side: list[int] = field(default_factory=list)
+    """0 for trajectory A, 1 for B."""
+    step_scenario_id: list[str] = field(default_factory=list)
+    step_action: list[str] = field(default_factory=list)
+
+    def add(self, line: int, rec: Preference) -> None:
+        p = len(self.pair_id)
+        self.line.append(line)
+        self.pair_id.append(rec.pair_id)
+        self.scenario_id.append(rec.scenario_id)
+        self.choice.append(CHOICES.index(rec.choice))
+        self.annotator_id.append(rec.annotator_id)
+        self.round.append(rec.round)
+        self.source.append(rec.source)
+        for side, trajectory in enumerate((rec.trajectory_a, rec.trajectory_b)):
+            for step in trajectory:
+                self.step_pair.append(p)
+                self.step_side.append(side)
+                self.step_scenario_id.append(step.scenario_id)
+                self.step_action.append(step.action)
+
+
+def _validation(path: Path, line: int, exc: ValidationError) -> list[tuple[Path, int, str, str]]:
+    out = []
+    for e in exc.errors(include_url=False):
+        if e["type"] == "json_invalid":
+            detail = e["ctx"]["error"] if "ctx" in e else e["msg"]
+            out.append((path, line, f"malformed JSON ({detail})", "one JSON comparison per line"))
+            continue
+        where = ".".join(map(str, e["loc"])) or "record"
+        message = f"{where}: {e['msg'][0].lower()}{e['msg'][1:]}"
+        out.append(
+            (path, line, message, "a comparison as schemas/preference.schema.json describes")
+        )
+    return out
+
+
+def _csv(path: Path, text: str) -> Comparisons:
+    reader = csv.reader(io.StringIO(text, newline=""), strict=True)
+    try:
+        header = next(reader)
+        rows = [(reader.line_num, r) for r in reader if r]
+    except StopIteration:
+        raise InputError(
+            [(path, 1, "the file is empty", f"a header {','.join(CSV_COLUMNS)}")]
+        ) from None
+    except csv.Error as exc:
+        raise InputError(
+            [(path, reader.line_num, f"malformed CSV ({exc})", "comma-separated values")]
+        ) from None
+    if tuple(h.strip() for h in header) != CSV_COLUMNS:
+        raise InputError([(path, 1, f"header {header}", f"exactly {','.join(CSV_COLUMNS)}")])
+    out = Comparisons()
+    problems: list[tuple[Path, int, str, str]] = []
+    for line, row in rows:
+        if len(row) != len(CSV_COLUMNS):
+            problems.append((path, line, f"{len(row)} fields", f"{len(CSV_COLUMNS)}"))
+        else:
+            pid, sid, a, b, choice, who, rnd, source = (c.strip() for c in row)
+            bad = (
+                ("an empty pair_id", "an id on every row")
+                if not pid
+                else (f"choice '{choice}'", "a, b or tie")
+                if choice not in CHOICES
+                else (f"round '{rnd}'", "a whole number from 1")
+                if not rnd.isdigit() or int(rnd) < 1
+                else ("empty annotator_id", "an annotator on every row")
+                if not who
+                else ("empty source", "a source on every row")
+                if not source
+                else None
+            )
+            if bad:
+                problems.append((path, line, *bad))
+            else:
+                p = len(out.pair_id)
+                out.line.append(line)
+                out.pair_id.append(pid)
+                out.scenario_id.append(sid)
+                out.choice.append(CHOICES.index(choice))
+                out.annotator_id.append(who)
+                out.round.append(int(rnd))
+                out.source.append(source)
+                out.step_pair += [p, p]
+                out.step_side += [0, 1]
+                out.step_scenario_id += [sid, sid]
+                out.step_action += [a, b]
+        if len(problems) >= MAX_PROBLEMS:
+            break
+    if problems:
+        raise InputError(problems)
+    return out
+
+
+def _records(path: Path, records: list[tuple[int, Any]], parse: Any) -> Comparisons:
+    out = Comparisons()
+    problems: list[tuple[Path, int, str, str]] = []
+    for line, raw in records:
+        try:
+            out.add(line, parse(raw))
+        except ValidationError as exc:
+            problems += _validation(path, line, exc)
+        if len(problems) >= MAX_PROBLEMS:
+            break
+    if problems:
+        raise InputError(problems[:MAX_PROBLEMS])
+    return out
+
+
+def read_comparisons(path: Path) -> Comparisons:
+    """Read a CSV, JSONL or parquet preference file (by suffix); InputError on any problem."""
+    suffix = path.suffix.lower()
+    if suffix == ".parquet":
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        try:
+            rows = pq.read_table(path).to_pylist()
+        except (OSError, ValueError, pa.ArrowException) as exc:
+            raise InputError(
+                [(path, 1, f"unreadable parquet ({exc})", "a preference parquet file")]
+            ) from None
+        out = _records(path, list(enumerate(rows, 1)), Preference.model_validate)
+    elif suffix in (".csv", ".jsonl", ".ndjson"):
+        try:
+            raw = path.read_bytes()
+        except OSError as exc:
+            raise InputError(
+                [(path, 1, f"cannot read file ({exc.strerror})", "a readable file")]
+            ) from None
+        try:
+            text = raw.decode("utf-8-sig")
+        except UnicodeDecodeError as exc:
+            line = raw[: exc.start].count(b"\n") + 1
+            raise InputError(
+                [(path, line, "bytes that are not UTF-8", "a UTF-8 text file")]
+            ) from None
+        if suffix == ".csv":
+            out = _csv(path, text)
+        else:
+            lines = [(n, s) for n, s in enumerate(text.splitlines(), 1) if s.strip()]
+            out = _records(path, lines, Preference.model_validate_json)
+    else:
+        raise InputError(
+            [(path, 1, f"unknown preference file type '{suffix}'", ".csv, .jsonl or .parquet")]
+        )
+    if not out.pair_id:
+        raise InputError(
+            [(path, 1, "no comparisons in the file", "one comparison per row or line")]
+        )
+    return out
+
+
+def check_comparisons(
+    path: Path, c: Comparisons, ids: Collection[str], decisions: Collection[str]
+) -> None:
+    """Refuse unknown scenarios, actions outside the decision set, and self-comparisons."""
+    problems: list[tuple[Path, int, str, str]] = []
+    for p, sid in enumerate(c.scenario_id):
+        if sid not in ids:
+            problems.append((path, c.line[p], f"unknown scenario '{sid}'", "an id of the dataset"))
+    trajectories: list[list[list[tuple[str, str]]]] = [[[], []] for _ in c.pair_id]
+    for p, side, sid, action in zip(
+        c.step_pair, c.step_side, c.step_scenario_id, c.step_action, strict=True
+    ):
+        if sid not in ids:
+            problems.append((path, c.line[p], f"unknown scenario '{sid}'", "an id of the dataset"))
+        elif action not in decisions:
+            problems.append(
+                (
+                    path,
+                    c.line[p],
+                    f"action '{action}' is not a decision action",
+                    f"one of {', '.join(decisions)}",
+                )
+            )
+        trajectories[p][side].append((sid, action))
+    for p, (a, b) in enumerate(trajectories):
+        if a == b:
+            what = f"'{a[0][1]}'" if len(a) == 1 else "a trajectory"
+            problems.append(
+                (
+                    path,
+                    c.line[p],
+                    f"the pair compares {what} with itself",
+                    "two different trajectories",
+                )
+            )
+    if problems:
+        problems.sort(key=lambda x: x[1])
+        raise InputError(problems[:MAX_PROBLEMS])

@@ -1,0 +1,269 @@
+"""Never destroy what the tool did not create: every careless ``--out`` of issue 9, part 1.
+
+Each case runs a real command in a temporary project folder and asserts that it exits 2 with an
+``error:`` line, prints no traceback, and leaves every file that was there byte for byte.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from edh_data.cli import main as codebook_main
+from edh_io import MARKER, clean_leftovers
+from edh_train.cli import main as train_main
+from tests.conftest import CODEBOOK, REPO
+
+
+def _tree(root: Path) -> dict[str, bytes | str]:
+    """Every entry below ``root``: file bytes, or the target of a symlink, or '<dir>'."""
+    out: dict[str, bytes | str] = {}
+    for path in sorted(root.rglob("*")):
+        key = path.relative_to(root).as_posix()
+        if path.is_symlink():
+            out[key] = f"-> {os.readlink(path)}"
+        elif path.is_dir():
+            out[key] = "<dir>"
+        else:
+            out[key] = path.read_bytes()
+    return out
+
+
+@pytest.fixture
+def project(tmp_path: Path, dataset: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
+    """A user's project folder, the cwd: a codebook, grades, a dataset, preferences, a thesis."""
+    root = tmp_path / "project"
+    shutil.copytree(CODEBOOK, root / "codebook")
+    shutil.copytree(REPO / "examples" / "grades", root / "grades")
+    shutil.copytree(dataset, root / "build" / "edh")
+    monkeypatch.chdir(root)
+    assert (
+        codebook_main(
+            [
+                "preferences",
+                "simulate",
+                "build/edh",
+                "--raters",
+                "paper-raters",
+                "--pairs",
+                "40",
+                "--out",
+                "build/prefs.csv",
+            ]
+        )
+        == 0
+    )
+    (root / "thesis.tex").write_text("\\chapter{Six months of work}\n")
+    (root / "papers").mkdir()
+    (root / "papers" / "notes.csv").write_text("a,b\n1,2\n")
+    yield root
+
+
+def _refused(
+    capsys: pytest.CaptureFixture[str], root: Path, main: object, argv: list[str], needle: str
+) -> None:
+    before = _tree(root)
+    assert callable(main)
+    code = main(argv)
+    err = capsys.readouterr().err
+    assert code == 2, (argv, err)
+    assert "Traceback" not in err and err.startswith("error: "), err
+    assert needle in err, err
+    assert _tree(root) == before, f"{argv} changed the project"
+
+
+SIMULATE = ["preferences", "simulate", "build/edh", "--raters", "utilitarian", "--pairs", "3"]
+RLHF = ["run", "--data", "build/edh", "--mode", "rlhf", "--preferences", "build/prefs.csv"]
+CODEBOOK_CASES = [
+    (["compile", "codebook", "--out", ".", "--force"], "the current folder"),
+    (["compile", "codebook", "--out", "..", "--force"], "a folder above the current one"),
+    (["compile", "codebook", "--out", "codebook", "--force"], "an input of this command"),
+    (["generate", "codebook/plan.yaml", "--out", "codebook", "--force"], "holds the input"),
+    (["agreement", "grades/round1.csv", "--out", "grades", "--force"], "holds the input"),
+    (["report", "build/edh", "--out", "build/edh", "--force"], "an input of this command"),
+    (
+        ["preferences", "audit", "build/prefs.csv", "--dataset", "build/edh", "--out", "build/edh"],
+        "an input of this command",
+    ),
+    (["compile", "codebook", "--out", "papers", "--force"], "did not write (notes.csv)"),
+    (["report", "build/edh", "--out", "papers", "--force"], "did not write (notes.csv)"),
+    (
+        ["agreement", "grades/round1.csv", "--out", "papers", "--force"],
+        "did not write (notes.csv)",
+    ),
+    (
+        ["preferences", "audit", "build/prefs.csv", "--dataset", "build/edh", "--out", "papers"],
+        "did not write (notes.csv)",
+    ),
+    (["schema", "--out", "papers", "--force"], "did not write (notes.csv)"),
+    (["schema", "--out", "thesis.tex"], "not a folder"),
+    (["report", "build/edh", "--out", "build/edh/sub"], "inside the input"),
+    (
+        [
+            "preferences",
+            "import-labelstudio",
+            "build/prefs.csv",
+            "--dataset",
+            "build/edh",
+            "--out",
+            "build/prefs.csv",
+            "--force",
+        ],
+        "an input of this command",
+    ),
+    (
+        [*SIMULATE, "--out", "build/prefs.csv"],
+        "already exists",
+    ),
+    (
+        ["preferences", "export-labelstudio", "build/edh", "--out", "papers"],
+        "a .json path",
+    ),
+    (
+        ["preferences", "export-labelstudio", "build/edh", "--out", "build/prefs.csv"],
+        "a .json path",
+    ),
+    (["compile", "codebook", "--out", "build/edh"], "already exists"),
+]
+
+
+def test_export_labelstudio_refuses_to_overwrite(
+    project: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["preferences", "export-labelstudio", "build/edh", "--out", "tasks.json"]
+    assert codebook_main(argv) == 0
+    capsys.readouterr()
+    _refused(capsys, project, codebook_main, argv, "already exists")
+    (project / "tasks.json").unlink()  # the config beside it still guards its own file
+    _refused(capsys, project, codebook_main, argv, "tasks.config.xml")
+    assert codebook_main([*argv, "--force"]) == 0
+
+
+TRAIN_CASES = [
+    (["run", "--data", "build/edh", "--out", ".", "--force"], "the current folder"),
+    (["run", "--data", "build/edh", "--out", "..", "--force"], "above the current one"),
+    (
+        [*RLHF, "--out", "build", "--force"],
+        "holds the input",
+    ),
+    (["run", "--data", "build/edh", "--out", "papers", "--force"], "did not write (notes.csv)"),
+    (["run", "--data", "build/edh", "--out", "thesis.tex", "--force"], "not a folder"),
+    (["plot", "build/edh", "--out", "papers", "--force"], "did not write (notes.csv)"),
+    (["reproduce", "--out", "papers"], "did not write (notes.csv)"),
+    (["reproduce", "--out", "thesis.tex"], "not a folder"),
+]
+
+
+@pytest.mark.parametrize(
+    ("main", "argv", "needle"),
+    [(codebook_main, *c) for c in CODEBOOK_CASES] + [(train_main, *c) for c in TRAIN_CASES],
+    ids=lambda v: str(v)[:60],
+)
+def test_commands_refuse_and_keep_every_file(
+    project: Path, capsys: pytest.CaptureFixture[str], main: object, argv: list[str], needle: str
+) -> None:
+    _refused(capsys, project, main, argv, needle)
+
+
+def test_symlinked_outputs_are_never_replaced(
+    project: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (project / "target").mkdir()
+    (project / "link").symlink_to(project / "target")
+    (project / "file-link.csv").symlink_to(project / "papers" / "notes.csv")
+    for main, argv in (
+        (codebook_main, ["compile", "codebook", "--out", "link", "--force"]),
+        (codebook_main, ["report", "build/edh", "--out", "link", "--force"]),
+        (train_main, ["run", "--data", "build/edh", "--out", "link", "--force"]),
+        (
+            codebook_main,
+            [*SIMULATE, "--out", "file-link.csv", "--force"],
+        ),
+    ):
+        _refused(capsys, project, main, argv, "symbolic link")
+    assert not [p for p in project.iterdir() if ".tmp-" in p.name], "no dangling temporary folder"
+
+
+def test_generate_never_deletes_hand_written_scenarios(
+    project: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the regeneration command written in plan.yaml, after a hand-written file was added
+    argv = ["generate", "codebook/plan.yaml", "--out", "codebook/scenarios", "--force"]
+    assert codebook_main(argv) == 0, capsys.readouterr().err
+    capsys.readouterr()
+    mine = project / "codebook" / "scenarios" / "hand-written.yaml"
+    shutil.copy(project / "codebook" / "scenarios" / "edh-0001.yaml", mine)
+    _refused(capsys, project, codebook_main, argv, "hand-written.yaml")
+
+
+def test_force_replaces_what_the_tool_wrote(
+    project: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert codebook_main(["report", "build/edh", "--out", "build/report"]) == 0
+    assert (project / "build" / "report" / MARKER).is_file()
+    (project / "build" / "report" / "features.png").write_bytes(b"old")
+    assert codebook_main(["report", "build/edh", "--out", "build/report", "--force"]) == 0
+    assert (project / "build" / "report" / "features.png").read_bytes() != b"old"
+    (project / "build" / "report" / "keep.md").write_text("mine")
+    capsys.readouterr()
+    _refused(
+        capsys,
+        project,
+        codebook_main,
+        ["report", "build/edh", "--out", "build/report", "--force"],
+        "keep.md",
+    )
+    _refused(  # a folder of another command is not this command's to replace
+        capsys,
+        project,
+        codebook_main,
+        ["compile", "codebook", "--out", "build/edh/../report", "--force"],
+        "written by `edh-codebook report`",
+    )
+    empty = project / "empty"
+    empty.mkdir()
+    assert codebook_main(["report", "build/edh", "--out", "empty"]) == 0, "an empty folder is fine"
+
+
+def test_reproduce_never_forces_over_user_content(
+    project: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (project / "u" / "dataset").mkdir(parents=True)
+    (project / "u" / "dataset" / "data.csv").write_text("mine\n")
+    before = _tree(project)
+    code = train_main(["reproduce", "--out", "u", "--seeds", "1", "--timesteps", "2048"])
+    err = capsys.readouterr().err
+    assert code == 2 and "Traceback" not in err and "data.csv" in err, err
+    assert _tree(project) == before
+
+
+def test_run_force_replaces_only_a_run_folder(
+    project: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["run", "--data", "build/edh", "--timesteps", "2048", "--out", "build/run"]
+    argv += ["--set", "hidden=[8]", "--set", "eval_every=1"]
+    assert train_main(argv) == 0
+    assert train_main([*argv, "--force"]) == 0
+    (project / "build" / "run" / "thesis.pdf").write_bytes(b"%PDF")
+    capsys.readouterr()
+    _refused(capsys, project, train_main, [*argv, "--force"], "thesis.pdf")
+
+
+def test_leftovers_of_a_killed_write_are_removed_and_only_those(
+    project: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    dead = 2**22 + 12345  # above the default pid_max: no process has it
+    ours = project / "build" / f".report.edh-tmp-{dead}-abcd"
+    ours.mkdir()
+    (ours / "features.png").write_bytes(b"half")
+    theirs = project / "build" / ".report.tmp-mine"
+    theirs.mkdir()
+    live = project / "build" / f".report.edh-tmp-{os.getpid()}-live"
+    live.mkdir()
+    assert codebook_main(["report", "build/edh", "--out", "build/report"]) == 0
+    assert not ours.exists() and theirs.is_dir() and live.is_dir()
+    assert clean_leftovers(project / "build" / "report") == []
