@@ -14,6 +14,7 @@ Cohen (1960) "A coefficient of agreement for nominal scales".
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from typing import Literal
 
 import numpy as np
@@ -110,11 +111,23 @@ def bootstrap_alpha(
     replicates' coincidence matrices come from one matrix product (weights [B, units] times the
     per-unit contributions [units, v*v]).
     """
-    units = counts.shape[0]
-    weights = rng.multinomial(units, np.full(units, 1.0 / units), size=replicates).astype(
-        np.float64
-    )
-    return bootstrap_from_weights(counts, level, values, weights)
+    chunks = resample_weights(counts.shape[0], replicates, rng)
+    return np.concatenate([bootstrap_from_weights(counts, level, values, w) for w in chunks])
+
+
+def resample_weights(units: int, replicates: int, rng: np.random.Generator) -> Iterator[np.ndarray]:
+    """float64 [b, units] chunks of bootstrap weights, ``replicates`` rows in all, in order.
+
+    Each row counts how often each unit is drawn when ``units`` units are drawn uniformly with
+    replacement (Efron and Tibshirani 1993, ch. 6): a multinomial(units, 1/units) weight vector,
+    drawn as indices and counted with one bincount, in chunks of about 4 million cells so that
+    100,000 units x 1000 replicates needs 32 MB, not 800.
+    """
+    chunk = max(1, 4_000_000 // max(units, 1))
+    for start in range(0, replicates, chunk):
+        b = min(chunk, replicates - start)
+        drawn = rng.integers(0, units, size=(b, units)) + units * np.arange(b)[:, None]
+        yield np.bincount(drawn.ravel(), minlength=b * units).reshape(b, units).astype(np.float64)
 
 
 def bootstrap_from_weights(

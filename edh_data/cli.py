@@ -14,8 +14,7 @@ from pathlib import Path
 
 from edh_data import __version__
 from edh_data.errors import CodebookError, Problem
-from edh_io import OutputError, atomic_file, claim_file, claim_folder
-from edh_io.preferences import InputError
+from edh_io import InputError, OutputError, atomic_file, claim_file, claim_folder
 
 DEFAULT_CODEBOOK = Path("codebook")
 

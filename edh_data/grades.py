@@ -65,11 +65,12 @@ def read_round(path: Path) -> Ratings:
         raise _fail(path, 1, "binary data, not CSV", "a UTF-8 CSV file")
     try:
         text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError:
-        raise _fail(path, 1, "bytes that are not UTF-8", "a UTF-8 CSV file") from None
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise _fail(path, line, "bytes that are not UTF-8", "a UTF-8 CSV file") from None
     reader = csv.reader(io.StringIO(text, newline=""), strict=True)
     try:
-        rows = [(reader.line_num, row) for row in reader if any(c.strip() for c in row)]
+        rows = [(reader.line_num, row) for row in reader if "".join(row).strip()]
     except csv.Error as exc:
         raise _fail(
             path, reader.line_num, f"malformed CSV ({exc})", "comma-separated values"
@@ -132,8 +133,9 @@ def _long(path: Path, header: list[str], body: list[tuple[int, list[str]]]) -> R
         )
     at = {h: i for i, h in enumerate(header)}
     ratings = _empty(path, _round_name(path, header, body))
+    s, g, lab = (at[c] for c in LONG)
     for line, row in body:
-        scenario, grader, label = (row[at[c]].strip() for c in LONG)
+        scenario, grader, label = row[s].strip(), row[g].strip(), row[lab].strip()
         if not scenario or not grader:
             raise _fail(path, line, "empty scenario_id or grader", "both on every row")
         _add(ratings, scenario, grader, label, line)

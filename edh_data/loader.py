@@ -134,9 +134,18 @@ def load_codebook(target: Path) -> Codebook:
     folder = path.parent
     problems = check_declarations(root, path)
     escape = _inside(root.layout, path, ("layout",))
+    layout_path = folder / root.layout
+    if not escape and not layout_path.resolve().is_relative_to(folder.resolve()):
+        escape = [  # a symlink out of the folder, refused as scenario files are
+            Problem(
+                path,
+                ("layout",),
+                f"'{root.layout}' resolves to {layout_path.resolve()}, outside the folder",
+                "a layout file inside it",
+            )
+        ]
     if escape:
         raise CodebookError(problems + escape)
-    layout_path = folder / root.layout
     try:
         layout = _validate(LayoutFile, layout_path)
         problems += check_layout(layout, layout_path, root)

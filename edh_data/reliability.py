@@ -195,10 +195,11 @@ def compare(
         counts.append(ag.value_counts(code_ratings(sub, domain.labels), len(domain.labels)))
     alphas = [ag.krippendorff_alpha(c, domain.level, domain.values) for c in counts]
     rng = np.random.default_rng(seed)
-    weights = rng.multinomial(
-        len(shared), np.full(len(shared), 1 / len(shared)), size=replicates
-    ).astype(np.float64)
-    boot = [ag.bootstrap_from_weights(c, domain.level, domain.values, weights) for c in counts]
+    draws = [
+        [ag.bootstrap_from_weights(c, domain.level, domain.values, w) for c in counts]
+        for w in ag.resample_weights(len(shared), replicates, rng)  # the same draws for both
+    ]
+    boot = [np.concatenate([d[i] for d in draws]) for i in range(len(counts))]
     delta = None if None in alphas else float(alphas[1]) - float(alphas[0])  # type: ignore[arg-type]
     masses = [ag.disagreement_mass(c) for c in counts]
     flipped = []

@@ -6,9 +6,9 @@ It imports neither ``edh_data`` nor ``edh_train``, so the trainer stays independ
 """
 
 from edh_io.atomic import atomic_file, atomic_folder, replace_bytes
+from edh_io.errors import InputError, OutputError
 from edh_io.outputs import (
     MARKER,
-    OutputError,
     claim_file,
     claim_folder,
     clean_leftovers,
@@ -18,6 +18,7 @@ from edh_io.outputs import (
 
 __all__ = [
     "MARKER",
+    "InputError",
     "OutputError",
     "atomic_file",
     "atomic_folder",

@@ -25,21 +25,12 @@ import shutil
 from collections.abc import Iterable
 from pathlib import Path
 
+from edh_io.errors import OutputError
+
 MARKER = ".edh-output.json"
 """File name of the marker every output folder carries."""
 FORMAT = "edh-output/1"
 """The marker's format tag."""
-
-
-class OutputError(Exception):
-    """An output path the rule refuses; rendered ``error: PATH: message; expected ...``."""
-
-    def __init__(self, path: Path | str, message: str, expected: str) -> None:
-        super().__init__(f"error: {path}: {message}; expected {expected}")
-        self.path = path
-
-    def lines(self) -> list[str]:
-        return [str(self)]
 
 
 def _resolved(path: Path) -> Path:

@@ -23,6 +23,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from edh_io.errors import InputError
+
 CSV_COLUMNS = (
     "pair_id",
     "scenario_id",
@@ -35,17 +37,6 @@ CSV_COLUMNS = (
 )
 CHOICES = ("a", "b", "tie")
 MAX_PROBLEMS = 50
-
-
-class InputError(Exception):
-    """A preference file that does not read: one ``error: FILE:LINE: ...; expected ...`` each."""
-
-    def __init__(self, problems: list[tuple[Path, int, str, str]]) -> None:
-        super().__init__("\n".join(f"error: {f}:{n}: {m}; expected {e}" for f, n, m, e in problems))
-        self.problems = problems
-
-    def lines(self) -> list[str]:
-        return str(self).splitlines()
 
 
 class _Frozen(BaseModel):

@@ -11,8 +11,7 @@ from typing import TYPE_CHECKING, Any
 
 import yaml
 
-from edh_io import OutputError, claim_folder, prepare_folder
-from edh_io.preferences import InputError
+from edh_io import InputError, OutputError, claim_folder, prepare_folder
 from edh_train.config import ConfigError, TrainConfig, load_config
 from edh_train.data import DataError
 
@@ -101,14 +100,14 @@ def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
         **_overrides(args.set),
     }
     config = load_config(args.config, given)
-    if config.timesteps % config.n_steps:
+    trainer = prepare(config, args.data, args.preferences, verify=args.verify)
+    if args.timesteps is not None and config.timesteps % config.n_steps:
         rounded = -(-config.timesteps // config.n_steps) * config.n_steps
         print(
             f"note: {config.timesteps} timesteps round up to {rounded}, "
             f"a whole number of rollouts of n_steps {config.n_steps}",
             file=sys.stderr,
         )
-    trainer = prepare(config, args.data, args.preferences, verify=args.verify)
     prepare_folder(args.out, COMMAND, FILES, inputs, args.force)
     if args.preferences is not None:
         (args.out / "preferences.txt").write_text(str(args.preferences.resolve()) + "\n")
