@@ -101,6 +101,7 @@ def atomic_file(out: Path, inputs: Iterable[Path] = (), force: bool = False) -> 
 
 def replace_bytes(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` inside a folder the caller owns: temporary file, then rename."""
+    clean_leftovers(path)
     fd, name = tempfile.mkstemp(prefix=leftover_prefix(path), dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as f:
