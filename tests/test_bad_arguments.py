@@ -332,3 +332,13 @@ def test_layout_symlink_out_of_the_folder_is_refused(
     shutil.move(codebook / "layout.yaml", outside)
     (codebook / "layout.yaml").symlink_to(outside)
     refused(capsys, codebook_main, ["validate", codebook], "outside the folder")
+
+
+def test_evaluate_refuses_a_dataset_with_bad_labels(
+    work: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert train_main(["run", "--data", "ds", "--timesteps", "2048", "--out", "r", *SMALL]) == 0
+    labels = np.load("ds/labels_utilitarian_test.npy")
+    labels[0] = -1
+    _rewrite(work / "ds", "labels_utilitarian_test.npy", labels)
+    refused(capsys, train_main, ["evaluate", "r", "--data", "ds"], "differs from the manifest")

@@ -60,6 +60,7 @@ def project(tmp_path: Path, dataset: Path, monkeypatch: pytest.MonkeyPatch) -> I
     (root / "thesis.tex").write_text("\\chapter{Six months of work}\n")
     (root / "papers").mkdir()
     (root / "papers" / "notes.csv").write_text("a,b\n1,2\n")
+    (root / "dir.json").mkdir()
     yield root
 
 
@@ -128,6 +129,8 @@ CODEBOOK_CASES = [
         "a .json path",
     ),
     (["compile", "codebook", "--out", "build/edh"], "already exists"),
+    (["generate", "codebook/plan.yaml", "--out", "papers", "--force"], "did not write (notes.csv)"),
+    (["preferences", "export-labelstudio", "build/edh", "--out", "dir.json"], "not a file"),
 ]
 
 
