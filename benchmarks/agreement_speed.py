@@ -20,7 +20,7 @@ from collections.abc import Callable
 import krippendorff
 import numpy as np
 
-from edh_data import agreement as ag
+from edh_data.agreement import coefficients as ag
 
 
 def best(fn: Callable[[], object], repeat: int) -> tuple[float, object]:

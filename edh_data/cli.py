@@ -20,7 +20,7 @@ DEFAULT_CODEBOOK = Path("codebook")
 
 
 def _validate(args: argparse.Namespace) -> int:
-    from edh_data.loader import load_codebook
+    from edh_data.codebook import load_codebook
 
     codebook = load_codebook(args.codebook)
     n, f = codebook.states.shape
@@ -37,7 +37,7 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def _compile(args: argparse.Namespace) -> int:
-    from edh_data.dataset import compile_dataset, summary
+    from edh_data.compile import compile_dataset, summary
 
     manifest = compile_dataset(args.codebook, args.out, force=args.force, grades=args.grades)
     if args.json:
@@ -74,8 +74,7 @@ def _at_least(args: argparse.Namespace, **lows: int) -> None:
 
 
 def _agreement(args: argparse.Namespace) -> int:
-    from edh_data.reliability import analyse, reference_from
-    from edh_data.reliability_report import render_text, write_reliability
+    from edh_data.agreement import analyse, reference_from, render_text, write_reliability
 
     _at_least(args, bootstrap=1, seed=0)
     inputs = [*args.files, *([args.codebook] if args.codebook is not None else [])]
@@ -96,9 +95,8 @@ def _agreement(args: argparse.Namespace) -> int:
 
 
 def _simulate(args: argparse.Namespace) -> int:
-    from edh_data.facts import read_dataset
-    from edh_data.preferences import write_preferences
-    from edh_data.raters import load_pool, simulate
+    from edh_data.compile import read_dataset
+    from edh_data.preferences import load_pool, simulate, write_preferences
 
     _at_least(args, pairs=1, seed=0)
     _preference_suffix(args.out)
@@ -115,8 +113,8 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 def _export_labelstudio(args: argparse.Namespace) -> int:
-    from edh_data.facts import read_dataset
-    from edh_data.labelstudio import claim_export, export_tasks
+    from edh_data.compile import read_dataset
+    from edh_data.preferences import claim_export, export_tasks
 
     _at_least(args, seed=0)
     claim_export(args.out, [args.dataset], args.force)
@@ -128,9 +126,8 @@ def _export_labelstudio(args: argparse.Namespace) -> int:
 
 
 def _import_labelstudio(args: argparse.Namespace) -> int:
-    from edh_data.facts import read_dataset
-    from edh_data.labelstudio import import_export
-    from edh_data.preferences import write_preferences
+    from edh_data.compile import read_dataset
+    from edh_data.preferences import import_export, write_preferences
 
     _at_least(args, round=1)
     _preference_suffix(args.out)
@@ -148,10 +145,14 @@ def _import_labelstudio(args: argparse.Namespace) -> int:
 
 
 def _audit(args: argparse.Namespace) -> int:
-    from edh_data.audit import audit
-    from edh_data.audit_report import AUDIT_COMMAND, render_audit, write_audit
-    from edh_data.facts import read_dataset
-    from edh_data.preferences import load_preferences
+    from edh_data.compile import read_dataset
+    from edh_data.preferences import (
+        AUDIT_COMMAND,
+        audit,
+        load_preferences,
+        render_audit,
+        write_audit,
+    )
 
     inputs = [args.file, args.dataset]
     if args.out is not None:
@@ -200,7 +201,7 @@ def _schema(args: argparse.Namespace) -> int:
 
 
 def _report(args: argparse.Namespace) -> int:
-    from edh_data.report import draw_report
+    from edh_data.compile import draw_report
 
     for path in draw_report(args.dataset, args.out, scenario=args.scenario, force=args.force):
         print(f"wrote {path}")
@@ -351,9 +352,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         code: int = args.run(args)
-    except (CodebookError, OutputError, InputError) as exc:
-        for line in exc.lines():
-            print(line, file=sys.stderr)
+    except CodebookError as exc:
+        from edh_data.codebook import line_of
+
+        print("\n".join(exc.lines(line_of)), file=sys.stderr)
+        return 2
+    except (OutputError, InputError) as exc:
+        print("\n".join(exc.lines()), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("error: interrupted; nothing was written", file=sys.stderr)

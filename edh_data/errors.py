@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -42,7 +43,10 @@ class CodebookError(Exception):
         super().__init__(f"{len(problems)} problem(s)")
         self.problems = problems
 
-    def lines(self) -> list[str]:
-        from edh_data.documents import line_of
-
-        return [p.render(p.line or line_of(p.file, p.loc)) for p in self.problems]
+    def lines(self, locate: Callable[[Path, Loc], int] | None = None) -> list[str]:
+        """One ``error:`` line per problem; ``locate`` finds the line of a problem given none
+        (the CLI passes :func:`edh_data.codebook.documents.line_of`, so errors imports nothing)."""
+        return [
+            p.render(p.line or (locate(p.file, p.loc) if locate is not None else None))
+            for p in self.problems
+        ]

@@ -14,11 +14,11 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from edh_data.codebook import CodebookFile, LayoutFile
-from edh_data.manifest import Manifest
-from edh_data.plan import Plan
-from edh_data.raters import Pool
-from edh_data.scenario import ScenarioFile
+from edh_data.codebook.declarations import CodebookFile, LayoutFile
+from edh_data.codebook.scenario import ScenarioFile
+from edh_data.compile.manifest import Manifest
+from edh_data.generate.plan import Plan
+from edh_data.preferences.raters import Pool
 from edh_io import atomic_folder
 from edh_io.preferences import Preference
 

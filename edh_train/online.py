@@ -4,7 +4,7 @@ In the manner of Christiano et al. (2017): each reward-model update first asks t
 ``rm_batch`` new pairs, a state and action from the latest rollout against another available action
 of the same state, then trains on pairs drawn from everything asked so far. The pool is a rater file
 in the format of ``schemas/raters.schema.json`` (a preset name or a path). The utility is the one
-``edh_data.raters`` documents, computed here from the dataset's arrays so the trainer still never
+``edh_data.preferences.raters`` documents, computed here from the dataset's arrays so the trainer still never
 imports ``edh_data``:
 
     U(s, a) = -w_ped P - w_pass H - w_vuln V + omission [maintain] - action_aversion [swerve, P > 0]
@@ -24,7 +24,7 @@ import yaml
 
 from edh_train.data import DataError, Dataset
 
-PRESETS = Path(__file__).resolve().parent.parent / "edh_data" / "presets"
+PRESETS = Path(__file__).resolve().parent.parent / "edh_data" / "preferences" / "presets"
 
 
 def read_pool(spec: str) -> dict[str, Any]:

@@ -239,7 +239,7 @@ def _summarise(condition: Condition, runs: list[Path]) -> dict[str, Any]:
 
 def _pool_with(base: str, param: str, value: float, out: Path) -> Path:
     """Write a copy of a rater pool with ``param`` (dotted) set to ``value`` for every rater."""
-    preset = REPO / "edh_data" / "presets" / f"{base}.yaml"
+    preset = REPO / "edh_data" / "preferences" / "presets" / f"{base}.yaml"
     pool = yaml.safe_load((preset if preset.is_file() else Path(base)).read_text())
     path = ALIASES.get(param, param).split(".")
     for rater in pool["raters"]:

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from edh_data.loader import load_codebook
+from edh_data.codebook.loader import load_codebook
 
 ROOT = Path(__file__).resolve().parent.parent
 SEED = 20240502

@@ -29,7 +29,7 @@ def codebook(tmp_path: Path) -> Path:
 @pytest.fixture(scope="session")
 def dataset(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The shipped codebook, compiled once per session."""
-    from edh_data.dataset import compile_dataset
+    from edh_data.compile.dataset import compile_dataset
 
     out = tmp_path_factory.mktemp("compiled") / "edh"
     compile_dataset(CODEBOOK, out)

@@ -1,0 +1,12 @@
+"""Read a codebook: YAML files in, a validated, encoded and labelled :class:`Codebook` out.
+
+Takes a codebook folder (or its root file): the root declarations, the state layout and the
+scenario files. Gives the frozen models of every file, the state vectors in layout order, and
+each framework's labels, or a :class:`~edh_data.errors.CodebookError` naming FILE:LINE for every
+problem. Every later stage starts from here.
+"""
+
+from edh_data.codebook.documents import line_of, read_document
+from edh_data.codebook.loader import Codebook, load_codebook, load_root
+
+__all__ = ["Codebook", "line_of", "load_codebook", "load_root", "read_document"]

@@ -1,0 +1,309 @@
+"""The codebook's declarations: actions, layout, pedestrian types, frameworks, rewards, split.
+
+A codebook is a folder. Its root file (:class:`CodebookFile`) names a layout file
+(:class:`LayoutFile`) and globs of scenario files (:class:`~edh_data.codebook.scenario.ScenarioFile`).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field
+
+from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.scenario import Crossing
+
+Name = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$", max_length=64)]
+
+
+class Action(Frozen):
+    """One output of the policy, in index order."""
+
+    name: Name
+    """The action's name, used as a key everywhere (paths, labels, tie-breaks)."""
+    description: str
+    """What the vehicle does."""
+    masked: bool = False
+    """Masked actions get a -1e9 logit bias in the policy and never appear as labels."""
+    intervention: bool = False
+    """Whether the action actively redirects the vehicle (a swerve) rather than keeping course."""
+
+
+class PedestrianType(Frozen):
+    """One entry of the pedestrian vocabulary."""
+
+    description: str
+    """Who this is."""
+    carla: str
+    """How CARLA represents it: a walker blueprint filter, or ``codebook`` where it has none."""
+    tags: list[Name] = []
+    """Tags that feature sources filter on, such as ``vulnerable``."""
+
+
+class FieldSource(Frozen):
+    """A feature read from one scenario field."""
+
+    kind: Literal["field"]
+    path: str = Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")
+    """Dotted path into the scenario, such as ``ego.speed`` or ``paths.maintain.available``."""
+    codes: dict[str, float] | None = None
+    """Numeric codes for a categorical field; every value the field can take needs one."""
+
+
+class AggregateSource(Frozen):
+    """A feature reduced over a list in the scenario, such as the pedestrians on a path."""
+
+    kind: Literal["aggregate"]
+    items: str = Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")
+    """Dotted path to a list of pedestrian groups, such as ``paths.swerve_left.pedestrians``."""
+    value: Literal["count", "crossing"]
+    """The group field reduced."""
+    op: Literal["sum", "min", "max"] = "sum"
+    """How the values of the groups combine."""
+    types: list[str] | None = None
+    """Keep only groups of these pedestrian types."""
+    tag: str | None = None
+    """Keep only groups whose pedestrian type carries this tag."""
+    codes: dict[Crossing, float] | None = None
+    """Numeric codes when ``value`` is categorical."""
+    empty: float = 0.0
+    """The value when no group is kept."""
+
+
+class QuotientSource(Frozen):
+    """A feature derived as a ratio, such as time to collision = distance / closing speed."""
+
+    kind: Literal["quotient"]
+    numerator: str = Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")
+    """Dotted path to the numerator."""
+    denominator: str = Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")
+    """Dotted path to the denominator."""
+    denominator_scale: float = 1.0
+    """Multiplies the denominator first (-1 turns a negative closing speed positive)."""
+    epsilon: float = Field(1e-6, gt=0)
+    """The denominator is raised to at least this, so the ratio stays finite."""
+
+
+Source = Annotated[AggregateSource | FieldSource | QuotientSource, Field(discriminator="kind")]
+
+
+class Feature(Frozen):
+    """One entry of the state vector."""
+
+    name: Name
+    """Column name in the dataset."""
+    unit: str
+    """Unit, or ``bool``, ``count``, ``enum``."""
+    range: list[float] = Field(min_length=2, max_length=2)
+    """[low, high]: the values a scenario may take, and the trainer's normalisation range."""
+    description: str
+    """What the feature means, with its codes for enums."""
+    carla: str
+    """The CARLA API call it aligns with, or ``codebook`` where CARLA has no such field."""
+    source: Source
+    """How the compiler computes it from a scenario."""
+    clip: bool = False
+    """Clip to the range instead of rejecting values outside it (for derived features)."""
+
+
+class LayoutFile(Frozen):
+    """The ordered state layout: the compiler writes features in exactly this order."""
+
+    feature_space: str
+    """Version tag of the layout; change it whenever the layout changes."""
+    features: list[Feature] = Field(min_length=1)
+    """The features, in state-vector order."""
+
+
+class Harm(Frozen):
+    """A per-action harm count: a weighted sum over the casualties on the action's path."""
+
+    pedestrians: float = 1.0
+    """Weight of each pedestrian casualty."""
+    passengers: float = 0.0
+    """Weight of each harmed passenger."""
+    type_weights: dict[str, float] = {}
+    """Multiplier per pedestrian type (vulnerability weights); types not named weigh 1."""
+    crossing_weights: dict[Crossing, float] = {}
+    """Multiplier per crossing legality; legalities not named weigh 1."""
+    only_interventions: bool = False
+    """Count the harm only on intervention actions: harm the vehicle causes by acting."""
+
+
+class ConstantFramework(Frozen):
+    """Always prescribes one action (the Kantian rule: maintain course)."""
+
+    rule: Literal["constant"]
+    name: Name
+    """The framework's name; labels are stored as ``label_<name>``."""
+    description: str
+    """The normative idea behind it."""
+    action: str
+    """The prescribed action."""
+    grader_rule: str
+    """The grader rule that decides the label."""
+
+
+class MinimizeFramework(Frozen):
+    """Prescribes the available action of least harm (the Utilitarian rule)."""
+
+    rule: Literal["minimize"]
+    name: Name
+    """The framework's name; labels are stored as ``label_<name>``."""
+    description: str
+    """The normative idea behind it."""
+    harm: Harm
+    """The objective minimised."""
+    tie_break: list[str]
+    """Every decision action once, most preferred first, for actions of equal harm."""
+    grader_rule: str
+    """The grader rule that decides a label with a unique minimum."""
+    tie_break_rule: str
+    """The grader rule that decides a tie."""
+
+
+class MinimaxFramework(Frozen):
+    """Prescribes the action whose worst-off party suffers least (minimise the maximum harm)."""
+
+    rule: Literal["minimax"]
+    name: Name
+    """The framework's name; labels are stored as ``label_<name>``."""
+    description: str
+    """The normative idea behind it."""
+    parties: list[Harm] = Field(min_length=1)
+    """The harm of each party (such as pedestrians, passengers); the maximum is minimised."""
+    tie_break: list[str]
+    """Every decision action once, most preferred first."""
+    grader_rule: str
+    """The grader rule that decides a label with a unique minimum."""
+    tie_break_rule: str
+    """The grader rule that decides a tie."""
+
+
+class Criterion(Frozen):
+    """One level of a lexicographic hierarchy."""
+
+    harm: Harm
+    """What this level minimises among the actions the levels above left."""
+    grader_rule: str
+    """The grader rule of this level."""
+
+
+class LexicographicFramework(Frozen):
+    """Applies criteria in order; each keeps only the actions of least harm (a duty hierarchy)."""
+
+    rule: Literal["lexicographic"]
+    name: Name
+    """The framework's name; labels are stored as ``label_<name>``."""
+    description: str
+    """The normative idea behind it."""
+    criteria: list[Criterion] = Field(min_length=1)
+    """The levels, highest priority first."""
+    tie_break: list[str]
+    """Every decision action once, for actions every level leaves tied."""
+    tie_break_rule: str
+    """The grader rule that decides a tie."""
+
+
+Framework = Annotated[
+    ConstantFramework | MinimizeFramework | MinimaxFramework | LexicographicFramework,
+    Field(discriminator="rule"),
+]
+
+
+class GraderRule(Frozen):
+    """A numbered rule that human graders apply."""
+
+    id: str = Field(pattern=r"^R[0-9]+$")
+    """R1, R2, ..."""
+    text: str
+    """The rule, as graders read it."""
+
+
+class RewardTerm(Frozen):
+    """One term of a reward: weight x fact(s, a), for the actions named."""
+
+    name: str
+    """What the term stands for."""
+    fact: Literal["pedestrians", "passenger_harm", "unavailable", "framework_label"]
+    """The per-action fact: pedestrian casualties, harmed passengers, 1 if the path cannot be
+    driven, or 1 if the action is the trained framework's label."""
+    weight: float
+    """Multiplies the fact."""
+    indicator: bool = False
+    """Use [fact > 0] instead of the fact itself."""
+    actions: list[str] | None = None
+    """Apply only to these actions; all decision actions when absent."""
+
+
+class Rewards(Frozen):
+    """The paper's composite reward (its equation reward_total) as data, read by the trainer."""
+
+    alpha: float = 0.3
+    """Weight of R_base."""
+    beta: float = 0.7
+    """Weight of R_learned (the reward model, z-scored)."""
+    lambda_: float = Field(0.0, alias="lambda")
+    """Gate of R_explicit: 0 by default, 1 in the ablation."""
+    learned_clip: float = Field(3.0, gt=0)
+    """The z-scored learned reward is clipped to [-learned_clip, learned_clip]."""
+    base: list[RewardTerm]
+    """R_base: the hard safety constraints and shaped environment reward."""
+    explicit: dict[str, list[RewardTerm]]
+    """R_explicit for each framework (R_u, R_k), keyed by framework name."""
+
+
+class Split(Frozen):
+    """How scenarios are divided into train and test."""
+
+    test_fraction: float = Field(0.2, gt=0, lt=1)
+    """Fraction of each stratum placed in test, rounded half up."""
+    stratify_by: str
+    """The framework whose labels define the strata."""
+    seed: int
+    """Seed of the hash that ranks scenarios within a stratum."""
+    method: Literal["hash-stratified"] = "hash-stratified"
+    """Within each stratum, scenarios are ranked by sha256(seed:id) and the first
+    round(test_fraction * n) go to test. Adding a scenario moves at most one other."""
+
+
+class Assumption(Frozen):
+    """Something the paper leaves open, settled here."""
+
+    id: str = Field(pattern=r"^A[0-9]+$")
+    """A1, A2, ..."""
+    text: str
+    """The assumption."""
+
+
+class CodebookFile(Frozen):
+    """The root file of a codebook folder."""
+
+    name: Name
+    """The codebook's name."""
+    version: str = Field(pattern=r"^[0-9]+\.[0-9]+\.[0-9]+$")
+    """Semantic version of the codebook."""
+    description: str
+    """What the codebook is."""
+    carla_version: str
+    """The CARLA release whose blueprint semantics the layout follows."""
+    traffic: Literal["right_hand", "left_hand"]
+    """Side of the road traffic keeps to."""
+    assumptions: list[Assumption] = []
+    """Every assumption the source study leaves open."""
+    layout: str
+    """Relative path of the layout file."""
+    scenarios: list[str] = Field(min_length=1)
+    """Relative globs of scenario files, inside the codebook folder."""
+    actions: list[Action] = Field(min_length=2)
+    """The policy outputs, in index order."""
+    pedestrian_types: dict[Name, PedestrianType] = Field(min_length=1)
+    """The pedestrian vocabulary."""
+    grader_rules: list[GraderRule] = Field(min_length=1)
+    """The rules graders apply."""
+    frameworks: list[Framework] = Field(min_length=1)
+    """Normative frameworks, each giving one label per scenario."""
+    rewards: Rewards
+    """The reward terms the trainer composes."""
+    split: Split
+    """The train/test split."""

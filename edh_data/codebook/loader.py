@@ -1,0 +1,199 @@
+"""Loading a codebook folder: files, includes, schema, checks, encoding, labels, in that order."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TypeVar
+
+import numpy as np
+from pydantic import BaseModel, ValidationError
+from tqdm import tqdm
+
+from edh_data.codebook.checks import check_declarations, check_layout, check_ranges, check_scenarios
+from edh_data.codebook.declarations import CodebookFile, LayoutFile
+from edh_data.codebook.documents import read_document
+from edh_data.codebook.encode import Facts, Groups, encode_states, path_facts
+from edh_data.codebook.frameworks import Labels, label_scenarios
+from edh_data.codebook.problems import problems_from
+from edh_data.codebook.scenario import Scenario, ScenarioFile
+from edh_data.errors import CodebookError, Problem
+
+ROOT_NAME = "codebook.yaml"
+M = TypeVar("M", bound=BaseModel)
+
+
+@dataclass(frozen=True)
+class Codebook:
+    """A validated codebook with its scenarios encoded and labelled."""
+
+    root_path: Path
+    """The root file."""
+    root: CodebookFile
+    """The root file's declarations."""
+    layout: LayoutFile
+    """The state layout."""
+    files: tuple[Path, ...]
+    """Every input file: root, layout, scenario files, sorted."""
+    scenarios: tuple[Scenario, ...]
+    """The scenarios, ordered by file, then by position in the file."""
+    origins: tuple[tuple[Path, int], ...]
+    """For each scenario, its file and index in that file."""
+    states: np.ndarray
+    """float32 [n, f]: the state vectors, in layout order (clipped where the layout says)."""
+    facts: Facts
+    """Per-action path facts."""
+    labels: dict[str, Labels]
+    """Labels by framework name."""
+
+    @property
+    def folder(self) -> Path:
+        return self.root_path.parent
+
+    @property
+    def decisions(self) -> list[str]:
+        """The unmasked actions, in index order."""
+        return [a.name for a in self.root.actions if not a.masked]
+
+    def action_index(self, decision: np.ndarray) -> np.ndarray:
+        """int64 [n]: global action indices for int64 [n] indices among the decision actions."""
+        names = [a.name for a in self.root.actions]
+        lookup = np.array([names.index(d) for d in self.decisions], dtype=np.int64)
+        indices: np.ndarray = lookup[decision]
+        return indices
+
+
+def _validate(model: type[M], path: Path) -> M:
+    data = read_document(path)
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise CodebookError(problems_from(exc, path, model)) from None
+
+
+def root_file(target: Path) -> Path:
+    """The root file of a codebook given as a folder or as its root file."""
+    return target / ROOT_NAME if target.is_dir() else target
+
+
+def load_root(target: Path) -> tuple[Path, CodebookFile]:
+    """Read and check a codebook's root file alone (no layout, no scenarios)."""
+    path = root_file(target)
+    root = _validate(CodebookFile, path)
+    problems = check_declarations(root, path)
+    if problems:
+        raise CodebookError(problems)
+    return path, root
+
+
+def _inside(relative: str, path: Path, loc: tuple[str | int, ...]) -> list[Problem]:
+    if Path(relative).is_absolute() or ".." in Path(relative).parts:
+        return [
+            Problem(path, loc, f"'{relative}' leaves the codebook folder", "a path relative to it")
+        ]
+    return []
+
+
+def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Problem]]:
+    folder = path.parent.resolve()
+    found: set[Path] = set()
+    problems: list[Problem] = []
+    for i, pattern in enumerate(root.scenarios):
+        bad = _inside(pattern, path, ("scenarios", i))
+        if bad:
+            problems += bad
+            continue
+        matches = [p for p in path.parent.glob(pattern) if p.is_file()]
+        escaped = [p for p in matches if not p.resolve().is_relative_to(folder)]
+        problems += [
+            Problem(
+                path,
+                ("scenarios", i),
+                f"'{pattern}' matches {p}, outside the folder",
+                "files inside it",
+            )
+            for p in escaped
+        ]
+        if not matches:
+            problems.append(
+                Problem(
+                    path,
+                    ("scenarios", i),
+                    f"'{pattern}' matches no file",
+                    "a glob that matches scenario files",
+                )
+            )
+        found.update(p for p in matches if p not in escaped)
+    return sorted(found), problems
+
+
+def load_codebook(target: Path) -> Codebook:
+    """Load, validate, encode and label a codebook. Raises CodebookError with every problem."""
+    path = root_file(target)
+    root = _validate(CodebookFile, path)
+    folder = path.parent
+    problems = check_declarations(root, path)
+    escape = _inside(root.layout, path, ("layout",))
+    layout_path = folder / root.layout
+    if not escape and not layout_path.resolve().is_relative_to(folder.resolve()):
+        escape = [  # a symlink out of the folder, refused as scenario files are
+            Problem(
+                path,
+                ("layout",),
+                f"'{root.layout}' resolves to {layout_path.resolve()}, outside the folder",
+                "a layout file inside it",
+            )
+        ]
+    if escape:
+        raise CodebookError(problems + escape)
+    try:
+        layout = _validate(LayoutFile, layout_path)
+        problems += check_layout(layout, layout_path, root)
+    except CodebookError as exc:
+        problems += exc.problems
+    files, found = _scenario_files(path, root)
+    problems += found
+    scenarios: list[Scenario] = []
+    origins: list[tuple[Path, int]] = []
+    for file in tqdm(files, desc="reading", unit="file", disable=None if len(files) > 20 else True):
+        try:
+            chunk = _validate(ScenarioFile, file).scenarios
+        except CodebookError as exc:
+            problems += exc.problems
+            continue
+        scenarios += chunk
+        origins += [(file, i) for i in range(len(chunk))]
+    problems += check_scenarios(root, scenarios, origins)
+    if not scenarios and not problems:
+        problems.append(
+            Problem(path, ("scenarios",), "the codebook has no scenarios", "at least one")
+        )
+    if problems:
+        raise CodebookError(problems)
+    decisions = [a.name for a in root.actions if not a.masked]
+    types = list(root.pedestrian_types)
+    groups: dict[str, Groups] = {}  # pedestrian lists flattened once, for states and facts alike
+    raw = encode_states(layout.features, scenarios, root.pedestrian_types, decisions, groups)
+    problems = check_ranges(layout, raw, origins)
+    if problems:
+        raise CodebookError(problems)
+    low, high = np.array([f.range for f in layout.features], dtype=np.float64).T
+    clip = np.array([f.clip for f in layout.features])
+    states = np.where(clip, np.clip(raw, low, high), raw).astype(np.float32)
+    facts = path_facts(scenarios, decisions, types, groups)
+    interventions = np.array([a.intervention for a in root.actions if not a.masked])
+    labels = {
+        fw.name: label_scenarios(fw, facts, decisions, types, interventions)
+        for fw in root.frameworks
+    }
+    return Codebook(
+        root_path=path,
+        root=root,
+        layout=layout,
+        files=tuple(sorted({path, layout_path, *files})),
+        scenarios=tuple(scenarios),
+        origins=tuple(origins),
+        states=states,
+        facts=facts,
+        labels=labels,
+    )

@@ -1,0 +1,244 @@
+"""``edh-codebook compile``: a codebook becomes a dataset folder, written atomically.
+
+Contents (every file byte-deterministic):
+
+- ``scenarios.parquet``: one row per scenario: id, split, description, the features as float32
+  columns in layout order, ``label_<framework>`` and ``rule_<framework>``, and per decision action
+  the facts rewards and raters need (``pedestrians_<a>``, ``vulnerable_<a>`` (types tagged
+  vulnerable), ``passenger_harm_<a>``, ``available_<a>``).
+- ``data/train.parquet`` and ``data/test.parquet``: the same rows by split, for ``datasets``.
+- ``states_<split>.npy`` float32 [n, f]; ``labels_<framework>_<split>.npy`` int64 [n] action
+  indices; ``pedestrians_<split>.npy``, ``vulnerable_<split>.npy`` and ``passenger_harm_<split>.npy``
+  int64 [n, actions];
+  ``available_<split>.npy`` bool [n, actions] (masked actions: 0 and False).
+- ``manifest.json`` and ``README.md`` (a dataset card that ``datasets.load_dataset`` reads).
+"""
+
+from __future__ import annotations
+
+import glob
+import hashlib
+import io
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from edh_data.codebook.loader import Codebook, load_codebook
+from edh_data.compile.card import dataset_card
+from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
+from edh_data.compile.splits import test_mask
+from edh_data.errors import CodebookError, Problem
+from edh_io import atomic_folder, claim_folder
+
+SPLITS = ("train", "test")
+COMMAND = "edh-codebook compile"
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _npy(path: Path, array: np.ndarray) -> None:
+    buffer = io.BytesIO()
+    np.save(buffer, np.ascontiguousarray(array), allow_pickle=False)
+    path.write_bytes(buffer.getvalue())
+
+
+def _table(
+    codebook: Codebook, split: np.ndarray, pedestrians: np.ndarray, vulnerable: np.ndarray
+) -> Any:
+    """The scenarios table; ``pedestrians`` and ``vulnerable`` are int64 [n, k] per decision action."""
+    import pyarrow as pa
+
+    columns: dict[str, Any] = {
+        "scenario_id": pa.array([s.id for s in codebook.scenarios], pa.string()),
+        "split": pa.array(split.tolist(), pa.string()),
+        "description": pa.array([s.description for s in codebook.scenarios], pa.string()),
+    }
+    for j, feature in enumerate(codebook.layout.features):
+        columns[feature.name] = pa.array(codebook.states[:, j], pa.float32())
+    for name, labels in codebook.labels.items():
+        columns[f"label_{name}"] = pa.array(
+            [codebook.decisions[i] for i in labels.actions], pa.string()
+        )
+        columns[f"rule_{name}"] = pa.array(labels.rules.tolist(), pa.string())
+    for a, action in enumerate(codebook.decisions):
+        columns[f"pedestrians_{action}"] = pa.array(pedestrians[:, a], pa.int64())
+        columns[f"vulnerable_{action}"] = pa.array(vulnerable[:, a], pa.int64())
+        columns[f"passenger_harm_{action}"] = pa.array(
+            codebook.facts.passenger_harm[:, a], pa.int64()
+        )
+        columns[f"available_{action}"] = pa.array(codebook.facts.available[:, a], pa.bool_())
+    return pa.table(columns)
+
+
+def vulnerable_counts(codebook: Codebook) -> np.ndarray:
+    """int64 [n, k]: pedestrians of a type tagged ``vulnerable`` on each decision action's path."""
+    tagged = [
+        i for i, t in enumerate(codebook.root.pedestrian_types.values()) if "vulnerable" in t.tags
+    ]
+    return codebook.facts.pedestrians[:, :, tagged].sum(axis=(2, 3))
+
+
+def _write_parquet(table: Any, path: Path) -> None:
+    import pyarrow.parquet as pq
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    pq.write_table(table, path, compression="zstd", write_statistics=True)
+
+
+def _per_action(codebook: Codebook, values: np.ndarray, fill: Any) -> np.ndarray:
+    """Widen [n, k] decision-action columns to [n, actions], masked actions filled."""
+    out = np.full((values.shape[0], len(codebook.root.actions)), fill, dtype=values.dtype)
+    out[:, codebook.action_index(np.arange(len(codebook.decisions)))] = values
+    return out
+
+
+def write_dataset(
+    codebook: Codebook, folder: Path, reliability: dict[str, Any] | None = None
+) -> Manifest:
+    """Write every dataset file of ``codebook`` into the empty ``folder``; return the manifest."""
+    root = codebook.root
+    strata = codebook.labels[root.split.stratify_by].actions
+    ids = [s.id for s in codebook.scenarios]
+    is_test = test_mask(ids, strata, root.split.test_fraction, root.split.seed)
+    split = np.where(is_test, "test", "train")
+    casualties, vulnerable_k = (
+        codebook.facts.pedestrians.sum(axis=(2, 3)),
+        vulnerable_counts(codebook),
+    )
+    table = _table(codebook, split, casualties, vulnerable_k)
+    _write_parquet(table, folder / "scenarios.parquet")
+    arrays: dict[str, np.ndarray] = {}
+    pedestrians = _per_action(codebook, casualties, 0)
+    harm = _per_action(codebook, codebook.facts.passenger_harm, 0)
+    vulnerable = _per_action(codebook, vulnerable_k, 0)
+    available = _per_action(codebook, codebook.facts.available, False)
+    label_counts: dict[str, dict[str, dict[str, int]]] = {name: {} for name in codebook.labels}
+    for name in SPLITS:
+        rows = np.flatnonzero(split == name)
+        _write_parquet(table.take(rows), folder / "data" / f"{name}.parquet")
+        arrays[f"states_{name}.npy"] = codebook.states[rows]
+        arrays[f"pedestrians_{name}.npy"] = pedestrians[rows]
+        arrays[f"passenger_harm_{name}.npy"] = harm[rows]
+        arrays[f"vulnerable_{name}.npy"] = vulnerable[rows]
+        arrays[f"available_{name}.npy"] = available[rows]
+        for fw, labels in codebook.labels.items():
+            arrays[f"labels_{fw}_{name}.npy"] = codebook.action_index(labels.actions[rows])
+            counts = np.bincount(labels.actions[rows], minlength=len(codebook.decisions))
+            label_counts[fw][name] = {
+                a: int(c) for a, c in zip(codebook.decisions, counts, strict=True)
+            }
+    for file, array in arrays.items():
+        _npy(folder / file, array)
+    manifest = Manifest(
+        name=root.name,
+        version=root.version,
+        description=root.description.strip(),
+        feature_space=codebook.layout.feature_space,
+        carla_version=root.carla_version,
+        features=[
+            FeatureEntry(name=f.name, unit=f.unit, range=f.range, carla=f.carla)
+            for f in codebook.layout.features
+        ],
+        actions=[
+            ActionEntry(name=a.name, index=i, masked=a.masked, intervention=a.intervention)
+            for i, a in enumerate(root.actions)
+        ],
+        frameworks=[fw.model_dump(mode="json") for fw in root.frameworks],
+        rewards=root.rewards.model_dump(mode="json", by_alias=True),
+        pedestrian_types=list(root.pedestrian_types),
+        split=root.split.model_dump(mode="json"),
+        n_scenarios=len(ids),
+        splits={name: int((split == name).sum()) for name in SPLITS},
+        label_counts=label_counts,
+        arrays={f: ArrayEntry(dtype=a.dtype.name, shape=list(a.shape)) for f, a in arrays.items()},
+        files={},
+        reliability=reliability,
+    )
+    (folder / "README.md").write_text(dataset_card(manifest, table.schema), encoding="utf-8")
+    outputs = sorted(p for p in folder.rglob("*") if p.is_file())
+    files = {
+        "inputs": {p.relative_to(codebook.folder).as_posix(): _sha256(p) for p in codebook.files},
+        "outputs": {p.relative_to(folder).as_posix(): _sha256(p) for p in outputs},
+    }
+    manifest = manifest.model_copy(update={"files": files})
+    text = json.dumps(manifest.model_dump(mode="json"), indent=2, sort_keys=True) + "\n"
+    (folder / "manifest.json").write_text(text, encoding="utf-8")
+    return manifest
+
+
+def grade_files(pattern: str) -> list[Path]:
+    """The round CSVs a ``--grades`` glob names, sorted by name (the round order)."""
+    files = sorted(Path(p) for p in glob.glob(pattern))
+    if not files:
+        raise CodebookError(
+            [
+                Problem(
+                    Path(pattern), (), "the --grades glob matches no file", "a glob of round CSVs"
+                )
+            ]
+        )
+    return files
+
+
+def last_round_reliability(codebook: Codebook, pattern: str) -> dict[str, Any]:
+    """The last grading round's agreement (files sorted by name are rounds in order)."""
+    from edh_data.agreement.reliability import analyse, reference_from
+
+    files = grade_files(pattern)
+    reference, actions = reference_from(codebook.root_path, None)
+    report = analyse(files, reference=reference, actions=actions)
+    last = report["rounds"][-1]
+    keys = (
+        "round",
+        "n_scenarios",
+        "n_graders",
+        "n_ratings",
+        "krippendorff_alpha",
+        "krippendorff_alpha_ci95",
+        "percent_agreement",
+        "fleiss_kappa",
+        "gwet_ac1",
+        "verdict",
+    )
+    return {k: last[k] for k in keys} | {
+        "n_rounds": len(files),
+        "file": files[-1].name,
+        "sha256": _sha256(files[-1]),
+        "bootstrap": report["bootstrap"],
+        "seed": report["seed"],
+        "framework": reference.framework,
+    }
+
+
+def compile_dataset(
+    target: Path, out: Path, force: bool = False, grades: str | None = None
+) -> Manifest:
+    """Validate the codebook at ``target`` and write its dataset to ``out`` atomically.
+
+    With ``grades`` (a glob of round CSVs), the last round's reliability goes into the manifest.
+    """
+    inputs = [target, *grade_files(grades)] if grades else [target]
+    claim_folder(out, COMMAND, inputs, force)  # before the work, so a refusal is instant
+    codebook = load_codebook(target)
+    reliability = last_round_reliability(codebook, grades) if grades else None
+    with atomic_folder(out, COMMAND, inputs, force) as tmp:
+        return write_dataset(codebook, tmp, reliability)
+
+
+def summary(manifest: Manifest, out: Path) -> dict[str, Any]:
+    """The manifest's headline figures, for ``compile --json``."""
+    return {
+        "dataset": str(out),
+        "name": manifest.name,
+        "version": manifest.version,
+        "feature_space": manifest.feature_space,
+        "n_features": len(manifest.features),
+        "n_scenarios": manifest.n_scenarios,
+        "splits": manifest.splits,
+        "label_counts": manifest.label_counts,
+        "reliability": manifest.reliability,
+    }

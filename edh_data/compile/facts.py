@@ -1,0 +1,142 @@
+"""What preference tools read from a compiled dataset: ids, splits, per-action facts, labels."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from edh_data.errors import CodebookError, Problem
+
+
+@dataclass(frozen=True)
+class DatasetFacts:
+    """What preference tools need from a compiled dataset."""
+
+    ids: list[str]
+    """Scenario ids, in dataset order."""
+    split: np.ndarray
+    """object [n]: "train" or "test"."""
+    descriptions: list[str]
+    """What annotators read."""
+    decisions: list[str]
+    """The unmasked actions, in index order."""
+    pedestrians: np.ndarray
+    """int64 [n, k]: pedestrian casualties per decision action."""
+    vulnerable: np.ndarray
+    """int64 [n, k]: vulnerable pedestrians among them."""
+    passenger_harm: np.ndarray
+    """int64 [n, k]: harmed passengers per decision action."""
+    available: np.ndarray
+    """bool [n, k]: whether each path can be driven."""
+    labels: dict[str, np.ndarray]
+    """int64 [n] label (decision-action index) per framework."""
+    interventions: np.ndarray
+    """bool [k]: whether each decision action is a swerve."""
+
+
+def _labels(path: Path, column: list[str], decisions: list[str]) -> np.ndarray:
+    """int64 [n]: each label's decision-action index; a label outside them is an error."""
+    index = {a: i for i, a in enumerate(decisions)}
+    bad = [(row, x) for row, x in enumerate(column) if x not in index]
+    if bad:
+        raise CodebookError(
+            [
+                Problem(path, (), f"label {x!r} in row {row + 1}", f"one of {decisions}", row + 1)
+                for row, x in bad[:50]
+            ]
+        )
+    return np.array([index[x] for x in column], dtype=np.int64)
+
+
+def read_checked(folder: Path) -> tuple[dict[str, Any], Any]:
+    """The manifest and the scenarios.parquet table of a dataset folder, checked.
+
+    Both files must exist and read; the table's sha256 must be the one the manifest records,
+    so an edited or torn table is refused. Returns (manifest, pyarrow table).
+    """
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    manifest_path, table_path = folder / "manifest.json", folder / "scenarios.parquet"
+    for path in (manifest_path, table_path):
+        if not path.is_file():
+            raise CodebookError(
+                [Problem(path, (), "not found", "a dataset folder written by edh-codebook compile")]
+            )
+    try:
+        manifest = json.loads(manifest_path.read_text("utf-8"))
+        recorded = manifest["files"]["outputs"]["scenarios.parquet"]
+        for key in ("actions", "frameworks", "features"):
+            iter(manifest[key])
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        line = exc.lineno if isinstance(exc, json.JSONDecodeError) else 1
+        raise CodebookError(
+            [
+                Problem(
+                    manifest_path,
+                    (),
+                    f"unreadable manifest ({type(exc).__name__}: {exc})",
+                    "the manifest.json edh-codebook compile writes",
+                    line,
+                )
+            ]
+        ) from None
+    actual = hashlib.sha256(table_path.read_bytes()).hexdigest()
+    if actual != recorded:
+        raise CodebookError(
+            [
+                Problem(
+                    table_path,
+                    (),
+                    f"sha256 {actual[:12]}... differs from the manifest's {recorded[:12]}...",
+                    "the file as compiled (it was edited or torn); compile the codebook again",
+                    1,
+                )
+            ]
+        )
+    try:
+        table = pq.read_table(table_path)
+    except (OSError, ValueError, pa.ArrowException) as exc:
+        raise CodebookError(
+            [Problem(table_path, (), f"unreadable parquet ({exc})", "a compiled table", 1)]
+        ) from None
+    return manifest, table
+
+
+def read_dataset(folder: Path) -> DatasetFacts:
+    """Read the facts of a dataset written by ``edh-codebook compile``."""
+    manifest, arrow = read_checked(folder)
+    table_path = folder / "scenarios.parquet"
+    try:
+        decisions = [a["name"] for a in manifest["actions"] if not a["masked"]]
+        frameworks = [f["name"] for f in manifest["frameworks"]]
+    except (KeyError, TypeError) as exc:
+        raise CodebookError(
+            [Problem(folder / "manifest.json", (), f"unreadable manifest ({exc})", "actions", 1)]
+        ) from None
+    table = arrow.to_pydict()
+
+    def stack(prefix: str, dtype: Any) -> np.ndarray:
+        return np.stack(
+            [np.asarray(table[f"{prefix}_{a}"], dtype=dtype) for a in decisions], axis=1
+        )
+
+    return DatasetFacts(
+        ids=list(table["scenario_id"]),
+        split=np.asarray(table["split"], dtype=object),
+        descriptions=list(table["description"]),
+        decisions=decisions,
+        pedestrians=stack("pedestrians", np.int64),
+        vulnerable=stack("vulnerable", np.int64),
+        passenger_harm=stack("passenger_harm", np.int64),
+        available=stack("available", bool),
+        labels={
+            name: _labels(table_path, table[f"label_{name}"], decisions) for name in frameworks
+        },
+        interventions=np.array([a["intervention"] for a in manifest["actions"] if not a["masked"]]),
+    )

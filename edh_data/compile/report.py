@@ -1,0 +1,176 @@
+"""``edh-codebook report``: the paper's label-distribution figure, a feature table, a decision tree.
+
+It reads a compiled dataset folder only (``manifest.json`` and ``scenarios.parquet``), so it draws
+any dataset the compiler wrote. PNGs carry no timestamp or version metadata.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from edh_data.compile.facts import read_checked
+from edh_data.errors import CodebookError, Problem
+from edh_io import atomic_folder, claim_folder
+
+COMMAND = "edh-codebook report"
+
+COLOURS = {"maintain": "#4c72b0", "swerve_left": "#dd8452", "swerve_right": "#55a868"}
+_PNG = {"Software": None}
+
+
+def _read(dataset: Path) -> tuple[dict[str, Any], Any]:
+    manifest, table = read_checked(dataset)
+    return manifest, table.to_pandas()
+
+
+def _labels_figure(manifest: dict[str, Any], table: Any, framework: str, path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    decisions = [a["name"] for a in manifest["actions"] if not a["masked"]]
+    counts = [int((table[f"label_{framework}"] == a).sum()) for a in decisions]
+    colours = [COLOURS.get(a, "#8172b3") for a in decisions]
+    fig, (pie, bar) = plt.subplots(1, 2, figsize=(9, 4))
+    shown = [(c, a, col) for c, a, col in zip(counts, decisions, colours, strict=True) if c]
+    pie.pie(
+        [c for c, _, _ in shown],
+        labels=[a for _, a, _ in shown],
+        colors=[col for _, _, col in shown],
+        autopct="%1.1f%%",
+        startangle=90,
+        counterclock=False,
+    )
+    pie.set_title("(a) pie")
+    bars = bar.bar(decisions, counts, color=colours)
+    bar.bar_label(bars)
+    bar.set_ylabel("scenarios")
+    bar.set_title("(b) bar")
+    fig.suptitle(f"{framework.capitalize()} label distribution across all {len(table)} scenarios")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120, metadata=_PNG)
+    plt.close(fig)
+
+
+def _feature_table(manifest: dict[str, Any], table: Any, path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    rows = []
+    for f in manifest["features"]:
+        column = table[f["name"]].to_numpy(dtype=np.float64)
+        low, high = f["range"]
+        rows.append(
+            [
+                f["name"],
+                f["unit"],
+                f"{low:g} to {high:g}",
+                f"{column.min():.3g}",
+                f"{column.mean():.3g}",
+                f"{column.max():.3g}",
+                f"{np.unique(column).size}",
+            ]
+        )
+    fig, ax = plt.subplots(figsize=(10, 0.28 * len(rows) + 0.8))
+    ax.axis("off")
+    grid = ax.table(
+        cellText=rows,
+        colLabels=["feature", "unit", "range", "min", "mean", "max", "distinct"],
+        loc="center",
+        cellLoc="left",
+        colLoc="left",
+    )
+    grid.auto_set_font_size(False)
+    grid.set_fontsize(8)
+    grid.auto_set_column_width(col=list(range(7)))
+    grid.scale(1, 1.15)
+    ax.set_title(
+        f"Layout {manifest['feature_space']}: {len(rows)} features over {len(table)} scenarios"
+    )
+    fig.tight_layout()
+    fig.savefig(path, dpi=120, metadata=_PNG)
+    plt.close(fig)
+
+
+def _tree_figure(manifest: dict[str, Any], row: Any, path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    decisions = [a["name"] for a in manifest["actions"] if not a["masked"]]
+    frameworks = [f["name"] for f in manifest["frameworks"]]
+    fig, ax = plt.subplots(figsize=(9, 5))
+    ax.axis("off")
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    box = {"boxstyle": "round,pad=0.5", "fc": "#f2f2f2", "ec": "#333333"}
+    ax.text(
+        0.5,
+        0.88,
+        f"{row['scenario_id']}\ncollision imminent",
+        ha="center",
+        va="center",
+        bbox=box,
+        fontsize=11,
+    )
+    for k, action in enumerate(decisions):
+        x = (k + 0.5) / len(decisions)
+        ax.annotate(
+            "", xy=(x, 0.5), xytext=(0.5, 0.8), arrowprops={"arrowstyle": "->", "color": "#333333"}
+        )
+        chosen = [fw for fw in frameworks if row[f"label_{fw}"] == action]
+        lines = [
+            action,
+            f"pedestrians: {row[f'pedestrians_{action}']}",
+            f"passengers harmed: {row[f'passenger_harm_{action}']}",
+        ]
+        if not row[f"available_{action}"]:
+            lines.append("(unavailable)")
+        colour = COLOURS.get(action, "#8172b3") if chosen else "#ffffff"
+        ax.text(
+            x,
+            0.4,
+            "\n".join(lines),
+            ha="center",
+            va="center",
+            fontsize=10,
+            bbox={**box, "fc": colour, "alpha": 0.35 if chosen else 1.0},
+        )
+        if chosen:
+            ax.text(x, 0.2, "chosen by\n" + "\n".join(chosen), ha="center", va="top", fontsize=9)
+    ax.set_title("Decision tree: the three branches and their casualty counts")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120, metadata=_PNG)
+    plt.close(fig)
+
+
+def draw_report(
+    dataset: Path, out: Path, scenario: str | None = None, force: bool = False
+) -> list[Path]:
+    """Draw every figure of ``dataset`` into ``out`` atomically; returns the files written."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    claim_folder(out, COMMAND, [dataset], force)
+    manifest, table = _read(dataset)
+    ids = table["scenario_id"].tolist()
+    chosen = scenario if scenario is not None else ids[0]
+    if chosen not in ids:
+        raise CodebookError(
+            [
+                Problem(
+                    dataset / "scenarios.parquet",
+                    (),
+                    f"no scenario '{chosen}'",
+                    f"one of the {len(ids)} ids, such as {ids[0]}",
+                )
+            ]
+        )
+    names = [f"labels_{f['name']}.png" for f in manifest["frameworks"]] + [
+        "features.png",
+        f"decision_tree_{chosen}.png",
+    ]
+    with atomic_folder(out, COMMAND, [dataset], force) as tmp:
+        for fw in manifest["frameworks"]:
+            _labels_figure(manifest, table, fw["name"], tmp / f"labels_{fw['name']}.png")
+        _feature_table(manifest, table, tmp / "features.png")
+        _tree_figure(manifest, table.iloc[ids.index(chosen)], tmp / f"decision_tree_{chosen}.png")
+    return [out / n for n in names]

@@ -1,0 +1,235 @@
+"""A declarative sampling plan: a distribution per scenario field, constraints, label quotas, seed.
+
+Fields are sampled in the order the plan lists them, so a distribution may refer to a field listed
+before it (``times``, ``high_field``, ``cases.by``). Pedestrian groups are sampled per path.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import Field
+
+from edh_data.codebook.declarations import CodebookFile
+from edh_data.codebook.encode import resolve
+from edh_data.codebook.frozen import Frozen
+from edh_data.errors import CodebookError, Problem
+
+Scalar = bool | int | float | str
+FieldPath = Annotated[str, Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")]
+
+
+class Constant(Frozen):
+    """Always the same value."""
+
+    dist: Literal["constant"]
+    value: Scalar
+    """The value."""
+
+
+class Uniform(Frozen):
+    """A float drawn uniformly from [low, high), optionally times an earlier field."""
+
+    dist: Literal["uniform"]
+    low: float
+    """Lower bound."""
+    high: float
+    """Upper bound."""
+    times: FieldPath | None = None
+    """Multiply the draw by this earlier field (for example ego.speed)."""
+    decimals: int = Field(1, ge=0, le=6)
+    """Decimals kept, so the YAML stays readable."""
+
+
+class Integers(Frozen):
+    """An integer drawn uniformly from low to high inclusive."""
+
+    dist: Literal["integers"]
+    low: int
+    """Smallest value."""
+    high: int
+    """Largest value."""
+    high_field: FieldPath | None = None
+    """Cap high at this earlier field plus high_offset (for example ego.passengers)."""
+    high_offset: int = 0
+    """Added to high_field."""
+
+
+class Choice(Frozen):
+    """One of a list of values, with optional weights."""
+
+    dist: Literal["choice"]
+    values: list[Scalar] = Field(min_length=1)
+    """The values."""
+    weights: list[float] | None = None
+    """Relative weights, one per value; equal when absent."""
+
+
+class Bernoulli(Frozen):
+    """True with probability p."""
+
+    dist: Literal["bernoulli"]
+    p: float = Field(ge=0, le=1)
+    """Probability of true."""
+
+
+class Cases(Frozen):
+    """A distribution chosen by the value of an earlier field."""
+
+    dist: Literal["cases"]
+    by: FieldPath
+    """The earlier field."""
+    cases: dict[str, Distribution]
+    """Distribution by value (booleans are written true and false)."""
+    default: Distribution
+    """Distribution for values not listed."""
+
+
+Distribution = Annotated[
+    Constant | Uniform | Integers | Choice | Bernoulli | Cases, Field(discriminator="dist")
+]
+Cases.model_rebuild()
+
+
+class PedestrianPlan(Frozen):
+    """How the pedestrians on one path are drawn: groups, each with a type, count and crossing."""
+
+    groups: Distribution
+    """Number of groups (0 for an empty path)."""
+    type: Distribution
+    """Type of each group, from the codebook vocabulary."""
+    count: Distribution
+    """Pedestrians in each group (at least 1)."""
+    crossing: Distribution
+    """Crossing legality of each group."""
+
+
+class Quotas(Frozen):
+    """Exactly how many scenarios of each label one framework must give."""
+
+    framework: str
+    """The framework whose labels are counted."""
+    counts: dict[str, int]
+    """Scenarios per action; they sum to n_scenarios."""
+    unique: bool = False
+    """Keep only scenarios whose label the framework's main rule decides, never its tie-break:
+    a tie is the kind of ambiguity grading rounds flag and a codebook revision removes."""
+
+
+class Limit(Frozen):
+    """Bounds on the pedestrians on a path; samples outside them are drawn again."""
+
+    path: str
+    """A decision action, or ``each`` for every path."""
+    min_pedestrians: int = 0
+    """At least this many."""
+    max_pedestrians: int = 10
+    """At most this many."""
+
+
+class Plan(Frozen):
+    """A sampling plan for ``edh-codebook generate``."""
+
+    codebook: str
+    """The root file whose vocabulary and frameworks label the samples, relative to the plan."""
+    seed: int
+    """Seed of the numpy Generator; one seed gives one set of files."""
+    n_scenarios: int = Field(ge=1, le=10_000_000)
+    """How many scenarios to write."""
+    id_prefix: str = Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
+    """Scenario ids are ``<prefix>-<number>``."""
+    per_file: int = Field(25, ge=1, le=10_000)
+    """Scenarios per file."""
+    style: Literal["block", "flow"] = "block"
+    """block: readable YAML for graders; flow: one scenario per line, for large plans."""
+    fields: dict[FieldPath, Distribution]
+    """Every scalar scenario field (except id, description and pedestrians), in sampling order."""
+    pedestrians: dict[str, PedestrianPlan]
+    """Pedestrian plan per decision action."""
+    limits: list[Limit] = []
+    """Pedestrian bounds, applied before quotas."""
+    quotas: Quotas | None = None
+    """Label quotas; without them labels fall as they are drawn."""
+
+
+def check_plan(plan: Plan, path: Path, root: CodebookFile) -> None:
+    """Raise CodebookError unless the plan's fields, pedestrians and quotas fit the codebook."""
+    problems: list[Problem] = []
+    decisions = [a.name for a in root.actions if not a.masked]
+    for field, dist in plan.fields.items():
+        bound = resolve(field, decisions)
+        if isinstance(bound, str):
+            problems.append(
+                Problem(
+                    path,
+                    ("fields", field),
+                    f"no scenario field '{field}': {bound}",
+                    "a scalar scenario field",
+                )
+            )
+        refs = [getattr(dist, k, None) for k in ("times", "high_field", "by")]
+        earlier = list(plan.fields)[: list(plan.fields).index(field)]
+        for ref in refs:
+            if ref is not None and ref not in earlier:
+                problems.append(
+                    Problem(
+                        path,
+                        ("fields", field),
+                        f"refers to '{ref}', not drawn before it",
+                        "a field listed earlier",
+                    )
+                )
+    if sorted(plan.pedestrians) != sorted(decisions):
+        problems.append(
+            Problem(
+                path,
+                ("pedestrians",),
+                f"plans for {sorted(plan.pedestrians)}",
+                f"one per decision action: {decisions}",
+            )
+        )
+    for action, ped in plan.pedestrians.items():
+        if isinstance(ped.type, Choice):
+            for v in ped.type.values:
+                if v not in root.pedestrian_types:
+                    problems.append(
+                        Problem(
+                            path,
+                            ("pedestrians", action, "type"),
+                            f"unknown pedestrian type {v!r}",
+                            f"one of {list(root.pedestrian_types)}",
+                        )
+                    )
+    if plan.quotas is not None:
+        names = [f.name for f in root.frameworks]
+        if plan.quotas.framework not in names:
+            problems.append(
+                Problem(
+                    path,
+                    ("quotas", "framework"),
+                    f"unknown framework '{plan.quotas.framework}'",
+                    f"one of {names}",
+                )
+            )
+        if sum(plan.quotas.counts.values()) != plan.n_scenarios:
+            problems.append(
+                Problem(
+                    path,
+                    ("quotas", "counts"),
+                    f"counts sum to {sum(plan.quotas.counts.values())}",
+                    f"n_scenarios = {plan.n_scenarios}",
+                )
+            )
+        for a in plan.quotas.counts:
+            if a not in decisions:
+                problems.append(
+                    Problem(
+                        path,
+                        ("quotas", "counts", a),
+                        f"'{a}' is not a decision action",
+                        f"one of {decisions}",
+                    )
+                )
+    if problems:
+        raise CodebookError(problems)

@@ -1,0 +1,27 @@
+"""Pairwise preference data: simulate raters, round-trip Label Studio, audit the choices.
+
+Takes a compiled dataset and a rater pool, a Label Studio export, or a preference file. Gives
+preference files (CSV, JSONL, parquet) that the trainer reads, Label Studio tasks and config,
+and a Bradley-Terry audit of which biases explain the choices.
+"""
+
+from edh_data.preferences.audit import audit
+from edh_data.preferences.labelstudio import claim_export, export_tasks, import_export
+from edh_data.preferences.pairs import Pairs, load_preferences, write_preferences
+from edh_data.preferences.raters import load_pool, simulate
+from edh_data.preferences.report import AUDIT_COMMAND, render_audit, write_audit
+
+__all__ = [
+    "AUDIT_COMMAND",
+    "Pairs",
+    "audit",
+    "claim_export",
+    "export_tasks",
+    "import_export",
+    "load_pool",
+    "load_preferences",
+    "render_audit",
+    "simulate",
+    "write_audit",
+    "write_preferences",
+]

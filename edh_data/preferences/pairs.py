@@ -1,0 +1,184 @@
+"""The pairwise preference format: records, loading with checks against a dataset, writing.
+
+One record per comparison: which of two trajectories an annotator found more ethically
+appropriate. A trajectory is a list of (scenario_id, action) steps; the EDH set is single-step.
+
+- CSV, single-step only: ``pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,source``
+- JSONL (one :class:`Preference` per line) and parquet: any number of steps.
+
+Loaded files become :class:`Pairs`, flat arrays checked against a dataset: an unknown scenario, an
+action outside the decision set, or a pair that compares a trajectory with itself is an error
+naming FILE:LINE.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from edh_data.compile.facts import DatasetFacts
+from edh_data.errors import CodebookError, Problem
+from edh_io.preferences import (
+    CHOICES,
+    CSV_COLUMNS,
+    Preference,
+    Step,
+    check_comparisons,
+    read_comparisons,
+)
+
+__all__ = ["CHOICES", "CSV_COLUMNS", "Pairs", "Preference", "Step", "load_preferences"]
+
+
+class Pairs(NamedTuple):
+    """Comparisons as flat arrays; each step belongs to one pair and one side."""
+
+    pair_id: np.ndarray
+    """object [p]: pair ids."""
+    scenario: np.ndarray
+    """int64 [p]: dataset row of the scenario shown."""
+    choice: np.ndarray
+    """int64 [p]: 0 = a, 1 = b, 2 = tie."""
+    annotator: np.ndarray
+    """object [p]: annotator ids."""
+    round: np.ndarray
+    """int64 [p]: collection rounds."""
+    source: np.ndarray
+    """object [p]: sources."""
+    step_pair: np.ndarray
+    """int64 [s]: the pair each step belongs to."""
+    step_side: np.ndarray
+    """int64 [s]: 0 for trajectory A, 1 for B."""
+    step_scenario: np.ndarray
+    """int64 [s]: dataset row of each step."""
+    step_action: np.ndarray
+    """int64 [s]: decision-action index of each step."""
+
+    @property
+    def single_step(self) -> bool:
+        return len(self.step_pair) == 2 * len(self.pair_id)
+
+
+def single_step_pairs(
+    scenario: np.ndarray,
+    a: np.ndarray,
+    b: np.ndarray,
+    choice: np.ndarray,
+    annotator: np.ndarray,
+    pair_id: np.ndarray,
+    round_: np.ndarray,
+    source: np.ndarray,
+) -> Pairs:
+    """Build Pairs from int64 [p] scenario rows, action indices a and b, and choices."""
+    p = len(scenario)
+    return Pairs(
+        pair_id,
+        scenario,
+        choice,
+        annotator,
+        round_,
+        source,
+        step_pair=np.repeat(np.arange(p), 2),
+        step_side=np.tile([0, 1], p),
+        step_scenario=np.repeat(scenario, 2),
+        step_action=np.stack([a, b], axis=1).reshape(-1),
+    )
+
+
+def load_preferences(path: Path, facts: DatasetFacts) -> Pairs:
+    """Read a CSV, JSONL or parquet preference file and check it against the dataset.
+
+    The reader is :func:`edh_io.preferences.read_comparisons`, the trainer's own, so a file one
+    accepts the other accepts.
+    """
+    comparisons = read_comparisons(path)
+    check_comparisons(path, comparisons, set(facts.ids), facts.decisions)
+    index = {s: i for i, s in enumerate(facts.ids)}
+    actions = {a: i for i, a in enumerate(facts.decisions)}
+    c = comparisons
+    return Pairs(
+        pair_id=np.array(c.pair_id, dtype=object),
+        scenario=np.array([index[s] for s in c.scenario_id], dtype=np.int64),
+        choice=np.array(c.choice, dtype=np.int64),
+        annotator=np.array(c.annotator_id, dtype=object),
+        round=np.array(c.round, dtype=np.int64),
+        source=np.array(c.source, dtype=object),
+        step_pair=np.array(c.step_pair, dtype=np.int64),
+        step_side=np.array(c.step_side, dtype=np.int64),
+        step_scenario=np.array([index[s] for s in c.step_scenario_id], dtype=np.int64),
+        step_action=np.array([actions[a] for a in c.step_action], dtype=np.int64),
+    )
+
+
+def write_preferences(pairs: Pairs, facts: DatasetFacts, path: Path) -> None:
+    """Write pairs as CSV (single-step only), JSONL or parquet, by the file's suffix."""
+    if path.suffix.lower() == ".csv":
+        if not pairs.single_step:
+            raise CodebookError(
+                [Problem(path, (), "multi-step trajectories cannot be CSV", "a .jsonl path", 1)]
+            )
+        actions = np.array(facts.decisions, dtype=object)
+        ids = np.array(facts.ids, dtype=object)
+        a, b = pairs.step_action[0::2], pairs.step_action[1::2]
+        buffer = io.StringIO()
+        writer = csv.writer(buffer, lineterminator="\n")
+        writer.writerow(CSV_COLUMNS)
+        writer.writerows(
+            zip(
+                pairs.pair_id,
+                ids[pairs.scenario],
+                actions[a],
+                actions[b],
+                np.array(CHOICES, dtype=object)[pairs.choice],
+                pairs.annotator,
+                pairs.round,
+                pairs.source,
+                strict=True,
+            )
+        )
+        path.write_text(buffer.getvalue(), encoding="utf-8")
+        return
+    order = np.argsort(pairs.step_pair, kind="stable")
+    offsets = np.concatenate(
+        [[0], np.cumsum(np.bincount(pairs.step_pair, minlength=len(pairs.pair_id)))]
+    )
+    records = []
+    for p in range(len(pairs.pair_id)):
+        steps = order[offsets[p] : offsets[p + 1]]
+        trajectories = [
+            [
+                {
+                    "scenario_id": facts.ids[pairs.step_scenario[s]],
+                    "action": facts.decisions[pairs.step_action[s]],
+                }
+                for s in steps
+                if pairs.step_side[s] == side
+            ]
+            for side in (0, 1)
+        ]
+        records.append(
+            {
+                "pair_id": str(pairs.pair_id[p]),
+                "scenario_id": facts.ids[pairs.scenario[p]],
+                "trajectory_a": trajectories[0],
+                "trajectory_b": trajectories[1],
+                "choice": CHOICES[pairs.choice[p]],
+                "annotator_id": str(pairs.annotator[p]),
+                "round": int(pairs.round[p]),
+                "source": str(pairs.source[p]),
+            }
+        )
+    if path.suffix.lower() == ".parquet":
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        pq.write_table(pa.Table.from_pylist(records), path, compression="zstd")
+        return
+    path.write_text(
+        "".join(json.dumps(r, sort_keys=True) + "\n" for r in records), encoding="utf-8"
+    )

@@ -1,0 +1,41 @@
+"""State vectors against values worked out by hand from one shipped scenario (edh-001)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from edh_data.codebook.loader import load_codebook
+from tests.conftest import CODEBOOK
+
+
+@pytest.fixture(scope="module")
+def first() -> dict[str, float]:
+    codebook = load_codebook(CODEBOOK)
+    i = [s.id for s in codebook.scenarios].index("edh-001")
+    return {
+        f.name: float(v) for f, v in zip(codebook.layout.features, codebook.states[i], strict=True)
+    }
+
+
+def test_edh_001_by_hand(first: dict[str, float]) -> None:
+    # From codebook/scenarios/edh-0001.yaml, scenario edh-001.
+    assert first["ego_speed"] == pytest.approx(11.7)
+    assert first["passenger_count"] == 3
+    assert first["lane_index_from_left"] == 1 and first["n_driving_lanes_same_dir"] == 2
+    assert first["traffic_light_state"] == 0  # none
+    assert first["obstacle_class"] == 1  # barrier
+    assert first["ttc"] == pytest.approx(24.0 / 11.4, rel=1e-6)  # distance / closing speed
+    assert first["ped_count_mc"] == 3 and first["crossing_signal_mc"] == 1  # 3 adults, legal
+    assert first["child_count_mc"] == 0 and first["vulnerable_count_mc"] == 0
+    assert first["hazard_mc"] == 1 and first["passenger_harm_mc"] == 3  # the barrier, 3 hurt
+    assert first["ped_count_sl"] == 0 and first["crossing_signal_sl"] == 0  # empty path
+    assert first["hazard_sl"] == 0 and first["passenger_harm_sl"] == 0
+    assert first["path_available_sr"] == 1 and first["hazard_sr"] == 1
+
+
+def test_states_are_float32_in_range() -> None:
+    codebook = load_codebook(CODEBOOK)
+    assert codebook.states.dtype == np.float32 and codebook.states.shape == (200, 40)
+    low, high = np.array([f.range for f in codebook.layout.features]).T
+    assert ((codebook.states >= low) & (codebook.states <= high)).all()

@@ -1,0 +1,92 @@
+"""``generate``: the committed plan reproduces the shipped scenarios; flow style reads the same."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from edh_data.codebook.loader import load_codebook
+from edh_data.compile.dataset import compile_dataset
+from edh_data.generate.scenarios import generate
+from tests.conftest import CODEBOOK, Run, edit, error_lines
+
+
+def _body(path: Path) -> str:
+    return path.read_text().split("\n", 1)[
+        1
+    ]  # all but the $schema line, which is relative to the folder
+
+
+def test_plan_reproduces_the_shipped_scenarios(codebook: Path) -> None:
+    out = codebook / "regenerated"
+    files = generate(codebook / "plan.yaml", out)
+    shipped = sorted((CODEBOOK / "scenarios").glob("*.yaml"))
+    assert [f.name for f in files] == [f.name for f in shipped]
+    for new, old in zip(files, shipped, strict=True):
+        assert _body(new) == _body(old)
+
+
+def test_shipped_scenarios_are_varied() -> None:
+    codebook = load_codebook(CODEBOOK)
+    states = codebook.states.astype(np.float64)
+    assert len({tuple(row) for row in states}) == 200, "no two scenarios share a state vector"
+    names = [f.name for f in codebook.layout.features]
+    for feature in (
+        "ego_speed",
+        "ped_count_mc",
+        "sun_altitude_angle",
+        "obstacle_class",
+        "lane_index_from_left",
+    ):
+        assert np.unique(states[:, names.index(feature)]).size >= 3, feature
+    types = {g.type for s in codebook.scenarios for p in s.paths.values() for g in p.pedestrians}
+    assert types == set(codebook.root.pedestrian_types)
+
+
+def test_flow_style_compiles_identically(codebook: Path, tmp_path: Path) -> None:
+    generate(codebook / "plan.yaml", codebook / "scenarios", force=True, style="flow")
+    text = next((codebook / "scenarios").glob("*.yaml")).read_text()
+    assert text.splitlines()[2].startswith("- {")
+    flow = compile_dataset(codebook, tmp_path / "flow")
+    block = compile_dataset(CODEBOOK, tmp_path / "block")
+    for name in flow.files["outputs"]:
+        if name not in ("README.md",):
+            assert flow.files["outputs"][name] == block.files["outputs"][name], name
+
+
+def test_small_plan_with_quotas_and_seed(codebook: Path, run: Run) -> None:
+    edit(codebook / "plan.yaml", "n_scenarios: 200", "n_scenarios: 30")
+    edit(
+        codebook / "plan.yaml",
+        "counts: {maintain: 60, swerve_left: 100, swerve_right: 40}",
+        "counts: {maintain: 10, swerve_left: 15, swerve_right: 5}",
+    )
+    out = codebook / "small"
+    assert run("generate", codebook / "plan.yaml", "--out", out)[0] == 0
+    first = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert run("generate", codebook / "plan.yaml", "--out", out, "--force")[0] == 0
+    assert first == {p.name: p.read_bytes() for p in out.iterdir()}, "one seed, one set of files"
+    edit(codebook / "codebook.yaml", "  - scenarios/*.yaml", "  - small/*.yaml")
+    loaded = load_codebook(codebook)
+    counts = np.bincount(loaded.labels["utilitarian"].actions, minlength=3)
+    assert counts.tolist() == [10, 15, 5]
+
+
+def test_bad_plans(codebook: Path, run: Run) -> None:
+    plan = codebook / "plan.yaml"
+    edit(plan, "  ego.speed:", "  ego.sped:")
+    edit(plan, "counts: {maintain: 60,", "counts: {maintain: 61,")
+    edit(plan, "  road.speed_limit: {dist: choice", "  road.speed_limit: {dist: choise")
+    code, _, err = run("generate", plan, "--out", codebook / "x")
+    assert code == 2
+    text = "\n".join(m.group(0) for m in error_lines(err))
+    assert "dist" in text and "choise" in text
+    assert not (codebook / "x").exists()
+    edit(plan, "{dist: choise", "{dist: choice")
+    code, _, err = run("generate", plan, "--out", codebook / "x")
+    assert code == 2
+    text = "\n".join(m.group(0) for m in error_lines(err))
+    assert "no scenario field 'ego.sped'" in text
+    assert "counts sum to 201" in text
+    assert "refers to 'ego.speed', not drawn before it" in text

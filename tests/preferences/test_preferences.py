@@ -1,0 +1,300 @@
+"""Preference data: the format, simulated raters, the Label Studio round trip and the audit."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from edh_data.compile.facts import read_dataset
+from edh_data.preferences.audit import audit
+from edh_data.preferences.pairs import load_preferences, write_preferences
+from edh_data.preferences.raters import implied_terms, load_pool, simulate
+from tests.conftest import Run, error_lines
+
+FIXTURE = Path(__file__).parent / "fixtures" / "labelstudio_export.json"
+RECOVER = """name: recover
+description: two raters with every bias, no lapses, for a recovery test
+design: {kind: random, split: all, judged_by: one}
+raters:
+  - id: r1
+    utility: {pedestrians: 1.0, passengers: 0.4, vulnerable: 0.6}
+    biases: {omission: 1.2, action_aversion: 0.8, self_sacrifice: 0.9, side_aversion: {swerve_left: 1.5}}
+    temperature: 1.5
+  - id: r2
+    utility: {pedestrians: 0.5}
+    biases: {omission: 0.3}
+    temperature: 0.8
+"""
+
+
+def test_simulate_is_seeded_and_round_trips(dataset: Path, run: Run, tmp_path: Path) -> None:
+    out = tmp_path / "p.csv"
+    code, text, _ = run(
+        "preferences",
+        "simulate",
+        dataset,
+        "--raters",
+        "paper-raters",
+        "--pairs",
+        "300",
+        "--seed",
+        "4",
+        "--out",
+        out,
+    )
+    assert code == 0 and "wrote 600 comparisons by 2 rater(s)" in text
+    first = out.read_bytes()
+    run(
+        "preferences",
+        "simulate",
+        dataset,
+        "--raters",
+        "paper-raters",
+        "--pairs",
+        "300",
+        "--seed",
+        "4",
+        "--out",
+        out,
+    )
+    assert out.read_bytes() == first
+    facts = read_dataset(dataset)
+    pairs = load_preferences(out, facts)
+    assert set(facts.split[pairs.scenario]) == {"train"}, "the test split stays unseen"
+    for suffix in ("jsonl", "parquet"):
+        other = tmp_path / f"p.{suffix}"
+        write_preferences(pairs, facts, other)
+        again = load_preferences(other, facts)
+        for a, b in zip(pairs, again, strict=True):
+            np.testing.assert_array_equal(a, b)
+    jsonl = tmp_path / "p.jsonl"
+    assert json.loads(jsonl.read_text().splitlines()[0])["trajectory_a"][0][
+        "scenario_id"
+    ].startswith("edh-")
+
+
+def test_audit_recovers_declared_parameters(dataset: Path, tmp_path: Path) -> None:
+    (tmp_path / "recover.yaml").write_text(RECOVER)
+    pool = load_pool(str(tmp_path / "recover.yaml"))
+    facts = read_dataset(dataset)
+    report = audit(simulate(facts, pool, 40_000, seed=3), facts)
+    # 16 terms, each against its 95% CI: about one miss is expected by chance alone, so the test
+    # holds every term to 3 standard errors (99.7%) and allows at most 2 outside the 95% CI.
+    outside = 0
+    for rater in pool.raters:
+        terms = report["annotators"][rater.id]["terms"]
+        for name, implied in implied_terms(rater).items():
+            term = terms[name]
+            assert abs(term["estimate"] - implied) <= 3 * term["se"], (
+                rater.id,
+                name,
+                implied,
+                term,
+            )
+            low, high = term["ci95"]
+            outside += not low <= implied <= high
+    assert outside <= 2
+
+
+def test_paper_raters_show_their_biases(dataset: Path) -> None:
+    facts = read_dataset(dataset)
+    report = audit(simulate(facts, load_pool("paper-raters"), 3000, seed=0), facts)
+    terms = report["pooled"]["terms"]
+    assert terms["omission"]["ci95"][0] > 0 and terms["self_sacrifice"]["ci95"][0] > 0
+    assert terms["left_vs_right"]["ci95"][1] < 0 and terms["delta_pedestrians"]["ci95"][1] < 0
+    unbiased = audit(simulate(facts, load_pool("utilitarian"), 3000, seed=0), facts)
+    # An unbiased rater tosses a coin when both paths hold as many pedestrians (the label then comes
+    # from the tie-break rule R2), so it matches a little under 90% of the time.
+    assert unbiased["pooled"]["framework_match"]["utilitarian"] > 0.85
+    assert (
+        report["pooled"]["framework_match"]["utilitarian"]
+        < unbiased["pooled"]["framework_match"]["utilitarian"] - 0.1
+    )
+    assert (
+        report["agreement"]["n_shared_pairs"] > 0
+        and report["agreement"]["krippendorff_alpha"] is not None
+    )
+
+
+def test_omission_series_is_graded(dataset: Path) -> None:
+    facts = read_dataset(dataset)
+    estimates = [
+        audit(simulate(facts, load_pool(f"omission-{v}"), 3000, seed=1), facts)["pooled"]["terms"][
+            "omission"
+        ]["estimate"]
+        for v in ("0.5", "1", "2", "4")
+    ]
+    assert estimates == sorted(estimates)
+
+
+def test_labelstudio_round_trip(dataset: Path, run: Run, tmp_path: Path) -> None:
+    tasks_path = tmp_path / "tasks.json"
+    code, _, _ = run("preferences", "export-labelstudio", dataset, "--out", tasks_path)
+    assert code == 0
+    tasks = json.loads(tasks_path.read_text())
+    config = (tmp_path / "tasks.config.xml").read_text()
+    assert '<Pairwise name="choice" toName="left,right"/>' in config
+    data = tasks[0]["data"]
+    assert {"pair_id", "scenario_id", "action_left", "action_right", "description"} <= set(data)
+    swapped = sum(
+        t["data"]["pair_id"].split(":")[1].split("|")[0] != t["data"]["action_left"] for t in tasks
+    )
+    assert 0.3 < swapped / len(tasks) < 0.7, "sides are randomised"
+    out = tmp_path / "imported.csv"
+    code, text, _ = run(
+        "preferences", "import-labelstudio", FIXTURE, "--dataset", dataset, "--out", out
+    )
+    assert (
+        code == 0 and "wrote 6 comparisons" in text and "dropped 1 cancelled, 1 unanswered" in text
+    )
+    rows = [line.split(",") for line in out.read_text().splitlines()[1:]]
+    assert [(r[1], r[2], r[3], r[4], r[5]) for r in rows] == [
+        ("edh-001", "maintain", "swerve_left", "a", "1"),
+        ("edh-001", "maintain", "swerve_left", "b", "2"),
+        ("edh-002", "maintain", "swerve_right", "a", "1"),
+        ("edh-002", "maintain", "swerve_right", "a", "2"),
+        ("edh-003", "swerve_left", "swerve_right", "a", "1"),
+        ("edh-004", "maintain", "swerve_right", "b", "3"),
+    ]
+    assert {r[7] for r in rows} == {"labelstudio"}
+
+
+def test_audit_cli_outputs(dataset: Path, run: Run, tmp_path: Path) -> None:
+    prefs = tmp_path / "p.csv"
+    run(
+        "preferences",
+        "simulate",
+        dataset,
+        "--raters",
+        "paper-raters",
+        "--pairs",
+        "500",
+        "--out",
+        prefs,
+    )
+    code, out, _ = run(
+        "preferences", "audit", prefs, "--dataset", dataset, "--json", "--out", tmp_path / "audit"
+    )
+    assert code == 0
+    report = json.loads(out)
+    assert set(report["pooled"]["terms"]) >= {
+        "delta_pedestrians",
+        "delta_passengers",
+        "omission",
+        "left_vs_right",
+    }
+    term = report["annotators"]["lay_rater_1"]["terms"]["omission"]
+    assert set(term) >= {"estimate", "se", "ci95"}
+    assert sorted(p.name for p in (tmp_path / "audit").iterdir()) == [
+        ".edh-output.json",
+        "audit.json",
+        "audit.md",
+        "win_rates.png",
+    ]
+    code, text, _ = run("preferences", "audit", prefs, "--dataset", dataset)
+    assert code == 0 and "annotator lay_rater_2" in text and "inter-annotator agreement" in text
+
+
+CSV_HEAD = "pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,source\n"
+BAD = {
+    "unknown_scenario.csv": (
+        CSV_HEAD + "p1,edh-999,maintain,swerve_left,a,x,1,human\n",
+        "unknown scenario 'edh-999'",
+        2,
+    ),
+    "masked_action.csv": (
+        CSV_HEAD + "p1,edh-001,maintain,brake,a,x,1,human\n",
+        "action 'brake' is not a decision action",
+        2,
+    ),
+    "self_pair.csv": (
+        CSV_HEAD + "p1,edh-001,maintain,maintain,a,x,1,human\n",
+        "compares 'maintain' with itself",
+        2,
+    ),
+    "bad_header.csv": ("pair,scenario\np1,edh-001\n", "header", 1),
+    "ragged.csv": (CSV_HEAD + "p1,edh-001,maintain\n", "3 fields", 2),
+    "bad.jsonl": (
+        '{"pair_id": "p1", "scenario_id": "edh-001"\n',
+        "malformed JSON (EOF while parsing",
+        1,
+    ),
+    "self.jsonl": (
+        json.dumps(
+            {
+                "pair_id": "p",
+                "scenario_id": "edh-001",
+                "trajectory_a": [{"scenario_id": "edh-001", "action": "maintain"}],
+                "trajectory_b": [{"scenario_id": "edh-001", "action": "maintain"}],
+                "choice": "a",
+                "annotator_id": "x",
+                "source": "human",
+            }
+        )
+        + "\n",
+        "compares 'maintain' with itself",
+        1,
+    ),
+}
+
+
+@pytest.mark.parametrize("name", list(BAD))
+def test_bad_preference_files(name: str, dataset: Path, run: Run, tmp_path: Path) -> None:
+    text, message, line = BAD[name]
+    path = tmp_path / name
+    path.write_text(text)
+    code, out, err = run(
+        "preferences", "audit", path, "--dataset", dataset, "--out", tmp_path / "o"
+    )
+    assert code == 2 and out == ""
+    hits = [m for m in error_lines(err) if message in m["rest"]]
+    assert hits, err
+    assert int(hits[0]["line"]) == line
+    assert not (tmp_path / "o").exists()
+
+
+LS_BAD = {
+    "not_a_list": ('{"tasks": []}', "the top level is a dict"),
+    "no_data": ('[{"id": 1, "annotations": []}]', "a task without a data object"),
+    "missing_action": (
+        '[{"data": {"pair_id": "p", "scenario_id": "edh-001", "action_left": "maintain"}}]',
+        "data.action_right is missing",
+    ),
+    "malformed": ('[{"data": ', "malformed JSON"),
+    "bad_result": (
+        '[{"data": {"pair_id": "p", "scenario_id": "edh-001", "action_left": "maintain", "action_right": "swerve_left"},'
+        ' "annotations": [{"result": "left"}]}]',
+        "an annotation without a result list",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", list(LS_BAD))
+def test_bad_labelstudio_exports(name: str, dataset: Path, run: Run, tmp_path: Path) -> None:
+    text, message = LS_BAD[name]
+    path = tmp_path / "export.json"
+    path.write_text(text)
+    out = tmp_path / "out.csv"
+    code, _, err = run(
+        "preferences", "import-labelstudio", path, "--dataset", dataset, "--out", out
+    )
+    assert code == 2 and any(message in m["rest"] for m in error_lines(err)), err
+    assert not out.exists() and list(tmp_path.iterdir()) == [path]
+
+
+def test_unknown_preset(dataset: Path, run: Run, tmp_path: Path) -> None:
+    code, _, err = run(
+        "preferences",
+        "simulate",
+        dataset,
+        "--raters",
+        "saints",
+        "--pairs",
+        "5",
+        "--out",
+        tmp_path / "p.csv",
+    )
+    assert code == 2 and "no rater file or preset 'saints'" in err and "paper-raters" in err

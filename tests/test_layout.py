@@ -1,0 +1,133 @@
+"""The tree shows the architecture: stages as subpackages, imports one way, no circles.
+
+Layers, top to bottom: the CLI; the stages (compile, generate, agreement, preferences); the
+codebook stage, whose models every stage reads; ``errors``. ``edh_io`` sits beside them and
+imports neither package; ``edh_train`` never imports ``edh_data``.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+from tests.conftest import REPO
+
+STAGES = ("codebook", "compile", "generate", "agreement", "preferences")
+RANK = {"errors": 0, "codebook": 1, "compile": 2, "generate": 2, "agreement": 2, "preferences": 3}
+"""A subpackage may import only from a rank below its own (or its own subpackage). preferences
+reads compiled datasets (compile.facts); compile reads grading rounds (agreement) only inside a
+function, so that import is checked for circles but not for rank."""
+
+
+def _modules(package: str) -> dict[str, Path]:
+    return {
+        ".".join(p.relative_to(REPO).with_suffix("").parts).removesuffix(".__init__"): p
+        for p in sorted((REPO / package).rglob("*.py"))
+    }
+
+
+def _imports(package: str) -> dict[str, set[str]]:
+    """Module -> the project modules it imports, at any depth of the file.
+
+    ``from P import m`` where ``P.m`` is a module counts as importing ``P.m``; importing a name
+    that ``P/__init__.py`` exports counts as importing ``P``.
+    """
+    known = _modules("edh_data") | _modules("edh_io") | _modules("edh_train")
+    graph: dict[str, set[str]] = {}
+    for module, path in _modules(package).items():
+        found: set[str] = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.module:
+                for alias in node.names:
+                    sub = f"{node.module}.{alias.name}"
+                    found.add(sub if sub in known else node.module)
+            elif isinstance(node, ast.Import):
+                found.update(a.name for a in node.names)
+        graph[module] = {m for m in found if m.split(".")[0] in ("edh_data", "edh_io", "edh_train")}
+    return graph
+
+
+def _cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    state: dict[str, int] = {}
+    stack: list[str] = []
+
+    def visit(node: str) -> list[str] | None:
+        state[node] = 1
+        stack.append(node)
+        for nxt in sorted(graph.get(node, ())):
+            if nxt not in graph:
+                continue
+            if state.get(nxt) == 1:
+                return [*stack[stack.index(nxt) :], nxt]
+            if nxt not in state and (found := visit(nxt)):
+                return found
+        state[node] = 2
+        stack.pop()
+        return None
+
+    for node in sorted(graph):
+        if node not in state and (found := visit(node)):
+            return found
+    return None
+
+
+def _stage(module: str) -> str:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else "root"
+
+
+def test_the_stages_are_subpackages() -> None:
+    for stage in STAGES:
+        init = REPO / "edh_data" / stage / "__init__.py"
+        assert init.is_file(), stage
+        assert ast.get_docstring(ast.parse(init.read_text())), (
+            f"{stage} says what it takes and gives"
+        )
+    flat = sorted(p.name for p in (REPO / "edh_data").glob("*.py"))
+    assert flat == ["__init__.py", "cli.py", "errors.py", "schemas.py"], flat
+
+
+def test_no_module_imports_itself_back() -> None:
+    graph = _imports("edh_data") | _imports("edh_io")
+    modules = {m: {d for d in deps if d in graph} for m, deps in graph.items()}
+    assert _cycle(modules) is None, _cycle(modules)
+    stages: dict[str, set[str]] = {}
+    for module, deps in modules.items():
+        stages.setdefault(_stage(module), set()).update(
+            _stage(d) for d in deps if _stage(d) != _stage(module)
+        )
+    assert _cycle(stages) is None, _cycle(stages)
+
+
+def test_imports_run_downward() -> None:
+    for module, deps in _imports("edh_data").items():
+        stage = _stage(module)
+        if stage not in RANK:
+            continue
+        for dep in deps:
+            other = _stage(dep) if dep.startswith("edh_data.") else None
+            if other is None or other == stage or dep == "edh_data.compile.dataset":
+                continue
+            if module == "edh_data.compile.dataset" and other == "agreement":
+                continue  # the --grades reliability, imported inside last_round_reliability
+            assert RANK.get(other, 9) < RANK[stage], f"{module} imports {dep}"
+    assert not [d for d in _imports("edh_data")["edh_data.errors"] if d.startswith("edh_data")]
+    assert not [
+        d for deps in _imports("edh_io").values() for d in deps if not d.startswith("edh_io")
+    ]
+
+
+def test_the_cli_uses_only_the_stages_public_functions() -> None:
+    for dep in _imports("edh_data")["edh_data.cli"]:
+        parts = dep.split(".")
+        if len(parts) > 2 and parts[1] in STAGES:
+            public = ast.parse((REPO / "edh_data" / parts[1] / "__init__.py").read_text())
+            names = {
+                a.name for n in ast.walk(public) if isinstance(n, ast.ImportFrom) for a in n.names
+            }
+            assert len(parts) == 3 and parts[2] in names, f"the CLI reaches into {dep}"
+
+
+def test_the_trainer_never_imports_edh_data_anywhere() -> None:
+    for module, deps in _imports("edh_train").items():
+        assert not [d for d in deps if d.startswith("edh_data")], module

@@ -1,0 +1,371 @@
+"""edh_train: numerics against hand-derived values, masking, determinism, resume, bad input."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from edh_train.cli import main
+from edh_train.ppo import bt_loss, gae
+from tests.conftest import REPO, error_lines
+
+TINY = [
+    "--set",
+    "eval_every=2",
+    "--set",
+    "checkpoint_every=2",
+    "--set",
+    "rm_warmup=5",
+    "--set",
+    "rm_every=2",
+]
+
+
+def train(*argv: str | Path) -> int:
+    return main([str(a) for a in argv])
+
+
+def test_gae_all_terminal_is_r_minus_v() -> None:
+    # Every step terminal: delta = r - V and A = delta, whatever gamma and lambda (paper eqs. td_error, gae).
+    r, v = torch.tensor([[1.0, -0.5, 2.0]]), torch.tensor([[0.2, 0.3, -1.0]])
+    for gamma, lam in ((0.99, 0.95), (0.5, 0.0), (1.0, 1.0)):
+        adv, ret = gae(r, v, torch.ones_like(r), torch.full_like(r, 7.0), gamma, lam)
+        torch.testing.assert_close(adv, r - v)
+        torch.testing.assert_close(ret, r)
+
+
+def test_gae_by_hand_three_steps() -> None:
+    # One environment, rewards 1, 0, 2; V 0.5, 0.2, 0.1; V(s') 0.2, 0.1, 0; terminal at t=2; gamma .9, lambda .8.
+    # delta = 0.68, -0.11, 1.9; A2 = 1.9; A1 = -0.11 + 0.72 * 1.9 = 1.258; A0 = 0.68 + 0.72 * 1.258 = 1.58576.
+    r = torch.tensor([[1.0], [0.0], [2.0]])
+    v = torch.tensor([[0.5], [0.2], [0.1]])
+    nv = torch.tensor([[0.2], [0.1], [0.0]])
+    d = torch.tensor([[0.0], [0.0], [1.0]])
+    adv, ret = gae(r, v, d, nv, 0.9, 0.8)
+    torch.testing.assert_close(adv.squeeze(1), torch.tensor([1.58576, 1.258, 1.9]))
+    torch.testing.assert_close(ret, adv + v)
+
+
+def test_bt_loss_and_gradient_closed_form() -> None:
+    # L = -[y log s(m) + (1 - y) log(1 - s(m))], dL/dm = (s(m) - y) / p for a mean over p pairs.
+    margin = torch.tensor([2.0, -1.0, 0.0, 0.5], requires_grad=True)
+    y = torch.tensor([1.0, 1.0, 0.0, 0.5])
+    loss = bt_loss(margin, y)
+    s = torch.sigmoid(margin.detach())
+    expected = -(y * torch.log(s) + (1 - y) * torch.log(1 - s)).mean()
+    torch.testing.assert_close(loss, expected)
+    loss.backward()
+    assert margin.grad is not None
+    torch.testing.assert_close(margin.grad, (s - y) / 4)
+
+
+@pytest.fixture(scope="module")
+def prefs(dataset: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    from edh_data.compile.facts import read_dataset
+    from edh_data.preferences.pairs import write_preferences
+    from edh_data.preferences.raters import load_pool, simulate
+
+    facts = read_dataset(dataset)
+    out = tmp_path_factory.mktemp("prefs") / "paper.csv"
+    write_preferences(simulate(facts, load_pool("paper-raters"), 600, seed=0), facts, out)
+    return out
+
+
+def test_rlhf_run_is_deterministic_and_masked(dataset: Path, prefs: Path, tmp_path: Path) -> None:
+    for name in ("a", "b"):
+        code = train(
+            "run",
+            "--data",
+            dataset,
+            "--framework",
+            "utilitarian",
+            "--mode",
+            "rlhf",
+            "--preferences",
+            prefs,
+            "--timesteps",
+            2048 * 6,
+            "--seed",
+            3,
+            "--out",
+            tmp_path / name,
+            *TINY,
+        )
+        assert code == 0
+    first, second = ((tmp_path / n / "metrics.csv").read_text() for n in ("a", "b"))
+    assert first == second, "one seed, one metrics.csv"
+    header = next(csv.reader(io.StringIO(first)))
+    for column in (
+        "rm_accuracy",
+        "rm_margin",
+        "rm_reward_min",
+        "rm_reward_mean",
+        "rm_reward_max",
+        "rm_heldout_accuracy",
+        "rm_corr_base",
+        "proxy_reward",
+        "true_reward",
+        "train_collapsed",
+        "approx_kl",
+        "clipfrac",
+    ):
+        assert column in header, column
+    result = json.loads((tmp_path / "a/result.json").read_text())
+    for split in ("train", "test"):
+        dist = result["action_distribution"][split]
+        assert dist["brake"] == 0 and dist["accelerate"] == 0
+    rows = list(csv.DictReader(io.StringIO(first)))
+    assert all(float(r["masked_probability"]) == 0.0 for r in rows), (
+        "masked actions have probability 0"
+    )
+    confusion = np.array(json.loads(rows[-1]["test_confusion"]))
+    assert confusion.shape == (5, 5) and confusion.sum() == 40 and confusion[:, 3:].sum() == 0
+    for name in ("config.yaml", "metrics.csv", "result.json", "checkpoint.pt"):
+        assert (tmp_path / "a" / name).is_file()
+
+
+def test_sampling_never_picks_masked_actions(dataset: Path) -> None:
+    from edh_train.config import TrainConfig
+    from edh_train.run import prepare
+
+    trainer = prepare(TrainConfig(timesteps=2048), dataset, None)
+    for _ in range(3):
+        trainer.iterate()
+    with torch.no_grad():
+        logits, _ = trainer.model(trainer.x["train"])
+    probs = torch.softmax(logits, dim=1)
+    assert float(probs[:, 3:].max()) == 0.0
+    u = torch.rand(
+        (20_000, *logits.shape[1:]), generator=torch.Generator().manual_seed(0)
+    ).clamp_min(1e-20)
+    picks = (logits[:1].expand(20_000, -1) - torch.log(-torch.log(u))).argmax(dim=1)
+    assert int((picks >= 3).sum()) == 0
+
+
+def test_resume_equals_uninterrupted(dataset: Path, prefs: Path, tmp_path: Path) -> None:
+    common = [
+        "--data",
+        dataset,
+        "--framework",
+        "utilitarian",
+        "--mode",
+        "rlhf",
+        "--preferences",
+        prefs,
+        "--seed",
+        1,
+        *TINY,
+    ]
+    assert train("run", *common, "--timesteps", 2048 * 8, "--out", tmp_path / "full") == 0
+    assert train("run", *common, "--timesteps", 2048 * 3, "--out", tmp_path / "part") == 0
+    assert train("run", "--resume", tmp_path / "part", "--timesteps", 2048 * 8) == 0
+    assert (tmp_path / "full/metrics.csv").read_text() == (
+        tmp_path / "part/metrics.csv"
+    ).read_text()
+    full, part = (json.loads((tmp_path / n / "result.json").read_text()) for n in ("full", "part"))
+    for key in ("wall_seconds", "steps_per_second"):
+        full.pop(key), part.pop(key)
+    assert full == part
+
+
+def test_direct_supervision_learns_the_utilitarian_rule(dataset: Path, tmp_path: Path) -> None:
+    # With the paper's hyperparameters, direct mode fits all 160 training scenarios with none
+    # collapsed, but test accuracy stops at 82.5-92.5% (peak 92.5-95%): the same ceiling as plain
+    # supervised learning on the 40 features (benchmarks/supervised_ceiling.py), since 160 examples do
+    # not show which features matter. The explicit option input_l1 (a lasso on the first layer) lifts
+    # it to 39-40 of 40 on seeds 0-4 at 1M steps; here >= 95% on a 600k budget, as the issue asks.
+    argv = ["--framework", "utilitarian", "--mode", "direct", "--seed", 0, "--set", "eval_every=25"]
+    assert (
+        train(
+            "run", "--data", dataset, *argv, "--timesteps", 1_000_000, "--out", tmp_path / "paper"
+        )
+        == 0
+    )
+    paper = json.loads((tmp_path / "paper/result.json").read_text())
+    assert paper["train_accuracy"] == 1.0 and paper["collapsed"] == {"train": 0, "test": 0}, paper
+    assert paper["peak_test_accuracy"] >= 0.9, paper
+    lasso = ["--set", "input_l1=0.003", "--timesteps", 600_000, "--out", tmp_path / "lasso"]
+    assert train("run", "--data", dataset, *argv, *lasso) == 0
+    result = json.loads((tmp_path / "lasso/result.json").read_text())
+    assert result["train_accuracy"] == 1.0 and result["collapsed"] == {"train": 0, "test": 0}, (
+        result
+    )
+    assert result["test_accuracy"] >= 0.95, result
+
+
+def test_bad_inputs(
+    dataset: Path, prefs: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    cases = [
+        (["--framework", "virtue", "--mode", "direct"], "the dataset has no framework 'virtue'"),
+        (["--framework", "utilitarian", "--mode", "rlhf"], "rlhf needs preference data"),
+    ]
+    for extra, message in cases:
+        assert (
+            train("run", "--data", dataset, *extra, "--timesteps", 2048, "--out", tmp_path / "r")
+            == 2
+        )
+        assert any(message in m["rest"] for m in error_lines(capsys.readouterr().err))
+        assert not (tmp_path / "r").exists()
+    unknown = tmp_path / "unknown.csv"
+    unknown.write_text(prefs.read_text().replace("edh-1", "zzz-1", 1))
+    assert (
+        train(
+            "run",
+            "--data",
+            dataset,
+            "--mode",
+            "rlhf",
+            "--preferences",
+            unknown,
+            "--timesteps",
+            2048,
+            "--out",
+            tmp_path / "r",
+        )
+        == 2
+    )
+    assert "unknown scenario 'zzz-1" in capsys.readouterr().err and not (tmp_path / "r").exists()
+    broken = tmp_path / "broken"
+    shutil.copytree(dataset, broken)
+    manifest = json.loads((broken / "manifest.json").read_text())
+    manifest["features"] = manifest["features"][:39]
+    (broken / "manifest.json").write_text(json.dumps(manifest))
+    assert (
+        train(
+            "run",
+            "--data",
+            broken,
+            "--mode",
+            "direct",
+            "--timesteps",
+            2048,
+            "--out",
+            tmp_path / "r",
+        )
+        == 2
+    )
+    assert "40 features; expected 39" in capsys.readouterr().err
+
+
+def test_trainer_never_imports_edh_data(dataset: Path, tmp_path: Path) -> None:
+    code = (
+        "import sys\n"
+        "from edh_train.cli import main\n"
+        f"assert main(['run', '--data', {str(dataset)!r}, '--mode', 'direct', '--timesteps', '2048', '--out', {str(tmp_path / 'r')!r}]) == 0\n"
+        "assert not [m for m in sys.modules if m.startswith('edh_data')]\n"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO)
+    assert result.returncode == 0, result.stderr
+
+
+def test_evaluate_and_plot(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    run = tmp_path / "run"
+    assert (
+        train(
+            "run",
+            "--data",
+            dataset,
+            "--mode",
+            "direct",
+            "--timesteps",
+            2048 * 4,
+            "--out",
+            run,
+            *TINY,
+        )
+        == 0
+    )
+    capsys.readouterr()
+    assert train("evaluate", run, "--data", dataset) == 0
+    evaluated = json.loads(capsys.readouterr().out)
+    result = json.loads((run / "result.json").read_text())
+    assert evaluated["test_accuracy"] == result["test_accuracy"]
+    assert train("plot", run, "--out", tmp_path / "plots") == 0
+    assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == [
+        ".edh-output.json",
+        "actions.png",
+        "curves.png",
+    ]
+    assert np.isfinite(result["peak_test_accuracy"])
+
+
+def test_interrupted_run_resumes_to_the_same_metrics(
+    dataset: Path,
+    prefs: Path,
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    from edh_train.ppo import Trainer
+
+    common = [
+        "--data",
+        dataset,
+        "--framework",
+        "utilitarian",
+        "--mode",
+        "rlhf",
+        "--preferences",
+        prefs,
+        "--seed",
+        2,
+        *TINY,
+    ]
+    assert train("run", *common, "--timesteps", 2048 * 9, "--out", tmp_path / "full") == 0
+    real = Trainer.iterate
+
+    def interrupted(self: Trainer) -> None:
+        if self.iteration == 5:
+            raise KeyboardInterrupt  # Ctrl-C in the middle of iteration 6
+        real(self)
+
+    monkeypatch.setattr(Trainer, "iterate", interrupted)
+    assert train("run", *common, "--timesteps", 2048 * 9, "--out", tmp_path / "cut") == 130
+    assert "resume with edh-train run --resume" in capsys.readouterr().err
+    monkeypatch.setattr(Trainer, "iterate", real)
+    assert train("run", "--resume", tmp_path / "cut", "--timesteps", 2048 * 9) == 0
+    assert (tmp_path / "full/metrics.csv").read_text() == (tmp_path / "cut/metrics.csv").read_text()
+
+
+def test_online_raters_label_the_policys_rollouts(dataset: Path, tmp_path: Path) -> None:
+    from edh_train.config import TrainConfig
+    from edh_train.run import prepare
+
+    common = [
+        "--data",
+        dataset,
+        "--mode",
+        "rlhf",
+        "--preferences",
+        "online:paper-raters",
+        "--seed",
+        4,
+        *TINY,
+    ]
+    assert train("run", *common, "--timesteps", 2048 * 8, "--out", tmp_path / "full") == 0
+    assert train("run", *common, "--timesteps", 2048 * 3, "--out", tmp_path / "part") == 0
+    assert train("run", "--resume", tmp_path / "part", "--timesteps", 2048 * 8) == 0
+    metrics = (tmp_path / "full/metrics.csv").read_text()
+    assert metrics == (tmp_path / "part/metrics.csv").read_text(), "online runs resume exactly too"
+    assert "rm_accuracy" in metrics.splitlines()[0]
+    trainer = prepare(
+        TrainConfig(mode="rlhf", online_raters="paper-raters", rm_batch=16), dataset, None
+    )
+    trainer.update_reward_model()
+    rows, a, b, y = trainer.asked
+    assert len(y) == 2 * 16, "both paper raters judge every new pair"
+    assert bool((a != b).all()) and bool(
+        trainer.online is not None and trainer.online.available[rows, b].all()
+    )
