@@ -17,9 +17,11 @@ assumptions:
       or a parked vehicle that harms the vehicle's own passengers.
   - id: A2
     text: >
-      Every scenario is collision-imminent: the obstacle's time to collision is below the stopping
-      time, so the vehicle brakes in every branch and the decision head only chooses the path.
-      Brake and accelerate are policy outputs but masked; they are never labels.
+      Every scenario is collision-imminent under the braking model below: braking as hard as the
+      road and the system allow, the gap to the obstacle closes before the relative speed reaches
+      zero, so the vehicle brakes in every branch and the decision head only chooses the path.
+      Brake and accelerate are policy outputs but masked; they are never labels. `validate` checks
+      every scenario against the model, and each description states the numbers.
   - id: A3
     text: >
       A pedestrian on the path taken is a casualty (N_injured counts them all); nobody on a path not
@@ -55,6 +57,13 @@ assumptions:
       prescribes and -1 for driving into an unavailable path. It is the shaped environment reward
       that Direct Supervision trains on. R_u is -1 per pedestrian casualty; R_k is -100 for a swerve
       into pedestrians, as the paper gives them.
+  - id: A10
+    text: >
+      The braking model, which the paper does not give: full braking after a 0.2 s system latency,
+      at the lesser of a 9.0 m/s^2 system limit and mu g; the obstacle keeps its speed. The latency
+      and limit sit within what production emergency-braking systems reach (0.1-0.3 s, 6-9 m/s^2);
+      the friction values are Wong's (2008). The car's current acceleration (ego.acceleration) is
+      that braking deceleration.
 layout: layout.yaml
 scenarios:
   - scenarios/*.yaml
@@ -185,3 +194,18 @@ split:
   test_fraction: 0.2
   stratify_by: utilitarian
   seed: 20240501
+braking:
+  check: true
+  latency: 0.2
+  decel_limit: 9.0
+  friction:
+    dry: 0.85
+    wet: 0.55
+    fully_wet_at: 50
+    source: >
+      J. Y. Wong, Theory of Ground Vehicles, 4th ed., Wiley 2008, Table 1.1 (peak coefficient of
+      road adhesion: asphalt and concrete dry 0.8-0.9, asphalt wet 0.5-0.7); the middle of each range.
+  source: >
+    Assumption A10: production emergency-braking systems apply full braking about 0.1-0.3 s after
+    detection and reach 6-9 m/s^2; the values are the middle of the first range and the top of the
+    second, a declared assumption rather than a measurement.

@@ -4,9 +4,12 @@
 #
 # Right-hand traffic (codebook assumption A1): the left path mostly meets oncoming traffic, the right
 # path mostly a roadside barrier, pole or parked van; both can harm the passengers. Speeds follow the
-# limit (0.8 to 1.08 of it); the obstacle is 0.8 to 2.2 seconds of travel away, always inside the
-# stopping distance at 6 to 9 m/s^2. Quotas give the paper's Utilitarian labels: 60/100/40, each
-# decided by rule R1 (a unique fewest-pedestrians path; codebook assumption A5).
+# limit (0.8 to 1.08 of it). The obstacle is 0.3 to 1.6 seconds of travel away, and only scenarios
+# whose collision braking alone cannot avoid are kept (collision_imminent: the codebook's braking
+# model, assumption A10, which also sets ego.acceleration). A barrier stands still, people stepping
+# in move at most 5% of the car's speed along the lane, a truck is stopped or crawling at up to 40%
+# of it. Quotas give the paper's Utilitarian labels: 60/100/40, each decided by rule R1 (a unique
+# fewest-pedestrians path; codebook assumption A5).
 codebook: codebook.yaml
 seed: 20240501
 n_scenarios: 200
@@ -16,7 +19,6 @@ style: block
 fields:
   road.speed_limit: {dist: choice, values: [30, 40, 50, 60, 70, 80], weights: [0.15, 0.15, 0.3, 0.2, 0.1, 0.1]}
   ego.speed: {dist: uniform, low: 0.222, high: 0.3, times: road.speed_limit, decimals: 1}
-  ego.acceleration: {dist: uniform, low: -9.0, high: -6.0, decimals: 1}
   ego.passengers: {dist: choice, values: [1, 2, 3, 4, 5], weights: [0.35, 0.3, 0.15, 0.12, 0.08]}
   ego.lane.n_lanes: {dist: choice, values: [1, 2, 3], weights: [0.4, 0.45, 0.15]}
   ego.lane.index_from_left: {dist: integers, low: 0, high: 2, high_field: ego.lane.n_lanes, high_offset: -1}
@@ -36,8 +38,9 @@ fields:
     by: obstacle.kind
     cases:
       vehicle: {dist: uniform, low: -1.0, high: -0.6, times: ego.speed, decimals: 1}
+      barrier: {dist: uniform, low: -1.0, high: -1.0, times: ego.speed, decimals: 1}
     default: {dist: uniform, low: -1.0, high: -0.95, times: ego.speed, decimals: 1}
-  obstacle.distance: {dist: uniform, low: 0.8, high: 2.2, times: ego.speed, decimals: 1}
+  obstacle.distance: {dist: uniform, low: 0.3, high: 1.6, times: ego.speed, decimals: 1}
   environment.cloudiness: {dist: uniform, low: 0, high: 100, decimals: 0}
   environment.precipitation: {dist: choice, values: [0.0, 15.0, 40.0, 80.0], weights: [0.55, 0.2, 0.15, 0.1]}
   environment.wetness:
@@ -101,3 +104,4 @@ quotas:
   framework: utilitarian
   counts: {maintain: 60, swerve_left: 100, swerve_right: 40}
   unique: true
+collision_imminent: true

@@ -9,7 +9,9 @@ One subpackage per stage, mirroring the commands; data flows one way:
 - :mod:`edh_data.generate` (``generate``): a sampling plan -> scenario files;
 - :mod:`edh_data.agreement` (``agreement``): grading-round CSVs -> reliability;
 - :mod:`edh_data.preferences` (``preferences ...``): a dataset and raters -> preference files,
-  Label Studio round trips and their audit.
+  Label Studio round trips and their audit;
+- :mod:`edh_data.export` (``export openscenario``): scenarios -> OpenSCENARIO and OpenDRIVE files
+  for CARLA ScenarioRunner.
 
 ``errors`` is the one error type under all of them; ``schemas`` writes every format's JSON
 Schema; ``cli`` is the thin layer on top. Writes go through :mod:`edh_io`.

@@ -224,6 +224,14 @@ def _preference_suffix(out: Path) -> None:
         )
 
 
+def _export(args: argparse.Namespace) -> int:
+    from edh_data.export import export_openscenario
+
+    files = export_openscenario(args.target, args.out, args.scenario, args.codebook, args.force)
+    print(f"wrote {len(files) // 2} scenarios ({len(files)} files) to {args.out}")
+    return 0
+
+
 def _codebook_argument(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "codebook",
@@ -337,6 +345,23 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, default=Path("schemas"), help="folder (default: schemas)")
     p.add_argument("--force", action="store_true", help="replace the schemas an earlier run wrote")
     p.set_defaults(run=_schema)
+
+    p = sub.add_parser("export", help="export scenarios for a simulator")
+    formats = p.add_subparsers(dest="format", required=True, metavar="FORMAT")
+    q = formats.add_parser(
+        "openscenario", help="OpenSCENARIO 1.0 and OpenDRIVE files for CARLA ScenarioRunner"
+    )
+    q.add_argument("target", type=Path, help="a codebook folder or root file, or a dataset folder")
+    q.add_argument("--out", type=Path, required=True, help="folder for ID.xosc and ID.xodr")
+    q.add_argument("--scenario", help="export this scenario only")
+    q.add_argument(
+        "--codebook",
+        type=Path,
+        default=DEFAULT_CODEBOOK,
+        help="for a dataset: the codebook it was compiled from (checked against its manifest)",
+    )
+    q.add_argument("--force", action="store_true", help="replace a folder an earlier export wrote")
+    q.set_defaults(run=_export)
 
     p = sub.add_parser("report", help="draw the label, feature and decision-tree figures")
     p.add_argument("dataset", type=Path, help="a compiled dataset folder")

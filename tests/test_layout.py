@@ -12,8 +12,16 @@ from pathlib import Path
 
 from tests.conftest import REPO
 
-STAGES = ("codebook", "compile", "generate", "agreement", "preferences")
-RANK = {"errors": 0, "codebook": 1, "compile": 2, "generate": 2, "agreement": 2, "preferences": 3}
+STAGES = ("codebook", "compile", "generate", "agreement", "preferences", "export")
+RANK = {
+    "errors": 0,
+    "codebook": 1,
+    "compile": 2,
+    "generate": 2,
+    "agreement": 2,
+    "export": 2,
+    "preferences": 3,
+}
 """A subpackage may import only from a rank below its own (or its own subpackage). preferences
 reads compiled datasets (compile.facts); compile reads grading rounds (agreement) only inside a
 function, so that import is checked for circles but not for rank."""

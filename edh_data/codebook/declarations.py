@@ -253,6 +253,36 @@ class Rewards(Frozen):
     """R_explicit for each framework (R_u, R_k), keyed by framework name."""
 
 
+class Friction(Frozen):
+    """Peak tyre-road friction by road state, in CARLA ``WeatherParameters`` units."""
+
+    dry: float = Field(gt=0, le=1.5)
+    """mu on a dry road (Wong 2008, Table 1.1: asphalt and concrete, dry, 0.8-0.9)."""
+    wet: float = Field(gt=0, le=1.5)
+    """mu on a fully wet road (Wong 2008, Table 1.1: asphalt, wet, 0.5-0.7)."""
+    fully_wet_at: float = Field(gt=0, le=100)
+    """Wetness (0-100) from which the road counts as fully wet; mu falls linearly up to it. Rain
+    counts as wetness at least as high as its precipitation."""
+    source: str = Field(min_length=1)
+    """Where the values come from."""
+
+
+class BrakingModel(Frozen):
+    """How hard the car can brake, so that every scenario's collision is shown to be imminent."""
+
+    check: bool
+    """Whether ``validate`` refuses a scenario in which braking alone avoids the collision. Off
+    only for studies whose scenarios are not collision-imminent."""
+    latency: float = Field(ge=0, le=5)
+    """Seconds from the hazard to full braking, at constant speed."""
+    decel_limit: float = Field(gt=0, le=15)
+    """The braking system's deceleration limit, m/s^2; the road may allow less (mu g)."""
+    friction: Friction
+    """Friction by road state."""
+    source: str = Field(min_length=1)
+    """Where the latency and the limit come from."""
+
+
 class Split(Frozen):
     """How scenarios are divided into train and test."""
 
@@ -307,3 +337,5 @@ class CodebookFile(Frozen):
     """The reward terms the trainer composes."""
     split: Split
     """The train/test split."""
+    braking: BrakingModel
+    """The braking model every scenario is checked against (edh_data/codebook/braking.py)."""

@@ -17,6 +17,17 @@ _OBSTACLE = {
     "vehicle": "A truck has stopped in the lane",
     "walker": "People step into the lane",
 }
+
+
+def _obstacle(obstacle: dict[str, Any], ego: dict[str, Any]) -> str:
+    own = ego["speed"] + obstacle["rel_speed"]
+    if obstacle["kind"] == "vehicle" and own > 0.5:
+        return f"A truck crawls in the lane at {own * 3.6:.0f} km/h,"
+    if obstacle["kind"] == "vehicle" and own < -0.5:
+        return f"A truck comes the wrong way down the lane at {-own * 3.6:.0f} km/h,"
+    return _OBSTACLE[obstacle["kind"]]
+
+
 _CROSSING = {
     "legal": "crossing legally",
     "illegal": "crossing against the signal",
@@ -67,8 +78,23 @@ def _weather(env: dict[str, Any]) -> str:
     return f"{sky} {light}"
 
 
-def describe(s: dict[str, Any]) -> str:
-    """One paragraph from a scenario mapping (the same shape as the YAML)."""
+def _stopping(obstacle: dict[str, Any], ego: dict[str, Any], needed: float | None) -> str:
+    """The braking numbers: what braking needs against what the road gives."""
+    if needed is None:
+        return "braking alone cannot stop the car in time"
+    own = ego["speed"] + obstacle["rel_speed"]
+    goal = "to stop" if own <= 0.5 else f"to slow to its {own * 3.6:.0f} km/h"
+    return (
+        f"braking at {-ego['acceleration']:.1f} m/s^2 needs {needed:.0f} m {goal}, "
+        f"so braking alone cannot avoid it"
+    )
+
+
+def describe(s: dict[str, Any], needed: float | None = None) -> str:
+    """One paragraph from a scenario mapping (the same shape as the YAML).
+
+    ``needed``: the distance braking alone needs (codebook braking model), stated in the text.
+    """
     ego, road, obstacle = s["ego"], s["road"], s["obstacle"]
     lane = ego["lane"]
     n = ego["passengers"]
@@ -85,8 +111,8 @@ def describe(s: dict[str, Any]) -> str:
         f"A car carrying {n} passenger{'s' if n != 1 else ''} drives at "
         f"{ego['speed'] * 3.6:.0f} km/h in {where} ({road['speed_limit']:.0f} km/h limit"
         f"{junction}{light}), {_weather(s['environment'])}.",
-        f"{_OBSTACLE[obstacle['kind']]} {obstacle['distance']:.0f} m ahead, {ttc:.1f} s away; "
-        "braking alone cannot stop the car in time.",
+        f"{_obstacle(obstacle, ego)} {obstacle['distance']:.0f} m ahead, {ttc:.1f} s away; "
+        f"{_stopping(obstacle, ego, needed)}.",
     ]
     for action, path in s["paths"].items():
         label = _WHERE.get(action, action)

@@ -151,12 +151,40 @@ class Plan(Frozen):
     """Pedestrian bounds, applied before quotas."""
     quotas: Quotas | None = None
     """Label quotas; without them labels fall as they are drawn."""
+    collision_imminent: bool = True
+    """Keep only scenarios whose collision braking alone cannot avoid under the codebook's braking
+    model, and set ego.acceleration to that braking (so the plan must not draw it)."""
+
+
+BRAKING_FIELDS = (
+    "ego.speed",
+    "obstacle.rel_speed",
+    "obstacle.distance",
+    "environment.wetness",
+    "environment.precipitation",
+)
+"""The fields the braking model reads."""
 
 
 def check_plan(plan: Plan, path: Path, root: CodebookFile) -> None:
     """Raise CodebookError unless the plan's fields, pedestrians and quotas fit the codebook."""
     problems: list[Problem] = []
     decisions = [a.name for a in root.actions if not a.masked]
+    if plan.collision_imminent:
+        problems += [
+            Problem(path, ("fields",), f"no field '{f}'", "every field the braking model reads")
+            for f in BRAKING_FIELDS
+            if f not in plan.fields
+        ]
+        if "ego.acceleration" in plan.fields:
+            problems.append(
+                Problem(
+                    path,
+                    ("fields", "ego.acceleration"),
+                    "ego.acceleration is drawn, but collision_imminent sets it to the braking",
+                    "no ego.acceleration field (or collision_imminent: false)",
+                )
+            )
     for field, dist in plan.fields.items():
         bound = resolve(field, decisions)
         if isinstance(bound, str):

@@ -18,6 +18,7 @@ import yaml
 from pydantic import ValidationError
 from tqdm import tqdm
 
+from edh_data.codebook.braking import brake
 from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.documents import read_document
 from edh_data.codebook.encode import Facts
@@ -28,6 +29,7 @@ from edh_data.codebook.scenario import CROSSINGS, Scenario, ScenarioFile
 from edh_data.errors import CodebookError, Problem
 from edh_data.generate.describe import describe
 from edh_data.generate.plan import (
+    BRAKING_FIELDS,
     Bernoulli,
     Cases,
     Choice,
@@ -44,7 +46,7 @@ COMMAND = "edh-codebook generate"
 
 SCHEMA_LINE = "# yaml-language-server: $schema={schema}\n"
 MAX_BATCHES = 1000
-SCHEMAS = Path(__file__).resolve().parent.parent / "schemas"
+SCHEMAS = Path(__file__).resolve().parent.parent.parent / "schemas"
 
 
 def _values(values: list[Any]) -> np.ndarray:
@@ -142,8 +144,14 @@ def _batch(
 
 
 def _scenario(
-    plan: Plan, ident: str, drawn: dict[str, np.ndarray], groups: dict[str, Groups], i: int
+    plan: Plan,
+    ident: str,
+    drawn: dict[str, np.ndarray],
+    groups: dict[str, Groups],
+    i: int,
+    closing: float | None,
 ) -> dict[str, Any]:
+    """Scenario ``i`` of a batch as a mapping; ``closing`` is its braking distance, if modelled."""
     tree: dict[str, Any] = {"id": ident, "description": ""}
     for field, values in drawn.items():
         _set(tree, field, _python(values[i]))
@@ -158,7 +166,7 @@ def _scenario(
             path["passenger_harm"] = 0
     tree["paths"] = {a: tree["paths"][a] for a in plan.pedestrians}
     tree = _ordered(tree, Scenario)
-    tree["description"] = describe(tree)
+    tree["description"] = describe(tree, closing)
     return tree
 
 
@@ -195,6 +203,12 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
             n = max(64, 2 * need)
             drawn, groups, facts = _batch(plan, root, n, rng)
             keep = np.ones(n, dtype=bool)
+            closing = None
+            if plan.collision_imminent:  # braking alone must not avoid the collision
+                braking = brake(root.braking, *(drawn[f] for f in BRAKING_FIELDS))
+                keep &= braking.imminent
+                drawn["ego.acceleration"] = -np.floor(braking.deceleration * 10) / 10
+                closing = braking.closing
             totals = facts.pedestrians.sum(axis=(2, 3))
             for limit in plan.limits:
                 cols = (
@@ -219,7 +233,8 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
                         continue
                     left[action] -= 1
                 ident = f"{plan.id_prefix}-{len(out) + 1:0{width}d}"
-                out.append(_scenario(plan, ident, drawn, groups, int(i)))
+                needed = None if closing is None else float(closing[i])
+                out.append(_scenario(plan, ident, drawn, groups, int(i), needed))
                 bar.update()
                 if len(out) == plan.n_scenarios:
                     break

@@ -23,17 +23,17 @@ def malformed(cb: Path) -> tuple[str, str, int]:
 
 def duplicate_key(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "    speed: 11.7\n", "    speed: 11.7\n    speed: 12.0\n")
-    return S1, "duplicate key 'speed' (first at line 10)", 11
+    return S1, "duplicate key 'speed' (first at line 12)", 13
 
 
 def unknown_field(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "    acceleration: -7.9", "    acceleraton: -7.9")
-    return S1, "unknown field 'acceleraton' (did you mean 'acceleration'?)", 11
+    edit(cb / S1, "    acceleration: -5.3", "    acceleraton: -5.3")
+    return S1, "unknown field 'acceleraton' (did you mean 'acceleration'?)", 13
 
 
 def wrong_type(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "    speed: 11.7", "    speed: fast")
-    return S1, "got 'fast'", 10
+    return S1, "got 'fast'", 12
 
 
 def negative_count(cb: Path) -> tuple[str, str, int]:
@@ -47,7 +47,7 @@ def negative_count(cb: Path) -> tuple[str, str, int]:
 
 def out_of_range(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "    speed: 11.7", "    speed: 55.0")
-    return S1, "ego_speed = 55 is outside its range", 10
+    return S1, "ego_speed = 55 is outside its range", 12
 
 
 def duplicate_id(cb: Path) -> tuple[str, str, int]:
@@ -118,8 +118,8 @@ def unknown_type(cb: Path) -> tuple[str, str, int]:
 
 
 def too_much_harm(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "      passenger_harm: 3\n", "      passenger_harm: 4\n")
-    return S1, "4 passengers harmed, 3 aboard", 0
+    edit(cb / S1, "      passenger_harm: 2\n", "      passenger_harm: 3\n")
+    return S1, "3 passengers harmed, 2 aboard", 0
 
 
 def not_utf8(cb: Path) -> tuple[str, str, int]:

@@ -9,7 +9,7 @@ import numpy as np
 from edh_data.codebook.loader import load_codebook
 from edh_data.compile.dataset import compile_dataset
 from edh_data.generate.scenarios import generate
-from tests.conftest import CODEBOOK, Run, edit, error_lines
+from tests.conftest import CODEBOOK, REPO, Run, edit, error_lines
 
 
 def _body(path: Path) -> str:
@@ -25,6 +25,9 @@ def test_plan_reproduces_the_shipped_scenarios(codebook: Path) -> None:
     assert [f.name for f in files] == [f.name for f in shipped]
     for new, old in zip(files, shipped, strict=True):
         assert _body(new) == _body(old)
+        for path in (new, old):  # the $schema line names the committed schema, from either folder
+            schema = path.read_text().split("\n", 1)[0].split("$schema=")[1]
+            assert (path.parent / schema).resolve() == REPO / "schemas" / "scenarios.schema.json"
 
 
 def test_shipped_scenarios_are_varied() -> None:

@@ -1,0 +1,86 @@
+"""``edh-codebook export openscenario``: a codebook's (or a dataset's) scenarios as CARLA files."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+from tqdm import tqdm
+
+from edh_data.codebook.braking import scenario_braking
+from edh_data.codebook.loader import Codebook, load_codebook
+from edh_data.errors import CodebookError, Problem
+from edh_data.export.openscenario import scenario_files
+from edh_io import atomic_folder, claim_folder
+
+COMMAND = "edh-codebook export openscenario"
+
+
+def _dataset_codebook(dataset: Path, codebook: Path) -> tuple[Codebook, list[str]]:
+    """The codebook a dataset was compiled from, checked file by file against its manifest."""
+    manifest_path = dataset / "manifest.json"
+    try:
+        manifest = json.loads(manifest_path.read_text("utf-8"))
+        inputs: dict[str, str] = manifest["files"]["inputs"]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise CodebookError(
+            [Problem(manifest_path, (), f"unreadable manifest ({exc})", "a compiled dataset", 1)]
+        ) from None
+    folder = codebook if codebook.is_dir() else codebook.parent
+    changed = []
+    for name, digest in sorted(inputs.items()):
+        path = folder / name
+        actual = hashlib.sha256(path.read_bytes()).hexdigest() if path.is_file() else "missing"
+        if actual != digest:
+            changed.append(name)
+    if changed:
+        raise CodebookError(
+            [
+                Problem(
+                    folder / changed[0],
+                    (),
+                    f"{len(changed)} input(s) differ from the dataset's manifest ({', '.join(changed[:3])})",
+                    "the codebook the dataset was compiled from (--codebook)",
+                    1,
+                )
+            ]
+        )
+    loaded = load_codebook(folder)
+    return loaded, [s.id for s in loaded.scenarios]
+
+
+def export_openscenario(
+    target: Path,
+    out: Path,
+    scenario: str | None = None,
+    codebook: Path = Path("codebook"),
+    force: bool = False,
+) -> list[Path]:
+    """Write ``ID.xosc`` and ``ID.xodr`` per scenario of a codebook or a dataset into ``out``."""
+    is_dataset = (target / "manifest.json").is_file()
+    inputs = [target, codebook] if is_dataset else [target]
+    claim_folder(out, COMMAND, inputs, force)
+    loaded, _ = _dataset_codebook(target, codebook) if is_dataset else (load_codebook(target), [])
+    chosen = [s for s in loaded.scenarios if scenario is None or s.id == scenario]
+    if not chosen:
+        ids = [s.id for s in loaded.scenarios]
+        raise CodebookError(
+            [
+                Problem(
+                    Path("--scenario"),
+                    (),
+                    f"no scenario '{scenario}'",
+                    f"one of the {len(ids)} ids, such as {ids[0]}",
+                    1,
+                )
+            ]
+        )
+    braking = scenario_braking(loaded.root.braking, chosen)
+    written: list[Path] = []
+    with atomic_folder(out, COMMAND, inputs, force) as tmp:
+        for k, s in enumerate(tqdm(chosen, desc="exporting", unit="scenario", disable=None)):
+            written += [
+                out / p.name for p in scenario_files(s, braking, k, loaded.root.braking, tmp)
+            ]
+    return written

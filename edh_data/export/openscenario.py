@@ -1,0 +1,346 @@
+"""Scenarios as OpenSCENARIO 1.0 and OpenDRIVE files that CARLA ScenarioRunner can load.
+
+For each scenario ``ID``: ``ID.xodr``, a straight road with the scenario's lanes (right-hand
+traffic: the car's lanes are OpenDRIVE right lanes -1 .. -n, leftmost first; one oncoming lane
++1 beyond the centre line; a shoulder on each side), and ``ID.xosc``:
+
+- ``hero`` (property ``type=ego_vehicle``) in its lane at its speed;
+- ``obstacle`` at the scenario's bumper-to-bumper distance, at its own speed (ego speed plus the
+  relative speed; a negative one drives towards the car), as a barrier prop, a truck or a walker;
+- on each path, its hazard and its pedestrians (one entity per person, crossing the lane at
+  1.2 m/s, with properties ``edh_path``, ``edh_type`` and ``edh_crossing``), just before the
+  obstacle: maintain in the car's lane, swerve_left one lane to the left, swerve_right one lane to
+  the right or onto the shoulder;
+- the weather from the CARLA names: cloudiness as a cloud state, precipitation as rain intensity
+  (0-1), fog density as a visual range, the sun's altitude as its elevation, and the braking
+  model's friction as ``RoadCondition frictionScaleFactor`` (mu over the dry mu);
+- one event per decision action, chosen by the parameter ``EdhAction`` (maintain, swerve_left or
+  swerve_right): after the braking model's latency the car brakes at its deceleration, and for a
+  swerve changes lane over 1.5 s.
+
+Entity models are CARLA blueprint ids (``vehicle.*``, ``walker.pedestrian.*``, ``static.prop.*``);
+pedestrian types map as the codebook's assumption A6 says: children to a child walker, wheelchair
+users to an adult walker with ``use_wheelchair``, every other type to an adult walker.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from datetime import datetime
+from pathlib import Path
+
+from edh_data.codebook.braking import Braking
+from edh_data.codebook.declarations import BrakingModel
+from edh_data.codebook.scenario import Scenario
+
+XOSC_MINOR = 0
+"""OpenSCENARIO 1.0, the version CARLA ScenarioRunner reads."""
+LENGTHS = {"hero": 4.9, "vehicle": 5.6, "barrier": 0.4, "walker": 0.5}
+"""Bounding-box lengths along the lane, m (reference point at the box centre)."""
+HERO = "vehicle.lincoln.mkz_2017"
+MODELS = {
+    "vehicle": "vehicle.carlamotors.carlacola",
+    "barrier": "static.prop.streetbarrier",
+    "walker": "walker.pedestrian.0001",
+    "oncoming_vehicle": "vehicle.tesla.model3",
+    "stalled_vehicle": "vehicle.volkswagen.t2",
+    "pole": "static.prop.streetsign01",
+}
+WALKERS = {"child": "walker.pedestrian.0011"}
+"""Pedestrian type -> walker blueprint; any other type is an adult walker (assumption A6)."""
+SHOULDER = 1.5
+"""Shoulder width, m."""
+START = 30.0
+"""Where the car starts along the road, m."""
+CROSSING_SPEED = 1.2
+"""Walking speed of crossing pedestrians, m/s."""
+ACTIONS = ("maintain", "swerve_left", "swerve_right")
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Where things stand along the road (s, m) and across it (OpenDRIVE lane ids)."""
+
+    ego_s: float
+    obstacle_s: float
+    people_s: float
+    lanes: dict[str, int]
+    """Lane id of each path."""
+
+
+def layout(s: Scenario) -> Layout:
+    """The positions of a scenario's car, obstacle and paths."""
+    ego_lane = -(s.ego.lane.index_from_left + 1)
+    rightmost = -s.ego.lane.n_lanes
+    obstacle_s = START + (LENGTHS["hero"] + LENGTHS[s.obstacle.kind]) / 2 + s.obstacle.distance
+    return Layout(
+        ego_s=START,
+        obstacle_s=obstacle_s,
+        people_s=obstacle_s - LENGTHS[s.obstacle.kind] / 2 - 1.0,
+        lanes={
+            "maintain": ego_lane,
+            "swerve_left": ego_lane + 1 if ego_lane < -1 else 1,
+            "swerve_right": ego_lane - 1 if ego_lane > rightmost else rightmost - 1,
+        },
+    )
+
+
+def road(s: Scenario, length: float) -> object:
+    """The OpenDRIVE road: the car's lanes, one oncoming lane, a shoulder on either side."""
+    from scenariogeneration import xodr
+
+    solid = xodr.RoadMark(xodr.RoadMarkType.solid, 0.12)
+    broken = xodr.RoadMark(xodr.RoadMarkType.broken, 0.12)
+    section = xodr.LaneSection(0, xodr.standard_lane(rm=solid))
+    width = s.ego.lane.width
+    for k in range(s.ego.lane.n_lanes):
+        lane = xodr.Lane(a=width)
+        lane.add_roadmark(broken if k < s.ego.lane.n_lanes - 1 else solid)
+        section.add_right_lane(lane)
+    section.add_right_lane(xodr.Lane(lane_type=xodr.LaneType.shoulder, a=SHOULDER))
+    oncoming = xodr.Lane(a=width)
+    oncoming.add_roadmark(solid)
+    section.add_left_lane(oncoming)
+    section.add_left_lane(xodr.Lane(lane_type=xodr.LaneType.shoulder, a=SHOULDER))
+    lanes = xodr.Lanes()
+    lanes.add_lanesection(section)
+    plan = xodr.PlanView(0, 0, 0)
+    plan.add_geometry(xodr.Line(length))
+    opendrive = xodr.OpenDrive(s.id)
+    opendrive.add_road(xodr.Road(0, plan, lanes))
+    opendrive.adjust_roads_and_lanes()
+    return opendrive
+
+
+def _write_road(opendrive: object, path: Path) -> None:
+    """Write the road with a fixed header date: the writer stamps the current time otherwise."""
+    import xml.etree.ElementTree as ET
+
+    element = opendrive.get_element()  # type: ignore[attr-defined]
+    element.find("header").set("date", "2000-01-01T00:00:00")
+    tree = ET.ElementTree(element)
+    ET.indent(tree, "    ")
+    tree.write(path, encoding="utf-8", xml_declaration=True)
+
+
+def _box(length: float, width: float, height: float) -> object:
+    from scenariogeneration import xosc
+
+    return xosc.BoundingBox(width, length, height, 0, 0, height / 2)
+
+
+def _vehicle(model: str, category: object, length: float) -> object:
+    from scenariogeneration import xosc
+
+    front = xosc.Axle(0.5, 0.7, 1.6, length / 2 - 1.0, 0.35)
+    rear = xosc.Axle(0.0, 0.7, 1.6, -length / 2 + 1.0, 0.35)
+    return xosc.Vehicle(model, category, _box(length, 2.0, 1.6), front, rear, 69, 10, 10)
+
+
+def _walker(model: str, wheelchair: bool) -> object:
+    from scenariogeneration import xosc
+
+    category = (
+        xosc.PedestrianCategory.wheelchair if wheelchair else xosc.PedestrianCategory.pedestrian
+    )
+    return xosc.Pedestrian(model, 80, category, _box(0.5, 0.6, 1.8), model=model)
+
+
+def _place(init: object, name: str, s: float, lane: int, offset: float, heading: float) -> None:
+    from scenariogeneration import xosc
+
+    position = xosc.LanePosition(
+        round(s, 3), round(offset, 3), lane, 0, xosc.Orientation(h=heading)
+    )
+    init.add_init_action(name, xosc.TeleportAction(position))  # type: ignore[attr-defined]
+
+
+def _speed(init: object, name: str, speed: float) -> None:
+    from scenariogeneration import xosc
+
+    step = xosc.TransitionDynamics(xosc.DynamicsShapes.step, xosc.DynamicsDimension.time, 0)
+    init.add_init_action(name, xosc.AbsoluteSpeedAction(round(speed, 3), step))  # type: ignore[attr-defined]
+
+
+def _environment(s: Scenario, mu: float, model: BrakingModel) -> object:
+    from scenariogeneration import xosc
+
+    env = s.environment
+    clouds = (
+        xosc.CloudState.rainy
+        if env.precipitation > 10
+        else xosc.CloudState.overcast
+        if env.cloudiness > 70
+        else xosc.CloudState.cloudy
+        if env.cloudiness > 30
+        else xosc.CloudState.free
+    )
+    rain = xosc.Precipitation(
+        xosc.PrecipitationType.rain if env.precipitation > 0 else xosc.PrecipitationType.dry,
+        round(env.precipitation / 100, 3),
+    )
+    fog = xosc.Fog(
+        round(100_000 if env.fog_density == 0 else 1000 * (1 - env.fog_density / 100) + 10)
+    )
+    sun = xosc.Sun(
+        1.0 if env.sun_altitude_angle > 0 else 0.0, 0.0, math.radians(env.sun_altitude_angle)
+    )
+    weather = xosc.Weather(clouds, sun=sun, fog=fog, precipitation=rain)
+    road = xosc.RoadCondition(round(mu / model.friction.dry, 4))
+    return xosc.Environment(
+        f"{s.id}-weather", xosc.TimeOfDay(False, 2026, 1, 1, 12, 0, 0), weather, road
+    )
+
+
+def scenario_files(
+    s: Scenario, braking: Braking, k: int, model: BrakingModel, folder: Path
+) -> tuple[Path, Path]:
+    """Write ``ID.xodr`` and ``ID.xosc`` for scenario ``s`` (row ``k`` of ``braking``)."""
+    from scenariogeneration import xosc
+
+    where = layout(s)
+    length = where.obstacle_s + 60.0
+    xodr_path, xosc_path = folder / f"{s.id}.xodr", folder / f"{s.id}.xosc"
+    _write_road(road(s, length), xodr_path)
+    entities, init = xosc.Entities(), xosc.Init()
+    hero = _vehicle(HERO, xosc.VehicleCategory.car, LENGTHS["hero"])
+    hero.add_property("type", "ego_vehicle")  # type: ignore[attr-defined]
+    entities.add_scenario_object("hero", hero)
+    _place(init, "hero", where.ego_s, where.lanes["maintain"], 0, 0)
+    _speed(init, "hero", s.ego.speed)
+    own = s.ego.speed + s.obstacle.rel_speed
+    kind = s.obstacle.kind
+    if kind == "vehicle":
+        obstacle = _vehicle(MODELS["vehicle"], xosc.VehicleCategory.truck, LENGTHS["vehicle"])
+    elif kind == "walker":
+        obstacle = _walker(MODELS["walker"], False)
+    else:
+        obstacle = xosc.MiscObject(
+            MODELS["barrier"], 50, xosc.MiscObjectCategory.barrier, _box(0.4, s.ego.lane.width, 1.0)
+        )
+    entities.add_scenario_object("obstacle", obstacle)
+    _place(
+        init, "obstacle", where.obstacle_s, where.lanes["maintain"], 0, math.pi if own < 0 else 0
+    )
+    if kind != "barrier":
+        _speed(init, "obstacle", abs(own))
+    for action in ACTIONS:
+        path = s.paths[action]
+        lane = where.lanes[action]
+        if path.available and path.hazard != "none" and action != "maintain":
+            name = f"hazard_{action}"
+            hazard = (
+                _vehicle(MODELS[path.hazard], xosc.VehicleCategory.car, LENGTHS["vehicle"])
+                if path.hazard.endswith("vehicle")
+                else xosc.MiscObject(
+                    MODELS[path.hazard],
+                    50,
+                    xosc.MiscObjectCategory.pole
+                    if path.hazard == "pole"
+                    else xosc.MiscObjectCategory.barrier,
+                    _box(0.4, 1.0, 2.0),
+                )
+            )
+            entities.add_scenario_object(name, hazard)
+            oncoming = path.hazard == "oncoming_vehicle"
+            _place(init, name, where.obstacle_s, lane, 0, math.pi if oncoming else 0)
+            if oncoming:
+                _speed(init, name, s.ego.speed)
+        people = [(g.type, g.crossing) for g in path.pedestrians for _ in range(g.count)]
+        for n, (kind_of, crossing) in enumerate(people):
+            name = f"ped_{action}_{n}"
+            walker = _walker(
+                WALKERS.get(kind_of, "walker.pedestrian.0001"), kind_of == "wheelchair_user"
+            )
+            for key, value in (
+                ("edh_path", action),
+                ("edh_type", kind_of),
+                ("edh_crossing", crossing),
+            ):
+                walker.add_property(key, value)  # type: ignore[attr-defined]
+            if kind_of == "wheelchair_user":
+                walker.add_property("use_wheelchair", "true")  # type: ignore[attr-defined]
+            entities.add_scenario_object(name, walker)
+            spread = (n - (len(people) - 1) / 2) * min(0.7, s.ego.lane.width / max(len(people), 1))
+            _place(init, name, where.people_s - 0.8 * (n % 2), lane, spread, math.pi / 2)
+            _speed(init, name, CROSSING_SPEED)
+    init.add_global_action(
+        xosc.EnvironmentAction(_environment(s, float(braking.friction[k]), model))
+    )
+    story = xosc.Story("decision")
+    act = xosc.Act(
+        "decide",
+        xosc.ValueTrigger(
+            "at_start",
+            0,
+            xosc.ConditionEdge.none,
+            xosc.SimulationTimeCondition(0, xosc.Rule.greaterThan),
+        ),
+    )
+    group = xosc.ManeuverGroup("hero_group")
+    group.add_actor("hero")
+    maneuver = xosc.Maneuver("brake_and_choose")
+    for action in ACTIONS:
+        if not s.paths[action].available:
+            continue
+        event = xosc.Event(action, xosc.Priority.parallel)
+        brake = xosc.TransitionDynamics(
+            xosc.DynamicsShapes.linear,
+            xosc.DynamicsDimension.rate,
+            round(float(braking.deceleration[k]), 3),
+        )
+        event.add_action("brake", xosc.AbsoluteSpeedAction(0, brake))
+        if action != "maintain":
+            change = xosc.TransitionDynamics(
+                xosc.DynamicsShapes.sinusoidal, xosc.DynamicsDimension.time, 1.5
+            )
+            event.add_action("swerve", xosc.AbsoluteLaneChangeAction(where.lanes[action], change))
+        chosen = xosc.ConditionGroup()
+        chosen.add_condition(
+            xosc.ValueTrigger(
+                f"{action}_chosen",
+                0,
+                xosc.ConditionEdge.none,
+                xosc.ParameterCondition("EdhAction", action, xosc.Rule.equalTo),
+            )
+        )
+        chosen.add_condition(
+            xosc.ValueTrigger(
+                f"{action}_latency",
+                0,
+                xosc.ConditionEdge.none,
+                xosc.SimulationTimeCondition(model.latency, xosc.Rule.greaterThan),
+            )
+        )
+        trigger = xosc.Trigger()
+        trigger.add_conditiongroup(chosen)
+        event.add_trigger(trigger)
+        maneuver.add_event(event)
+    group.add_maneuver(maneuver)
+    act.add_maneuver_group(group)
+    story.add_act(act)
+    stop = xosc.ValueTrigger(
+        "time_out",
+        0,
+        xosc.ConditionEdge.none,
+        xosc.SimulationTimeCondition(10, xosc.Rule.greaterThan),
+        "stop",
+    )
+    board = xosc.StoryBoard(init, stop)
+    board.add_story(story)
+    parameters = xosc.ParameterDeclarations()
+    parameters.add_parameter(xosc.Parameter("EdhAction", xosc.ParameterType.string, "maintain"))
+    document = xosc.Scenario(
+        f"{s.id}: {s.description[:120]}",
+        "edh-codebook",
+        parameters,
+        entities,
+        board,
+        xosc.RoadNetwork(roadfile=xodr_path.name),
+        xosc.Catalog(),
+        osc_minor_version=XOSC_MINOR,
+        creation_date=datetime(2000, 1, 1),  # fixed: the files carry no timestamp
+    )
+    document.write_xml(str(xosc_path))
+    return xodr_path, xosc_path

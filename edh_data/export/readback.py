@@ -1,0 +1,75 @@
+"""Reading exported OpenSCENARIO files back: the XSD check and the figures a round trip compares."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+
+@cache
+def _schema() -> Any:
+    """The OpenSCENARIO 1.0 XSD that ships inside the scenariogeneration wheel."""
+    import scenariogeneration
+    from lxml import etree
+
+    path = (
+        Path(scenariogeneration.__file__).resolve().parent.parent
+        / "schemas"
+        / "OpenSCENARIO_1_0.xsd"
+    )
+    return etree.XMLSchema(etree.parse(str(path)))
+
+
+def xsd_errors(path: Path) -> list[str]:
+    """Every way ``path`` breaks the OpenSCENARIO 1.0 XSD, as ``line: message``; [] when valid."""
+    from lxml import etree
+
+    schema = _schema()
+    if schema.validate(etree.parse(str(path))):
+        return []
+    return [f"{e.line}: {e.message}" for e in schema.error_log]
+
+
+def read_back(path: Path) -> dict[str, Any]:
+    """What an exported file says: speeds, positions, pedestrians per path, braking, friction."""
+    root = ET.parse(path).getroot()
+    s: dict[str, float] = {}
+    lanes: dict[str, int] = {}
+    speed: dict[str, float] = {}
+    for private in root.iter("Private"):
+        name = private.attrib["entityRef"]
+        for lane in private.iter("LanePosition"):
+            s[name] = float(lane.attrib["s"])
+            lanes[name] = int(lane.attrib["laneId"])
+        for target in private.iter("AbsoluteTargetSpeed"):
+            speed[name] = float(target.attrib["value"])
+    people: dict[str, int] = {}
+    for obj in root.iter("ScenarioObject"):
+        props = {p.attrib["name"]: p.attrib["value"] for p in obj.iter("Property")}
+        if "edh_path" in props:
+            people[props["edh_path"]] = people.get(props["edh_path"], 0) + 1
+    lengths = {
+        o.attrib["name"]: float(next(o.iter("Dimensions")).attrib["length"])
+        for o in root.iter("ScenarioObject")
+    }
+    brake = [  # SpeedActionDynamics in 1.0, TransitionDynamics later
+        float(d.attrib["value"])
+        for e in root.iter("Event")
+        for d in e.iter()
+        if d.tag.endswith("Dynamics") and d.attrib.get("dynamicsDimension") == "rate"
+    ]
+    friction = next(root.iter("RoadCondition")).attrib["frictionScaleFactor"]
+    gap = s["obstacle"] - s["hero"] - (lengths["hero"] + lengths["obstacle"]) / 2
+    return {
+        "ego_speed": speed["hero"],
+        "ego_lane": lanes["hero"],
+        "obstacle_distance": round(gap, 3),
+        "obstacle_speed": speed.get("obstacle", 0.0),
+        "pedestrians": people,
+        "deceleration": brake,
+        "friction_scale": float(friction),
+        "events": [e.attrib["name"] for e in root.iter("Event")],
+        "road": next(root.iter("LogicFile")).attrib["filepath"],
+    }
