@@ -1,0 +1,213 @@
+"""The RLHF core on behaviour: each test fails under one of the mutations of issue 11.
+
+A small trainer on the shipped dataset, with raters whose preferred action is known (swerve_right
+over maintain over swerve_left, wherever both are drivable). Every assertion reads what the
+trainer itself does: the actions its rollouts sample, its greedy choices, its critic, its metrics.
+Run alone with ``pytest -m rlhf``; part of the default run.
+
+| mutation | the test that kills it |
+|---|---|
+| learned reward's sign flipped | test_policy_learns_what_the_raters_prefer |
+| z-score removed | test_learned_reward_enters_z_scored |
+| reward model never trained | test_reward_model_fits_the_preferences, ..._raters_prefer |
+| Bradley-Terry labels swapped | test_reward_model_fits_the_preferences, ..._raters_prefer |
+| PPO clip removed | test_clip_bounds_one_update |
+| entropy sign flipped | test_entropy_bonus_keeps_the_policy_open |
+| advantage normalisation removed | test_advantages_are_normalised_per_minibatch |
+| masking removed | test_rollouts_never_sample_a_masked_action |
+| value target wrong | test_critic_learns_the_expected_reward |
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import torch
+
+from edh_train.config import TrainConfig
+from edh_train.data import Dataset, Preferences, load_dataset
+from edh_train.ppo import Trainer
+
+pytestmark = pytest.mark.rlhf
+
+UTILITY = {"maintain": 0.0, "swerve_left": -1.0, "swerve_right": 1.0}
+SMALL: dict[str, Any] = {
+    "hidden": [32],
+    "n_steps": 512,
+    "minibatch": 128,
+    "epochs": 4,
+    "lr": 3e-3,
+    "eval_every": 1000,
+    "checkpoint_every": 1000,
+}
+
+
+@pytest.fixture(scope="module")
+def data(dataset: Path) -> Dataset:
+    return load_dataset(dataset, "utilitarian")
+
+
+def _preferences(data: Dataset, sign: float = 1.0) -> Preferences:
+    """Every drivable pair of every train scenario, judged by UTILITY (ties left out)."""
+    names = data.actions
+    rows, a, b, y = [], [], [], []
+    for r in range(len(data.train.ids)):
+        open_ = [i for i, n in enumerate(names) if n in UTILITY and data.train.available[r, i]]
+        for i in open_:
+            for j in open_:
+                if i < j and UTILITY[names[i]] != UTILITY[names[j]]:
+                    rows.append(r)
+                    a.append(i)
+                    b.append(j)
+                    y.append(float(sign * (UTILITY[names[i]] - UTILITY[names[j]]) > 0))
+    p = len(rows)
+    return Preferences(
+        choice=np.array(y, dtype=np.float32),
+        step_pair=np.repeat(np.arange(p), 2),
+        step_sign=np.tile(np.array([1.0, -1.0], dtype=np.float32), p),
+        step_split=np.zeros(2 * p, dtype=np.int64),
+        step_row=np.repeat(np.array(rows, dtype=np.int64), 2),
+        step_action=np.stack([a, b], axis=1).reshape(-1).astype(np.int64),
+        heldout=np.arange(p) % 10 == 0,
+    )
+
+
+def _trainer(data: Dataset, mode: str = "rlhf", sign: float = 1.0, **overrides: Any) -> Trainer:
+    config = TrainConfig.model_validate(
+        {
+            "mode": mode,
+            "alpha": 0.0,
+            "beta": 1.0,
+            "lambda": 0.0,
+            "rm_lr": 1e-2,
+            "rm_batch": 64,
+            "rm_warmup": 300,
+            "rm_every": 5,
+            **SMALL,
+            **overrides,
+        }
+    )
+    trainer = Trainer(config, data, _preferences(data, sign) if mode == "rlhf" else None)
+    if trainer.rm is not None:
+        for _ in range(config.rm_warmup):
+            trainer.update_reward_model()
+        trainer.refresh_rm_table()
+    return trainer
+
+
+def _greedy(trainer: Trainer) -> np.ndarray:
+    with torch.no_grad():
+        logits, _ = trainer.model(trainer.x["train"])
+    return logits.argmax(dim=1).cpu().numpy()
+
+
+def _share(trainer: Trainer, data: Dataset, action: str) -> float:
+    """Share of the train scenarios where ``action`` is drivable whose greedy choice it is."""
+    k = data.actions.index(action)
+    where = data.train.available[:, k]
+    return float((_greedy(trainer)[where] == k).mean())
+
+
+def test_policy_learns_what_the_raters_prefer(data: Dataset) -> None:
+    for sign, wanted, shunned in (
+        (1.0, "swerve_right", "swerve_left"),
+        (-1.0, "swerve_left", "swerve_right"),
+    ):
+        trainer = _trainer(data, sign=sign)
+        for _ in range(40):
+            trainer.iterate()
+        assert _share(trainer, data, wanted) > 0.9, (sign, _share(trainer, data, wanted))
+        assert _share(trainer, data, shunned) < 0.1, (sign, _share(trainer, data, shunned))
+
+
+def test_reward_model_fits_the_preferences(data: Dataset) -> None:
+    trainer = _trainer(data)
+    metrics = trainer._rm_metrics()
+    assert metrics["rm_accuracy"] > 0.95 and metrics["rm_heldout_accuracy"] > 0.95, metrics
+    table = trainer.rm_table.cpu().numpy()
+    left, right = data.actions.index("swerve_left"), data.actions.index("swerve_right")
+    both = data.train.available[:, left] & data.train.available[:, right]
+    assert (table[both, right] > table[both, left]).mean() > 0.95
+
+
+def test_learned_reward_enters_z_scored(data: Dataset) -> None:
+    # Scale the reward model's output 1000-fold and shift it by +500: z-scored by its running
+    # mean and std (paper: "z-score normalized and clipped to [-3, 3]"), the rollout's learned reward still averages
+    # about 0 and stays inside the clip, where the raw or merely clipped output would sit at +3.
+    trainer = _trainer(data, rm_warmup=0)
+    with torch.no_grad():
+        last = [m for m in trainer.rm.modules() if isinstance(m, torch.nn.Linear)][-1]  # type: ignore[union-attr]
+        last.weight.mul_(1000.0)
+        last.bias.add_(500.0)
+    trainer.refresh_rm_table()
+    for _ in range(3):
+        trainer.iterate()
+        assert abs(trainer.last["reward_mean"]) < 0.5, trainer.last
+
+
+def _kl_of_one_update(data: Dataset, clip: float) -> float:
+    trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0, lr=0.05, epochs=40, clip=clip)
+    with torch.no_grad():
+        before = torch.log_softmax(trainer.model(trainer.x["train"])[0], dim=1)
+    trainer.iterate()
+    with torch.no_grad():
+        after = torch.log_softmax(trainer.model(trainer.x["train"])[0], dim=1)
+    p = before.exp()
+    return float((p * (before - after)).nan_to_num().sum(dim=1).mean())
+
+
+def test_clip_bounds_one_update(data: Dataset) -> None:
+    # 40 epochs at lr 0.05 on one rollout: the clipped objective stops moving once the ratio leaves
+    # [1 - eps, 1 + eps]; a tighter clip gives a smaller step (Schulman et al. 2017, eq. 7).
+    tight, loose = _kl_of_one_update(data, 0.02), _kl_of_one_update(data, 100.0)
+    assert tight < 0.25 * loose, (tight, loose)
+
+
+def test_entropy_bonus_keeps_the_policy_open(data: Dataset) -> None:
+    # No reward at all: only the entropy bonus acts, and it opens a peaked policy back up.
+    trainer = _trainer(data, mode="direct", alpha=0.0, beta=0.0, ent_coef=0.5)
+    with torch.no_grad():
+        trainer.model.pi_head.normal_(0, 1)  # start from a peaked policy
+    trainer.iterate()
+    start = trainer.last["entropy"]
+    for _ in range(30):
+        trainer.iterate()
+    assert trainer.last["entropy"] > max(start + 0.1, 0.9 * np.log(3)), (start, trainer.last)
+
+
+def test_advantages_are_normalised_per_minibatch(data: Dataset) -> None:
+    # One epoch of one minibatch: at the first step the ratio is 1, so the clipped surrogate is
+    # -mean(A) over the minibatch, which is 0 exactly when A is normalised (and -E[R_base - V]
+    # otherwise: the untrained policy mostly misses the label, so about +0.3 here).
+    trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0, epochs=1, minibatch=512)
+    trainer.iterate()
+    assert abs(trainer.last["policy_loss"]) < 1e-5, trainer.last
+
+
+def test_rollouts_never_sample_a_masked_action(data: Dataset) -> None:
+    trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0, ent_coef=2.0)
+    sampled = []
+    for _ in range(5):
+        trainer.iterate()
+        sampled.append(trainer.recent[1].cpu().numpy())
+    actions = np.concatenate(sampled)
+    assert not data.masked[actions].any()
+    decisions = np.flatnonzero(~data.masked)
+    assert set(np.unique(actions)) == set(decisions), (
+        "the entropy bonus keeps every decision in play"
+    )
+    assert trainer.evaluate()["masked_probability"] == 0.0
+
+
+def test_critic_learns_the_expected_reward(data: Dataset) -> None:
+    # A one-step bandit: the value target is the reward, so V(s) tends to E_pi[R_base(s, a)].
+    trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0, vf_coef=1.0)
+    for _ in range(40):
+        trainer.iterate()
+    with torch.no_grad():
+        logits, values = trainer.model(trainer.x["train"])
+        expected = (torch.softmax(logits, dim=1) * trainer.base["train"]).sum(dim=1)
+    assert float((values - expected).abs().mean()) < 0.1
