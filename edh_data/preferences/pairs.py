@@ -122,6 +122,25 @@ def write_preferences(pairs: Pairs, facts: DatasetFacts, path: Path) -> None:
             raise CodebookError(
                 [Problem(path, (), "multi-step trajectories cannot be CSV", "a .jsonl path", 1)]
             )
+        for name, column in (
+            ("pair_id", pairs.pair_id),
+            ("annotator_id", pairs.annotator),
+            ("source", pairs.source),
+        ):  # the reader strips CSV cells
+            bad = [str(v) for v in column if str(v) != str(v).strip() or not str(v).strip()]
+            if bad:
+                raise CodebookError(
+                    [
+                        Problem(
+                            path,
+                            (),
+                            f"{name} {bad[0]!r} is empty or has surrounding whitespace, which "
+                            "a CSV reader strips",
+                            "trimmed, non-empty values, or a .jsonl or .parquet path",
+                            1,
+                        )
+                    ]
+                )
         actions = np.array(facts.decisions, dtype=object)
         ids = np.array(facts.ids, dtype=object)
         a, b = pairs.step_action[0::2], pairs.step_action[1::2]

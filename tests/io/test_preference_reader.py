@@ -1,0 +1,103 @@
+"""The one preference reader (edh_io.preferences), as audit and the trainer both use it.
+
+Property: whatever pairs the writer writes, in any of the three formats, both readers read back
+the same comparisons; and whatever bytes a CSV holds, the reader answers with data or with
+located error lines, never with another exception.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from edh_data.compile.facts import DatasetFacts, read_dataset
+from edh_data.errors import CodebookError
+from edh_data.preferences.pairs import load_preferences, single_step_pairs, write_preferences
+from edh_io.errors import InputError
+from edh_io.preferences import read_comparisons
+from edh_train.data import load_dataset
+from edh_train.data import load_preferences as train_preferences
+
+TEXT = st.text(
+    st.characters(min_codepoint=0x21, max_codepoint=0x2FF, blacklist_characters=',"'),
+    min_size=1,
+    max_size=8,
+)
+
+
+@st.composite
+def pairs(draw: st.DrawFn, facts: DatasetFacts) -> object:
+    n = draw(st.integers(1, 12))
+    k = len(facts.decisions)
+    scenario = np.array(draw(st.lists(st.integers(0, len(facts.ids) - 1), min_size=n, max_size=n)))
+    a = np.array(draw(st.lists(st.integers(0, k - 2), min_size=n, max_size=n)))
+    b = a + np.array(draw(st.lists(st.integers(1, k - 1), min_size=n, max_size=n)))
+    b = np.where(b >= k, k - 1, b)
+    b = np.where(b == a, (a + 1) % k, b)
+    return single_step_pairs(
+        scenario.astype(np.int64),
+        a.astype(np.int64),
+        b.astype(np.int64),
+        np.array(draw(st.lists(st.integers(0, 2), min_size=n, max_size=n)), dtype=np.int64),
+        np.array(draw(st.lists(TEXT, min_size=n, max_size=n)), dtype=object),
+        np.array([f"p{i}" for i in range(n)], dtype=object),
+        np.array(draw(st.lists(st.integers(1, 9), min_size=n, max_size=n)), dtype=np.int64),
+        np.array(draw(st.lists(TEXT, min_size=n, max_size=n)), dtype=object),
+    )
+
+
+def test_written_pairs_read_back_the_same_in_every_format(dataset: Path) -> None:
+    facts = read_dataset(dataset)
+    data = load_dataset(dataset, "utilitarian")
+
+    @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(pairs(facts), st.sampled_from([".csv", ".jsonl", ".parquet"]))
+    def check(written: object, suffix: str) -> None:
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / f"prefs{suffix}"
+            text = [*written.annotator, *written.source]  # type: ignore[attr-defined]
+            trimmed = all(str(v) == str(v).strip() for v in text)
+            try:
+                write_preferences(written, facts, path)  # type: ignore[arg-type]
+            except CodebookError:  # the writer refuses what its reader would change
+                assert suffix == ".csv" and not trimmed
+                return
+            assert suffix != ".csv" or trimmed
+            back = load_preferences(path, facts)
+            for field in ("scenario", "choice", "round", "step_action", "step_side"):
+                assert np.array_equal(getattr(back, field), getattr(written, field)), field
+            assert back.annotator.tolist() == written.annotator.tolist()  # type: ignore[attr-defined]
+            trained = train_preferences(path, data) if not _all_held_out(back) else None
+            if trained is not None:
+                assert np.array_equal(
+                    trained.choice, np.array([(1.0, 0.0, 0.5)[c] for c in back.choice])
+                )
+
+    check()
+
+
+def _all_held_out(pairs: object) -> bool:
+    import hashlib
+
+    return all(
+        int(hashlib.sha256(f"{p}|{w}".encode()).hexdigest(), 16) % 10 == 0
+        for p, w in zip(pairs.pair_id, pairs.annotator, strict=True)  # type: ignore[attr-defined]
+    )
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.binary(max_size=300))
+def test_any_bytes_give_data_or_located_errors(raw: bytes) -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "p.csv"
+        path.write_bytes(
+            b"pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,source\n" + raw
+        )
+        try:
+            read_comparisons(path)
+        except InputError as exc:
+            assert exc.lines() and all(line.startswith(f"error: {path}:") for line in exc.lines())
