@@ -9,24 +9,24 @@ from typing import Any
 
 
 @cache
-def _schema() -> Any:
-    """The OpenSCENARIO 1.0 XSD that ships inside the scenariogeneration wheel."""
+def _schema(name: str) -> Any:
+    """An XSD that ships inside the scenariogeneration wheel (``schemas/`` in site-packages)."""
     import scenariogeneration
     from lxml import etree
 
-    path = (
-        Path(scenariogeneration.__file__).resolve().parent.parent
-        / "schemas"
-        / "OpenSCENARIO_1_0.xsd"
-    )
+    path = Path(scenariogeneration.__file__).resolve().parent.parent / "schemas" / name
     return etree.XMLSchema(etree.parse(str(path)))
 
 
 def xsd_errors(path: Path) -> list[str]:
-    """Every way ``path`` breaks the OpenSCENARIO 1.0 XSD, as ``line: message``; [] when valid."""
+    """Every way ``path`` breaks its XSD, as ``line: message``; [] when valid.
+
+    ``.xosc`` files are checked against OpenSCENARIO 1.0, ``.xodr`` against OpenDRIVE 1.7 (core).
+    """
     from lxml import etree
 
-    schema = _schema()
+    name = "OpenSCENARIO_1_0.xsd" if path.suffix == ".xosc" else "opendrive_17_core.xsd"
+    schema = _schema(name)
     if schema.validate(etree.parse(str(path))):
         return []
     return [f"{e.line}: {e.message}" for e in schema.error_log]

@@ -25,6 +25,8 @@ def test_every_file_validates_against_the_shipped_xsd(exported: Path) -> None:
     files = sorted(exported.glob("*.xosc"))
     assert len(files) == 200 and len(list(exported.glob("*.xodr"))) == 200
     assert {p.name: xsd_errors(p) for p in files if xsd_errors(p)} == {}
+    roads = sorted(exported.glob("*.xodr"))
+    assert {p.name: xsd_errors(p) for p in roads if xsd_errors(p)} == {}, "OpenDRIVE 1.7 core"
 
 
 def test_a_broken_file_is_caught(exported: Path, tmp_path: Path) -> None:
