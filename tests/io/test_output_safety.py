@@ -156,6 +156,7 @@ TRAIN_CASES = [
     (["run", "--data", "build/edh", "--out", "papers", "--force"], "did not write (notes.csv)"),
     (["run", "--data", "build/edh", "--out", "thesis.tex", "--force"], "not a folder"),
     (["plot", "build/edh", "--out", "papers", "--force"], "did not write (notes.csv)"),
+    (["plot", "build/edh", "--out", "thesis.tex"], "not a folder"),
     (["reproduce", "--out", "papers"], "did not write (notes.csv)"),
     (["reproduce", "--out", "thesis.tex"], "not a folder"),
 ]
