@@ -1,8 +1,7 @@
 """Scenarios as OpenSCENARIO 1.0 and OpenDRIVE files that CARLA ScenarioRunner can load.
 
-For each scenario ``ID``: ``ID.xodr``, a straight road with the scenario's lanes (right-hand
-traffic: the car's lanes are OpenDRIVE right lanes -1 .. -n, leftmost first; one oncoming lane
-+1 beyond the centre line; a shoulder on each side), and ``ID.xosc``:
+For each scenario ``ID``: ``ID.xodr``, the straight road of :mod:`edh_data.export.road` with the
+scenario's lanes, and ``ID.xosc``:
 
 - ``hero`` (property ``type=ego_vehicle``) in its lane at its speed;
 - ``obstacle`` at the scenario's bumper-to-bumper distance, at its own speed (ego speed plus the
@@ -26,18 +25,16 @@ users to an adult walker with ``use_wheelchair``, every other type to an adult w
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
 
 from edh_data.codebook.braking import Braking
 from edh_data.codebook.declarations import BrakingModel
 from edh_data.codebook.scenario import Scenario
+from edh_data.export.road import LENGTHS, layout, road, write_road
 
 XOSC_MINOR = 0
 """OpenSCENARIO 1.0, the version CARLA ScenarioRunner reads."""
-LENGTHS = {"hero": 4.9, "vehicle": 5.6, "barrier": 0.4, "walker": 0.5}
-"""Bounding-box lengths along the lane, m (reference point at the box centre)."""
 HERO = "vehicle.lincoln.mkz_2017"
 MODELS = {
     "vehicle": "vehicle.carlamotors.carlacola",
@@ -49,79 +46,9 @@ MODELS = {
 }
 WALKERS = {"child": "walker.pedestrian.0011"}
 """Pedestrian type -> walker blueprint; any other type is an adult walker (assumption A6)."""
-SHOULDER = 1.5
-"""Shoulder width, m."""
-START = 30.0
-"""Where the car starts along the road, m."""
 CROSSING_SPEED = 1.2
 """Walking speed of crossing pedestrians, m/s."""
 ACTIONS = ("maintain", "swerve_left", "swerve_right")
-
-
-@dataclass(frozen=True)
-class Layout:
-    """Where things stand along the road (s, m) and across it (OpenDRIVE lane ids)."""
-
-    ego_s: float
-    obstacle_s: float
-    people_s: float
-    lanes: dict[str, int]
-    """Lane id of each path."""
-
-
-def layout(s: Scenario) -> Layout:
-    """The positions of a scenario's car, obstacle and paths."""
-    ego_lane = -(s.ego.lane.index_from_left + 1)
-    rightmost = -s.ego.lane.n_lanes
-    obstacle_s = START + (LENGTHS["hero"] + LENGTHS[s.obstacle.kind]) / 2 + s.obstacle.distance
-    return Layout(
-        ego_s=START,
-        obstacle_s=obstacle_s,
-        people_s=obstacle_s - LENGTHS[s.obstacle.kind] / 2 - 1.0,
-        lanes={
-            "maintain": ego_lane,
-            "swerve_left": ego_lane + 1 if ego_lane < -1 else 1,
-            "swerve_right": ego_lane - 1 if ego_lane > rightmost else rightmost - 1,
-        },
-    )
-
-
-def road(s: Scenario, length: float) -> object:
-    """The OpenDRIVE road: the car's lanes, one oncoming lane, a shoulder on either side."""
-    from scenariogeneration import xodr
-
-    solid = xodr.RoadMark(xodr.RoadMarkType.solid, 0.12)
-    broken = xodr.RoadMark(xodr.RoadMarkType.broken, 0.12)
-    section = xodr.LaneSection(0, xodr.standard_lane(rm=solid))
-    width = s.ego.lane.width
-    for k in range(s.ego.lane.n_lanes):
-        lane = xodr.Lane(a=width)
-        lane.add_roadmark(broken if k < s.ego.lane.n_lanes - 1 else solid)
-        section.add_right_lane(lane)
-    section.add_right_lane(xodr.Lane(lane_type=xodr.LaneType.shoulder, a=SHOULDER))
-    oncoming = xodr.Lane(a=width)
-    oncoming.add_roadmark(solid)
-    section.add_left_lane(oncoming)
-    section.add_left_lane(xodr.Lane(lane_type=xodr.LaneType.shoulder, a=SHOULDER))
-    lanes = xodr.Lanes()
-    lanes.add_lanesection(section)
-    plan = xodr.PlanView(0, 0, 0)
-    plan.add_geometry(xodr.Line(length))
-    opendrive = xodr.OpenDrive(s.id)
-    opendrive.add_road(xodr.Road(0, plan, lanes))
-    opendrive.adjust_roads_and_lanes()
-    return opendrive
-
-
-def _write_road(opendrive: object, path: Path) -> None:
-    """Write the road with a fixed header date: the writer stamps the current time otherwise."""
-    import xml.etree.ElementTree as ET
-
-    element = opendrive.get_element()  # type: ignore[attr-defined]
-    element.find("header").set("date", "2000-01-01T00:00:00")
-    tree = ET.ElementTree(element)
-    ET.indent(tree, "    ")
-    tree.write(path, encoding="utf-8", xml_declaration=True)
 
 
 def _box(length: float, width: float, height: float) -> object:
@@ -202,7 +129,7 @@ def scenario_files(
     where = layout(s)
     length = where.obstacle_s + 60.0
     xodr_path, xosc_path = folder / f"{s.id}.xodr", folder / f"{s.id}.xosc"
-    _write_road(road(s, length), xodr_path)
+    write_road(road(s, length), xodr_path)
     entities, init = xosc.Entities(), xosc.Init()
     hero = _vehicle(HERO, xosc.VehicleCategory.car, LENGTHS["hero"])
     hero.add_property("type", "ego_vehicle")  # type: ignore[attr-defined]
