@@ -271,3 +271,17 @@ def test_leftovers_of_a_killed_write_are_removed_and_only_those(
     assert codebook_main(["report", "build/edh", "--out", "build/report"]) == 0
     assert not ours.exists() and theirs.is_dir() and live.is_dir()
     assert clean_leftovers(project / "build" / "report") == []
+
+
+def test_the_project_folder_by_its_absolute_path(
+    project: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # `edh-codebook compile codebook --out "$PWD" --force`, and paths that only resolve to it
+    for out, needle in (
+        (str(project), "the current folder"),
+        (f"{project}/build/..", "the current folder"),
+        (str(project.parent), "above the current one"),
+    ):
+        _refused(
+            capsys, project, codebook_main, ["compile", "codebook", "--out", out, "--force"], needle
+        )
