@@ -8,7 +8,7 @@ Run alone with ``pytest -m rlhf``; part of the default run.
 | mutation | the test that kills it |
 |---|---|
 | learned reward's sign flipped | test_policy_learns_what_the_raters_prefer |
-| z-score removed | test_learned_reward_enters_z_scored |
+| z-score removed | test_learned_reward_enters_z_scored, test_running_stats_match_... |
 | reward model never trained | test_reward_model_fits_the_preferences, ..._raters_prefer |
 | Bradley-Terry labels swapped | test_reward_model_fits_the_preferences, ..._raters_prefer |
 | PPO clip removed | test_clip_bounds_one_update |
@@ -30,6 +30,7 @@ import torch
 from edh_train.config import TrainConfig
 from edh_train.data import Dataset, Preferences, load_dataset
 from edh_train.ppo import Trainer
+from edh_train.rewards import RunningStats
 
 pytestmark = pytest.mark.rlhf
 
@@ -146,6 +147,20 @@ def test_learned_reward_enters_z_scored(data: Dataset) -> None:
     for _ in range(3):
         trainer.iterate()
         assert abs(trainer.last["reward_mean"]) < 0.5, trainer.last
+
+
+def test_running_stats_match_one_pass_over_every_batch() -> None:
+    # Chan, Golub and LeVeque (1979): folding batches one by one gives the mean and the population
+    # variance of their concatenation, which np.mean and np.std compute in one pass.
+    rng = np.random.default_rng(3)
+    batches = [rng.normal(5.0, 2.0, n) for n in (1, 7, 64, 300)]
+    stats = RunningStats()
+    for batch in batches:
+        stats.update(batch)
+    everything = np.concatenate(batches)
+    assert stats.mean == pytest.approx(everything.mean(), rel=1e-12)
+    assert stats.std == pytest.approx(everything.std(), rel=1e-12)
+    assert RunningStats().std == 1.0, "no data yet: the z-score divides by 1"
 
 
 def _kl_of_one_update(data: Dataset, clip: float) -> float:
