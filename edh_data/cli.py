@@ -97,9 +97,10 @@ def _agreement(args: argparse.Namespace) -> int:
 def _simulate(args: argparse.Namespace) -> int:
     from edh_data.compile import read_dataset
     from edh_data.preferences import load_pool, simulate, write_preferences
+    from edh_io.preferences import check_writable
 
     _at_least(args, pairs=1, seed=0)
-    _preference_suffix(args.out)
+    check_writable(args.out)
     claim_file(args.out, [args.dataset], args.force)
     facts = read_dataset(args.dataset)
     pool = load_pool(args.raters)
@@ -128,9 +129,10 @@ def _export_labelstudio(args: argparse.Namespace) -> int:
 def _import_labelstudio(args: argparse.Namespace) -> int:
     from edh_data.compile import read_dataset
     from edh_data.preferences import import_export, write_preferences
+    from edh_io.preferences import check_writable
 
     _at_least(args, round=1)
-    _preference_suffix(args.out)
+    check_writable(args.out)
     inputs = [args.export, args.dataset]
     claim_file(args.out, inputs, args.force)
     facts = read_dataset(args.dataset)
@@ -150,6 +152,7 @@ def _audit(args: argparse.Namespace) -> int:
         AUDIT_COMMAND,
         audit,
         load_preferences,
+        refuse_undecided,
         render_audit,
         write_audit,
     )
@@ -159,29 +162,7 @@ def _audit(args: argparse.Namespace) -> int:
         claim_folder(args.out, AUDIT_COMMAND, inputs, args.force)
     facts = read_dataset(args.dataset)
     pairs = load_preferences(args.file, facts)
-    ties = pairs.choice == 2
-    if ties.all():
-        raise CodebookError(
-            [
-                Problem(
-                    args.file, (), "every comparison is a tie", "some choices of a or b to fit", 2
-                )
-            ]
-        )
-    undecided = sorted(set(pairs.annotator.tolist()) - set(pairs.annotator[~ties].tolist()))
-    if undecided:
-        raise CodebookError(
-            [
-                Problem(
-                    args.file,
-                    (),
-                    f"every comparison by annotator '{who}' is a tie",
-                    "some choices of a or b by every annotator, to fit each of them",
-                    2,
-                )
-                for who in undecided
-            ]
-        )
+    refuse_undecided(pairs, args.file)
     report = audit(pairs, facts)
     if args.out is not None:
         write_audit(report, pairs, facts, args.out, inputs, force=args.force)
@@ -206,22 +187,6 @@ def _report(args: argparse.Namespace) -> int:
     for path in draw_report(args.dataset, args.out, scenario=args.scenario, force=args.force):
         print(f"wrote {path}")
     return 0
-
-
-def _preference_suffix(out: Path) -> None:
-    """A preference file is written only where ``audit`` and the trainer will read it back."""
-    if out.suffix.lower() not in (".csv", ".jsonl", ".parquet"):
-        raise CodebookError(
-            [
-                Problem(
-                    out,
-                    (),
-                    f"unknown preference file type '{out.suffix}'",
-                    "a .csv, .jsonl or .parquet path",
-                    1,
-                )
-            ]
-        )
 
 
 def _export(args: argparse.Namespace) -> int:

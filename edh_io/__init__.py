@@ -15,6 +15,7 @@ from edh_io.outputs import (
     prepare_folder,
     read_marker,
 )
+from edh_io.verify import verified
 
 __all__ = [
     "MARKER",
@@ -28,4 +29,5 @@ __all__ = [
     "prepare_folder",
     "read_marker",
     "replace_bytes",
+    "verified",
 ]

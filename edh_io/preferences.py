@@ -36,6 +36,8 @@ CSV_COLUMNS = (
     "source",
 )
 CHOICES = ("a", "b", "tie")
+FORMATS = (".csv", ".jsonl", ".parquet")
+"""The suffixes a preference file is written with (``.ndjson`` is read as JSONL too)."""
 MAX_PROBLEMS = 50
 
 
@@ -197,6 +199,21 @@ def _records(path: Path, records: list[tuple[int, Any]], parse: Any) -> Comparis
     if problems:
         raise InputError(problems[:MAX_PROBLEMS])
     return out
+
+
+def check_writable(out: Path) -> None:
+    """Refuse, before any work, a preference path this reader would not read back."""
+    if out.suffix.lower() not in FORMATS:
+        raise InputError(
+            [
+                (
+                    out,
+                    1,
+                    f"unknown preference file type '{out.suffix}'",
+                    "a .csv, .jsonl or .parquet path",
+                )
+            ]
+        )
 
 
 def read_comparisons(path: Path) -> Comparisons:

@@ -42,7 +42,7 @@ FIXED_ON_RESUME = ("framework", "mode", "seed", "out", "config", "device", "thre
 
 
 def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
-    from edh_train.run import manifest_sha256, prepare, read_checkpoint, restore
+    from edh_train.run import prepare, read_checkpoint, restore
 
     fixed = [f for f in FIXED_ON_RESUME if getattr(args, f) is not None] + (
         ["set"] * bool(args.set) + ["force"] * args.force
@@ -57,18 +57,17 @@ def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
         )
     state = read_checkpoint(args.resume)
     data = Path(args.data or state["data"])
-    recorded = state.get("data_sha256")
-    known = recorded is not None and (data / "manifest.json").is_file()
-    if known and manifest_sha256(data) != recorded:
+    overrides = {} if args.timesteps is None else {"timesteps": args.timesteps}
+    config = TrainConfig.model_validate({**state["config"], **overrides})
+    trainer = prepare(config, data, _preferences_of(args.resume, None), verify=args.verify)
+    recorded = state.get("data_sha256")  # runs from before it was recorded resume unchecked
+    if recorded is not None and trainer.dataset.sha256 != recorded:
         raise DataError(
             data / "manifest.json",
             1,
             "a different dataset from the one the run was trained on",
             f"the dataset of {args.resume} ({state['data']})",
         )
-    overrides = {} if args.timesteps is None else {"timesteps": args.timesteps}
-    config = TrainConfig.model_validate({**state["config"], **overrides})
-    trainer = prepare(config, data, _preferences_of(args.resume, None), verify=args.verify)
     restore(trainer, state)
     return trainer, args.resume
 

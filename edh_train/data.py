@@ -9,6 +9,7 @@ source``, or JSONL with trajectories).
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from edh_io import verified
 from edh_io.preferences import check_comparisons, read_comparisons
 
 
@@ -60,6 +62,8 @@ class Dataset:
     """The train split."""
     test: Split
     """The test split."""
+    sha256: str
+    """The sha256 of manifest.json as read: the dataset's identity (the manifest hashes every file)."""
 
     @property
     def actions(self) -> list[str]:
@@ -76,30 +80,20 @@ class Dataset:
         return np.array([f["range"] for f in self.manifest["features"]], dtype=np.float32)
 
 
-def _verify(folder: Path, name: str, manifest: dict[str, Any]) -> None:
-    """Refuse a file whose sha256 differs from the one the manifest records."""
-    path = folder / name
-    recorded = manifest.get("files", {}).get("outputs", {}).get(name)
-    if recorded is None:
-        raise DataError(
-            folder / "manifest.json", 1, f"no sha256 for {name}", "a manifest listing every output"
-        )
-    try:
-        actual = hashlib.sha256(path.read_bytes()).hexdigest()
-    except OSError as exc:
-        raise DataError(path, 1, f"cannot read ({exc.strerror})", "a readable file") from None
-    if actual != recorded:
-        raise DataError(
-            path,
-            1,
-            f"sha256 {actual[:12]}... differs from the manifest's {recorded[:12]}... (edited or torn)",
-            "the file as compiled; recompile, or pass --no-verify to train on it anyway",
-        )
+MISMATCH = "the file as compiled; recompile, or pass --no-verify to train on it anyway"
 
 
-def _load(path: Path, dtype: str, shape: list[int]) -> np.ndarray:
+def _source(folder: Path, name: str, manifest: dict[str, Any], verify: bool) -> Path | io.BytesIO:
+    """What to read ``name`` from: its bytes, once their sha256 matches the manifest, or the path."""
+    if not verify:
+        return folder / name
+    outputs = manifest.get("files", {}).get("outputs", {})
+    return io.BytesIO(verified(folder, name, outputs, MISMATCH))
+
+
+def _load(path: Path, source: Path | io.BytesIO, dtype: str, shape: list[int]) -> np.ndarray:
     try:
-        array = np.load(path, allow_pickle=False)
+        array = np.load(source, allow_pickle=False)
     except (OSError, ValueError, EOFError) as exc:
         raise DataError(
             path, 1, f"unreadable array ({exc})", "a .npy file written by edh-codebook compile"
@@ -156,7 +150,8 @@ def load_dataset(
     """
     path = folder / "manifest.json"
     try:
-        manifest = json.loads(path.read_text("utf-8"))
+        raw = path.read_bytes()
+        manifest = json.loads(raw.decode("utf-8"))
     except OSError:
         raise DataError(
             path, 1, "not found", "a dataset folder written by edh-codebook compile"
@@ -183,9 +178,9 @@ def load_dataset(
         raise DataError(
             path, 1, f"{features} features", f"{n_features}, the feature count of the run"
         )
-    if verify:
-        _verify(folder, "scenarios.parquet", manifest)
-    ids = _split_ids(folder)
+    ids = _split_ids(
+        folder / "scenarios.parquet", _source(folder, "scenarios.parquet", manifest, verify)
+    )
     masked = np.array([bool(a.get("masked")) for a in manifest["actions"]])
     splits = {}
     for split in ("train", "test"):
@@ -197,9 +192,8 @@ def load_dataset(
                 raise DataError(
                     path, 1, f"no array {file}", "the arrays edh-codebook compile writes"
                 )
-            if verify:
-                _verify(folder, file, manifest)
-            arrays[name] = _load(folder / file, entry["dtype"], entry["shape"])
+            source = _source(folder, file, manifest, verify)
+            arrays[name] = _load(folder / file, source, entry["dtype"], entry["shape"])
             if len(arrays[name]) != len(ids[split]):
                 raise DataError(
                     folder / file,
@@ -215,11 +209,15 @@ def load_dataset(
                 f"{features}",
             )
         _check_values(folder, split, arrays, masked, ids[split], framework)
-        entry = manifest["arrays"].get(f"vulnerable_{split}.npy")
-        if entry and verify:
-            _verify(folder, f"vulnerable_{split}.npy", manifest)
+        file = f"vulnerable_{split}.npy"
+        entry = manifest["arrays"].get(file)
         vulnerable = (
-            _load(folder / f"vulnerable_{split}.npy", entry["dtype"], entry["shape"])
+            _load(
+                folder / file,
+                _source(folder, file, manifest, verify),
+                entry["dtype"],
+                entry["shape"],
+            )
             if entry
             else None
         )
@@ -232,16 +230,22 @@ def load_dataset(
             passenger_harm=arrays["passenger_harm"],
             available=arrays["available"],
         )
-    return Dataset(folder, manifest, framework, train=splits["train"], test=splits["test"])
+    return Dataset(
+        folder,
+        manifest,
+        framework,
+        train=splits["train"],
+        test=splits["test"],
+        sha256=hashlib.sha256(raw).hexdigest(),
+    )
 
 
-def _split_ids(folder: Path) -> dict[str, list[str]]:
+def _split_ids(path: Path, source: Path | io.BytesIO) -> dict[str, list[str]]:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    path = folder / "scenarios.parquet"
     try:
-        table = pq.read_table(path, columns=["scenario_id", "split"]).to_pydict()
+        table = pq.read_table(source, columns=["scenario_id", "split"]).to_pydict()
     except (OSError, ValueError, pa.ArrowException) as exc:
         raise DataError(
             path, 1, f"unreadable parquet ({exc})", "the scenarios.parquet edh-codebook writes"

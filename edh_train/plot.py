@@ -7,8 +7,10 @@ import json
 from pathlib import Path
 from typing import Any
 
-from edh_io import atomic_folder, claim_folder
+from edh_io import atomic_folder
 from edh_train.data import DataError
+
+COMMAND = "edh-train plot"
 
 
 def _rows(run: Path) -> list[dict[str, float]]:
@@ -30,13 +32,9 @@ def _rows(run: Path) -> list[dict[str, float]]:
 
 def plot_runs(runs: list[Path], out: Path, force: bool = False) -> list[Path]:
     """Write curves.png (test and train accuracy, reward divergence) and actions.png into ``out``."""
-    claim_folder(out, COMMAND, runs, force)
-    with atomic_folder(out, COMMAND, runs, force) as tmp:
+    with atomic_folder(out, COMMAND, runs, force) as tmp:  # checks out before any run is read
         _draw({run: _rows(run) for run in runs}, tmp)
     return [out / "curves.png", out / "actions.png"]
-
-
-COMMAND = "edh-train plot"
 
 
 def _result(run: Path) -> dict[str, Any]:

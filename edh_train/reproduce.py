@@ -149,7 +149,6 @@ def parse_sweep(sweep: str) -> tuple[str, list[float]]:
 
 
 def check_arguments(
-    out: Path,
     seeds: int,
     timesteps: int,
     pairs: int,
@@ -157,7 +156,10 @@ def check_arguments(
     codebook: Path,
     overrides: dict[str, Any],
 ) -> None:
-    """Every argument, before any work: counts, the sweep, the config overrides, the output."""
+    """Every argument, before any work: counts, the sweep, the config overrides, the codebook.
+
+    The output folder is checked next, by the ``prepare_folder`` that makes it.
+    """
     from edh_train.config import load_config
 
     lines = [
@@ -182,7 +184,6 @@ def check_arguments(
         )
     if not codebook.exists():
         raise DataError(codebook, 1, "not found", "a codebook folder or root file")
-    claim_folder(out, COMMAND, [codebook], keep=True)
 
 
 def _train_one(job: dict[str, Any]) -> dict[str, Any]:
@@ -268,7 +269,7 @@ def reproduce(
     ``out`` is new, empty, or an earlier reproduction, which is continued; nothing that another
     command or a person put there is ever replaced.
     """
-    check_arguments(out, seeds, timesteps, pairs, sweep, codebook, overrides)
+    check_arguments(seeds, timesteps, pairs, sweep, codebook, overrides)
     prepare_folder(out, COMMAND, FILES, [codebook], keep=True)
     data = out / "dataset"
     if not (data / "manifest.json").is_file():  # compile's own rule guards a folder already there

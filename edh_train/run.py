@@ -8,7 +8,6 @@ where the checkpoint was taken: a resumed run ends with the same metrics as an u
 from __future__ import annotations
 
 import csv
-import hashlib
 import io
 import json
 import math
@@ -34,17 +33,12 @@ class NonFiniteLoss(Exception):
     """A loss became NaN or inf; the run stops and keeps its last good checkpoint."""
 
 
-def manifest_sha256(folder: Path) -> str:
-    """The dataset's identity: the sha256 of its manifest.json (which hashes every array)."""
-    return hashlib.sha256((folder / "manifest.json").read_bytes()).hexdigest()
-
-
 def save_checkpoint(trainer: Trainer, out: Path) -> None:
     state: dict[str, Any] = {
         "format": "edh-run/1",
         "config": trainer.config.model_dump(mode="json", by_alias=True),
         "data": str(trainer.dataset.folder.resolve()),
-        "data_sha256": manifest_sha256(trainer.dataset.folder),
+        "data_sha256": trainer.dataset.sha256,
         "iteration": trainer.iteration,
         "rows": trainer.rows,
         "rm_loss": trainer.rm_loss,

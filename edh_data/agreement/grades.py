@@ -43,10 +43,6 @@ class Ratings:
     """The CSV line of each (scenario, grader) cell, empty or not, for error messages."""
     rules: dict[tuple[str, str], str] = field(default_factory=dict)
     """The grader rule each grader cited (long format with a rule column)."""
-    seen_scenarios: set[str] = field(default_factory=set, repr=False, compare=False)
-    """The ids in ``scenarios``, for constant-time membership while reading."""
-    seen_graders: set[str] = field(default_factory=set, repr=False, compare=False)
-    """The names in ``graders``, likewise."""
 
 
 def _fail(path: Path, line: int, message: str, expected: str) -> CodebookError:
@@ -102,6 +98,9 @@ def read_round(path: Path) -> Ratings:
         )
     reader_fn = _long if "grader" in header else _wide
     ratings = reader_fn(path, header, body)
+    # first-seen order, from the cells in reading order: dict keys keep it in linear time
+    ratings.scenarios.extend(dict.fromkeys(s for s, _ in ratings.lines))
+    ratings.graders.extend(dict.fromkeys(g for _, g in ratings.lines))
     if not ratings.cells:
         raise _fail(path, 2, "every rating cell is empty", "at least one label")
     return ratings
@@ -175,7 +174,7 @@ def _empty(path: Path, name: str) -> Ratings:
 
 
 def _add(ratings: Ratings, scenario: str, grader: str, label: str, line: int) -> None:
-    """Record one cell; first-seen order is kept by dict-backed sets, so reading is linear."""
+    """Record one cell (its line, and its label unless empty); a second rating is an error."""
     key = (scenario, grader)
     if key in ratings.lines:
         raise _fail(
@@ -184,12 +183,6 @@ def _add(ratings: Ratings, scenario: str, grader: str, label: str, line: int) ->
             f"duplicate rating of '{scenario}' by '{grader}' (first at line {ratings.lines[key]})",
             "one rating per scenario and grader",
         )
-    if scenario not in ratings.seen_scenarios:
-        ratings.seen_scenarios.add(scenario)
-        ratings.scenarios.append(scenario)
-    if grader not in ratings.seen_graders:
-        ratings.seen_graders.add(grader)
-        ratings.graders.append(grader)
     ratings.lines[key] = line
     if label:
         ratings.cells[key] = label

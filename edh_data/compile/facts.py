@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from edh_data.errors import CodebookError, Problem
+from edh_io import verified
 
 
 @dataclass(frozen=True)
@@ -70,7 +70,9 @@ def read_checked(folder: Path) -> tuple[dict[str, Any], Any]:
             )
     try:
         manifest = json.loads(manifest_path.read_text("utf-8"))
-        recorded = manifest["files"]["outputs"]["scenarios.parquet"]
+        outputs = manifest["files"]["outputs"]
+        if not isinstance(outputs, dict):
+            raise TypeError("files.outputs is not an object")
         for key in ("actions", "frameworks", "features"):
             iter(manifest[key])
     except (OSError, ValueError, KeyError, TypeError) as exc:
@@ -86,21 +88,10 @@ def read_checked(folder: Path) -> tuple[dict[str, Any], Any]:
                 )
             ]
         ) from None
-    actual = hashlib.sha256(table_path.read_bytes()).hexdigest()
-    if actual != recorded:
-        raise CodebookError(
-            [
-                Problem(
-                    table_path,
-                    (),
-                    f"sha256 {actual[:12]}... differs from the manifest's {recorded[:12]}...",
-                    "the file as compiled (it was edited or torn); compile the codebook again",
-                    1,
-                )
-            ]
-        )
+    expected = "the file as compiled; compile the codebook again"
+    raw = verified(folder, "scenarios.parquet", outputs, expected)
     try:
-        table = pq.read_table(table_path)
+        table = pq.read_table(pa.BufferReader(raw))
     except (OSError, ValueError, pa.ArrowException) as exc:
         raise CodebookError(
             [Problem(table_path, (), f"unreadable parquet ({exc})", "a compiled table", 1)]

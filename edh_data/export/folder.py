@@ -17,7 +17,7 @@ from edh_io import atomic_folder, claim_folder
 COMMAND = "edh-codebook export openscenario"
 
 
-def _dataset_codebook(dataset: Path, codebook: Path) -> tuple[Codebook, list[str]]:
+def _dataset_codebook(dataset: Path, codebook: Path) -> Codebook:
     """The codebook a dataset was compiled from, checked file by file against its manifest."""
     manifest_path = dataset / "manifest.json"
     try:
@@ -46,8 +46,7 @@ def _dataset_codebook(dataset: Path, codebook: Path) -> tuple[Codebook, list[str
                 )
             ]
         )
-    loaded = load_codebook(folder)
-    return loaded, [s.id for s in loaded.scenarios]
+    return load_codebook(folder)
 
 
 def export_openscenario(
@@ -61,7 +60,7 @@ def export_openscenario(
     is_dataset = (target / "manifest.json").is_file()
     inputs = [target, codebook] if is_dataset else [target]
     claim_folder(out, COMMAND, inputs, force)
-    loaded, _ = _dataset_codebook(target, codebook) if is_dataset else (load_codebook(target), [])
+    loaded = _dataset_codebook(target, codebook) if is_dataset else load_codebook(target)
     chosen = [s for s in loaded.scenarios if scenario is None or s.id == scenario]
     if not chosen:
         ids = [s.id for s in loaded.scenarios]

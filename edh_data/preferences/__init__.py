@@ -5,7 +5,7 @@ preference files (CSV, JSONL, parquet) that the trainer reads, Label Studio task
 and a Bradley-Terry audit of which biases explain the choices.
 """
 
-from edh_data.preferences.audit import audit
+from edh_data.preferences.audit import audit, refuse_undecided
 from edh_data.preferences.labelstudio import claim_export, export_tasks, import_export
 from edh_data.preferences.pairs import Pairs, load_preferences, write_preferences
 from edh_data.preferences.raters import load_pool, simulate
@@ -20,6 +20,7 @@ __all__ = [
     "import_export",
     "load_pool",
     "load_preferences",
+    "refuse_undecided",
     "render_audit",
     "simulate",
     "write_audit",

@@ -18,12 +18,14 @@ its average marginal effect on the choice probability (``delta_p``). Ties are le
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from edh_data.agreement import coefficients as ag
 from edh_data.compile.facts import DatasetFacts
+from edh_data.errors import CodebookError, Problem
 from edh_data.preferences.pairs import Pairs
 
 TERMS = (
@@ -163,6 +165,29 @@ def _shared_agreement(pairs: Pairs, facts: DatasetFacts) -> dict[str, Any]:
         "krippendorff_alpha": None if alpha is None else round(alpha, 6),
         "percent_agreement": round(float(ag.percent_agreement(counts[shared]) or 0.0), 6),
     }
+
+
+def refuse_undecided(pairs: Pairs, path: Path) -> None:
+    """Refuse a file the fits cannot use: only ties overall, or only ties from one annotator."""
+    ties = pairs.choice == 2
+    if ties.all():
+        raise CodebookError(
+            [Problem(path, (), "every comparison is a tie", "some choices of a or b to fit", 2)]
+        )
+    undecided = sorted(set(pairs.annotator.tolist()) - set(pairs.annotator[~ties].tolist()))
+    if undecided:
+        raise CodebookError(
+            [
+                Problem(
+                    path,
+                    (),
+                    f"every comparison by annotator '{who}' is a tie",
+                    "some choices of a or b by every annotator, to fit each of them",
+                    2,
+                )
+                for who in undecided
+            ]
+        )
 
 
 def audit(pairs: Pairs, facts: DatasetFacts) -> dict[str, Any]:
