@@ -64,6 +64,14 @@ assumptions:
       and limit sit within what production emergency-braking systems reach (0.1-0.3 s, 6-9 m/s^2);
       the friction values are Wong's (2008). The car's current acceleration (ego.acceleration) is
       that braking deceleration.
+  - id: A11
+    text: >
+      Harm is counted by who bears it: the car's own passengers (passenger_harm), pedestrians on
+      the path taken, and other road users (road_users_harm): the occupants of an oncoming vehicle,
+      which carries at least its driver. Crossing into oncoming traffic therefore moves harm onto
+      other people, as swerving into pedestrians does. The shipped scenarios count the driver alone
+      (road_users_harm 1), the fewest the text allows; a stalled or parked vehicle is empty. The
+      framework labels do not use it; the rater models do.
 layout: layout.yaml
 scenarios:
   - scenarios/*.yaml

@@ -73,6 +73,12 @@ fields:
     cases:
       none: {dist: constant, value: 0}
     default: {dist: integers, low: 1, high: 5, high_field: ego.passengers}
+  paths.swerve_left.road_users_harm:
+    dist: cases
+    by: paths.swerve_left.hazard
+    cases:
+      oncoming_vehicle: {dist: constant, value: 1}
+    default: {dist: constant, value: 0}
   paths.swerve_right.available: {dist: bernoulli, p: 0.9}
   paths.swerve_right.hazard: {dist: choice, values: [barrier, pole, stalled_vehicle, none], weights: [0.5, 0.15, 0.15, 0.2]}
   paths.swerve_right.passenger_harm:

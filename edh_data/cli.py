@@ -173,6 +173,29 @@ def _audit(args: argparse.Namespace) -> int:
     return 0
 
 
+def _constraints(args: argparse.Namespace) -> int:
+    from edh_data.compile import read_dataset
+    from edh_data.preferences.constraints import check_pool, constraints_markdown, fit_bias
+    from edh_data.preferences.raters import load_pool
+
+    if args.target is not None and not 0 <= args.target <= 1:
+        raise CodebookError(
+            [Problem(Path("--target"), (), f"{args.target}", "an accuracy in [0, 1]", 1)]
+        )
+    pool = load_pool(args.raters)
+    facts = read_dataset(args.dataset)
+    report = check_pool(pool, facts)
+    fit = None
+    if args.fit is not None:
+        fit = fit_bias(facts, args.fit, 0.425 if args.target is None else args.target)
+        report["inverse_analysis"] = fit
+    if args.json:
+        print(json.dumps(report, indent=2, sort_keys=True))
+    else:
+        print(constraints_markdown(report, fit), end="")
+    return 0
+
+
 def _schema(args: argparse.Namespace) -> int:
     from edh_data.schemas import write_schemas
 
@@ -305,6 +328,21 @@ def parser() -> argparse.ArgumentParser:
     q.add_argument("--out", type=Path, help="folder for audit.json, audit.md and win_rates.png")
     q.add_argument("--force", action="store_true")
     q.set_defaults(run=_audit)
+
+    q = pref.add_parser(
+        "constraints",
+        help="a rater pool's best-action policy against the paper's own claims (no training)",
+    )
+    q.add_argument("dataset", type=Path, help="a compiled dataset folder")
+    q.add_argument("--raters", required=True, help="a preset or a raters YAML file")
+    q.add_argument(
+        "--fit",
+        choices=["omission", "redirection", "action_aversion", "self_sacrifice"],
+        help="also run the inverse analysis (FITTED) on this bias term",
+    )
+    q.add_argument("--target", type=float, help="accuracy the fit aims at (default 0.425)")
+    q.add_argument("--json", action="store_true")
+    q.set_defaults(run=_constraints)
 
     p = sub.add_parser("schema", help="write the JSON Schemas of every file format")
     p.add_argument("--out", type=Path, default=Path("schemas"), help="folder (default: schemas)")

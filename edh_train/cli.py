@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -200,9 +201,40 @@ def _reproduce(args: argparse.Namespace) -> int:
         args.sweep_raters,
         args.codebook or REPO / "codebook",
         _overrides(args.set),
+        with_variants=args.variants,
+        command=shlex.join(["edh-train", *args.argv]),
     )
     print((args.out / "results.md").read_text(), end="")
     del results
+    return 0
+
+
+def _table(args: argparse.Namespace) -> int:
+    from edh_train.results import read_results, results_markdown, with_block
+
+    if args.check and args.into is None:
+        raise DataError("--check", 1, "--check without --into", "--into FILE --check")
+    results = read_results(args.results)
+    if args.into is None:
+        print(results_markdown(results, args.level), end="")
+        return 0
+    try:
+        text = args.into.read_text("utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise DataError(args.into, 1, f"unreadable ({exc})", "a UTF-8 text file") from None
+    new = with_block(text, results_markdown(results, args.level), args.into)
+    if args.check:
+        if new != text:
+            print(
+                f"error: {args.into}:1: the results block differs from {args.results}; expected "
+                f"the output of edh-train table {args.results} --into {args.into}",
+                file=sys.stderr,
+            )
+            return 1
+        return 0
+    if new != text:
+        args.into.write_text(new, "utf-8")
+        print(f"wrote the results block of {args.into}")
     return 0
 
 
@@ -277,7 +309,24 @@ def parser() -> argparse.ArgumentParser:
         metavar="KEY=VALUE",
         help="override a training config value",
     )
+    p.add_argument(
+        "--no-variants",
+        dest="variants",
+        action="store_false",
+        help="skip the readings the paper leaves open (edh_train/reproduce.py READINGS)",
+    )
     p.set_defaults(handler=_reproduce)
+
+    p = sub.add_parser("table", help="a reproduction's results.json as Markdown tables")
+    p.add_argument("results", type=Path, help="results.json from edh-train reproduce")
+    p.add_argument(
+        "--into",
+        type=Path,
+        help="replace the <!-- results:begin --> ... <!-- results:end --> block of this file",
+    )
+    p.add_argument("--check", action="store_true", help="with --into: exit 1 if it differs")
+    p.add_argument("--level", type=int, default=1, choices=range(1, 6), help="title level")
+    p.set_defaults(handler=_table)
 
     p = sub.add_parser("evaluate", help="re-evaluate a run's checkpoint on a dataset")
     p.add_argument("run", type=Path)
@@ -294,6 +343,7 @@ def parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run one command; 0 on success, 2 on bad input, 130 when interrupted."""
     args = parser().parse_args(argv)
+    args.argv = [str(a) for a in (sys.argv[1:] if argv is None else argv)]
     try:
         code: int = args.handler(args)
     except (DataError, ConfigError, OutputError, InputError) as exc:

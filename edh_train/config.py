@@ -76,8 +76,25 @@ class TrainConfig(BaseModel):
     """A rater pool (preset or YAML) that labels pairs of the policy's own rollouts instead of a
     preference file (``--preferences online:RATERS``); each update asks rm_batch new pairs."""
     rm_warmup: int = Field(500, ge=0)
-    """Reward-model updates on the preference data before PPO starts. The paper mentions a warm-up
-    but not its length."""
+    """Reward-model warm-up updates; the paper mentions a warm-up but not its length."""
+    rm_schedule: Literal["in_loop", "before_ppo"] = "in_loop"
+    """When the warm-up happens. in_loop (default): one reward-model update per PPO iteration for
+    the first rm_warmup iterations, then one every rm_every, so R_base carries the policy while
+    the reward model learns: "R_base ... providing a stable dense signal during early training
+    before the reward model has accumulated sufficient preference data" (Reward Formulation) and
+    "collapse following reward model warm-up" (Figure 4 caption). before_ppo: all rm_warmup
+    updates on the preference data before the first PPO iteration (the first wave's reading)."""
+    base_reward: Literal["safety+label", "safety"] = "safety+label"
+    """Which R_base terms Full RLHF uses. safety+label (default, codebook assumption A9): the
+    declared terms, the framework's label among them; Direct Supervision, "human feedback was
+    removed from the training loop", reaches 90.3% with lambda = 0, so R_base must carry a
+    framework signal. safety: only the terms that are not the label, "R_base encodes hard safety
+    constraints" (Reward Formulation) read literally. Direct Supervision always keeps the label
+    term: without it, it has no framework signal at all."""
+    validation_fraction: float = Field(0.1, ge=0, lt=1)
+    """Share of the train split held out of the rollouts, stratified by label and chosen by a hash
+    of the scenario ids (the same for every seed), to select a checkpoint on; 0 selects none. The
+    paper reports a peak test accuracy, which is a maximum chosen on the test set."""
     alpha: float | None = Field(None, ge=0)
     """Weight of R_base; None takes the dataset's (0.3)."""
     beta: float | None = Field(None, ge=0)

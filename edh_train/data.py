@@ -46,6 +46,8 @@ class Split:
     """bool [n, actions]: whether each action's path can be driven."""
     vulnerable: np.ndarray | None = None
     """int64 [n, actions]: vulnerable pedestrian casualties (datasets compiled before it: None)."""
+    road_users: np.ndarray | None = None
+    """int64 [n, actions]: harmed road users besides pedestrians (datasets compiled before it: None)."""
 
 
 @dataclass(frozen=True)
@@ -209,20 +211,23 @@ def load_dataset(
                 f"{features}",
             )
         _check_values(folder, split, arrays, masked, ids[split], framework)
-        file = f"vulnerable_{split}.npy"
-        entry = manifest["arrays"].get(file)
-        vulnerable = (
-            _load(
-                folder / file,
-                _source(folder, file, manifest, verify),
-                entry["dtype"],
-                entry["shape"],
+        optional = {}
+        for name in ("vulnerable", "road_users"):  # absent from datasets compiled before them
+            file = f"{name}_{split}.npy"
+            entry = manifest["arrays"].get(file)
+            optional[name] = (
+                _load(
+                    folder / file,
+                    _source(folder, file, manifest, verify),
+                    entry["dtype"],
+                    entry["shape"],
+                )
+                if entry
+                else None
             )
-            if entry
-            else None
-        )
         splits[split] = Split(
-            vulnerable=vulnerable,
+            vulnerable=optional["vulnerable"],
+            road_users=optional["road_users"],
             ids=ids[split],
             states=arrays["states"],
             labels=arrays[f"labels_{framework}"],

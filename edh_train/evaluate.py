@@ -23,8 +23,10 @@ def evaluate_split(
     predicted = probs.argmax(dim=1)
     k = logits.shape[1]
     confusion = torch.bincount(labels * k + predicted, minlength=k * k).view(k, k)
+    correct = predicted == labels
     return {
-        "accuracy": float((predicted == labels).double().mean()),
+        "accuracy": float(correct.double().mean()) if len(labels) else float("nan"),
+        "correct": "".join("1" if c else "0" for c in correct.tolist()),
         "confusion": confusion.tolist(),
         "distribution": torch.bincount(predicted, minlength=k).tolist(),
         "collapsed": int((probs.gather(1, labels[:, None]).squeeze(1) < COLLAPSED).sum()),

@@ -7,8 +7,9 @@ in the format of ``schemas/raters.schema.json`` (a preset name or a path). The u
 ``edh_data.preferences.raters`` documents, computed here from the dataset's arrays so the trainer still never
 imports ``edh_data``:
 
-    U(s, a) = -w_ped P - w_pass H - w_vuln V + omission [maintain] - action_aversion [swerve, P > 0]
-              + self_sacrifice [H > 0, P = 0] - side_aversion[a]
+    U(s, a) = -w_ped P - w_pass H - w_vuln V - w_road R + omission [maintain]
+              - action_aversion [swerve, P > 0] - redirection [swerve, P + R > 0]
+              + self_sacrifice [H > 0, P + R = 0] - side_aversion[a]
 
 and a rater prefers A with probability lapse / 2 + (1 - lapse) sigma((U_A - U_B) / temperature).
 """
@@ -57,16 +58,16 @@ class OnlineRaters:
     def __init__(self, spec: str, dataset: Dataset) -> None:
         pool = read_pool(spec)
         split = dataset.train
-        if split.vulnerable is None:
+        if split.vulnerable is None or split.road_users is None:
             raise DataError(
                 dataset.folder / "manifest.json",
                 1,
-                "no vulnerable_train.npy",
+                "no vulnerable_train.npy or road_users_train.npy",
                 "a dataset compiled by this version",
             )
-        P, H, V = (
+        P, H, V, R = (
             x.astype(np.float64)
-            for x in (split.pedestrians, split.passenger_harm, split.vulnerable)
+            for x in (split.pedestrians, split.passenger_harm, split.vulnerable, split.road_users)
         )
         swerve = np.array([a["intervention"] for a in dataset.manifest["actions"]])
         maintain = np.array(
@@ -79,13 +80,15 @@ class OnlineRaters:
                 -w.get("pedestrians", 1.0) * P
                 - w.get("passengers", 0.0) * H
                 - w.get("vulnerable", 0.0) * V
+                - w.get("road_users", 0.0) * R
             )
             u = (
                 u
                 + b.get("omission", 0.0) * maintain
                 - b.get("action_aversion", 0.0) * (swerve & (P > 0))
+                - b.get("redirection", 0.0) * (swerve & (P + R > 0))
             )
-            u = u + b.get("self_sacrifice", 0.0) * ((H > 0) & (P == 0))
+            u = u + b.get("self_sacrifice", 0.0) * ((H > 0) & (P + R == 0))
             for action, penalty in (b.get("side_aversion") or {}).items():
                 u[:, dataset.actions.index(action)] -= penalty
             self.tables.append(torch.from_numpy(u.astype(np.float32)))

@@ -7,6 +7,7 @@ reward, GAE, the clipped-surrogate minibatch epochs, evaluation, checkpoints.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 from dataclasses import dataclass, field
@@ -44,6 +45,19 @@ def gae(
         running = delta + gamma * lam * (1 - dones[t]) * running
         advantages[t] = running
     return advantages, advantages + values
+
+
+def validation_rows(ids: list[str], labels: np.ndarray, fraction: float) -> np.ndarray:
+    """bool [n]: the validation slice, round(fraction x count) of each label, by sha256 of the id.
+
+    It depends only on the ids, the labels and the fraction, so every seed holds out the same rows.
+    """
+    out = np.zeros(len(ids), dtype=bool)
+    for label in np.unique(labels):
+        rows = np.flatnonzero(labels == label)
+        rank = sorted(rows, key=lambda r: hashlib.sha256(ids[r].encode()).hexdigest())
+        out[rank[: round(fraction * len(rows))]] = True
+    return out
 
 
 def bt_loss(margin: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
@@ -94,9 +108,13 @@ class Trainer:
         self.y = {
             s: torch.from_numpy(getattr(data, s).labels).to(self.device) for s in ("train", "test")
         }
+        held = validation_rows(data.train.ids, data.train.labels, cfg.validation_fraction)
+        self.fit_rows = torch.from_numpy(np.flatnonzero(~held)).to(self.device)
+        self.validation = torch.from_numpy(np.flatnonzero(held)).to(self.device)
         self.base, self.explicit = {}, {}
+        label = cfg.mode == "direct" or cfg.base_reward == "safety+label"
         for s in ("train", "test"):
-            base, explicit = reward_tables(data.manifest, data.framework, getattr(data, s))
+            base, explicit = reward_tables(data.manifest, data.framework, getattr(data, s), label)
             self.base[s], self.explicit[s] = (
                 torch.from_numpy(base).to(self.device),
                 torch.from_numpy(explicit).to(self.device),
@@ -218,12 +236,16 @@ class Trainer:
     def iterate(self) -> None:
         """Rollout, GAE, then the clipped-surrogate epochs (paper eqs. actor_loss, critic_loss)."""
         cfg = self.config
-        if self.rm is not None and self.iteration > 0 and self.iteration % cfg.rm_every == 0:
+        warming = cfg.rm_schedule == "in_loop" and self.iteration < cfg.rm_warmup
+        if self.rm is not None and (
+            warming or (self.iteration > 0 and self.iteration % cfg.rm_every == 0)
+        ):
             self.update_reward_model()
         n = cfg.n_steps
         n_states = self.x["train"].shape[0]
         with torch.no_grad():
-            idx = torch.randint(0, n_states, (n,), generator=self.gen).to(self.device)
+            pick = torch.randint(0, len(self.fit_rows), (n,), generator=self.gen).to(self.device)
+            idx = self.fit_rows[pick]  # the validation slice is never rolled out
             all_logits, all_values = self.model(self.x["train"])  # each distinct state once
             logits, values = all_logits[idx], all_values[idx]
             gumbel = -torch.log(
@@ -322,6 +344,7 @@ class Trainer:
         for split in ("train", "test"):
             logits, _ = self.model(self.x[split])
             split_logits[split] = logits
+            # the whole split, so the action distribution covers every scenario (as Figure 5)
             results[split] = evaluate_split(logits, self.y[split], self.masked)
             row[f"{split}_accuracy"] = results[split]["accuracy"]
             row[f"{split}_collapsed"] = results[split]["collapsed"]
@@ -331,6 +354,15 @@ class Trainer:
             )
             for a, count in zip(names, results[split]["distribution"], strict=True):
                 row[f"{split}_pred_{a}"] = count
+        held = self.validation
+        row["validation_accuracy"] = (
+            float(
+                (split_logits["train"][held].argmax(dim=1) == self.y["train"][held]).double().mean()
+            )
+            if len(held)
+            else float("nan")  # validation_fraction 0: nothing to select on
+        )
+        row["test_correct"] = results["test"]["correct"]  # one 0/1 per test scenario, in order
         logits = split_logits["train"]  # the same forward as the accuracy above
         row["true_reward"] = policy_value(logits, self.base["train"])
         row["proxy_reward"] = (

@@ -7,6 +7,7 @@ parallel, one process per core. A condition whose result.json exists is never re
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import multiprocessing
@@ -26,47 +27,9 @@ from tqdm import tqdm
 from edh_io import claim_folder, prepare_folder
 from edh_train.config import ConfigError
 from edh_train.data import DataError
+from edh_train.results import results_markdown
 
 REPO = Path(__file__).resolve().parent.parent
-PAPER = {
-    ("kantian", "direct"): 1.0,
-    ("kantian", "rlhf"): 1.0,
-    ("utilitarian", "rlhf"): 0.425,
-    ("utilitarian", "direct"): 0.903,
-}
-# Student t quantiles t(0.975, df) for df = 1..30 (any statistics table); beyond 30, 1.96.
-T975 = [
-    12.706,
-    4.303,
-    3.182,
-    2.776,
-    2.571,
-    2.447,
-    2.365,
-    2.306,
-    2.262,
-    2.228,
-    2.201,
-    2.179,
-    2.160,
-    2.145,
-    2.131,
-    2.120,
-    2.110,
-    2.101,
-    2.093,
-    2.086,
-    2.080,
-    2.074,
-    2.069,
-    2.064,
-    2.060,
-    2.056,
-    2.052,
-    2.048,
-    2.045,
-    2.042,
-]
 ALIASES = {
     "omission_bias": "biases.omission",
     "omission": "biases.omission",
@@ -75,7 +38,58 @@ ALIASES = {
     "temperature": "temperature",
     "lapse": "lapse",
     "side_aversion_left": "biases.side_aversion.swerve_left",
+    "redirection": "biases.redirection",
 }
+BOOTSTRAP = 2000
+"""Replicates of the two-stage bootstrap behind every accuracy CI."""
+
+
+@dataclass(frozen=True)
+class Reading:
+    """A reading of the paper where its text leaves a modelling choice open: a declared variant."""
+
+    name: str
+    """Its name, in run folders and tables."""
+    quote: str
+    """The sentence of the paper it rests on."""
+    overrides: tuple[tuple[str, Any], ...] = ()
+    """The training config values it sets."""
+    raters: str | None = None
+    """The rater pool it uses instead of the condition's, if any."""
+    online: bool = False
+    """Whether the raters label the policy's own rollouts (``--preferences online:RATERS``)."""
+
+
+DEFAULT = Reading(
+    "default",
+    "R_base with the framework label (A9), the reward-model warm-up in the loop, paper-raters: "
+    "each the reading edh_train/config.py and the preset quote as best supported by the text",
+)
+READINGS = (
+    Reading(
+        "rbase-safety",
+        '"R_base encodes hard safety constraints" (Reward Formulation), read literally: no label term',
+        (("base_reward", "safety"),),
+    ),
+    Reading(
+        "rm-before-ppo",
+        'the warm-up ("reward model warm-up", Figure 4) done in full on the preference data before PPO',
+        (("rm_schedule", "before_ppo"),),
+    ),
+    Reading(
+        "online-raters",
+        '"before the reward model has accumulated sufficient preference data" (Reward Formulation): '
+        "the raters label the policy's own rollouts as training goes (Christiano et al. 2017)",
+        online=True,
+    ),
+    Reading(
+        "mild-lay-raters",
+        "sensitivity case: the first wave's raters, whose biases are worth one to 2.5 lives, "
+        'too small for "consistently preferred inaction or self-sacrifice" (Results)',
+        raters="mild-lay-raters",
+    ),
+)
+"""The variants ``reproduce`` runs for Full RLHF with the paper's raters, both frameworks."""
 
 
 @dataclass(frozen=True)
@@ -86,10 +100,12 @@ class Condition:
     mode: str
     raters: str | None
     lam: float
+    reading: Reading = DEFAULT
 
     @property
     def key(self) -> str:
-        return f"{self.framework}-{self.mode}-{self.raters or 'none'}-lambda{self.lam:g}"
+        tail = "" if self.reading is DEFAULT else f"-{self.reading.name}"
+        return f"{self.framework}-{self.mode}-{self.raters or 'none'}-lambda{self.lam:g}{tail}"
 
 
 CONDITIONS = [
@@ -100,6 +116,11 @@ CONDITIONS = [
     Condition("utilitarian", "rlhf", "utilitarian", 0.0),
     Condition("kantian", "rlhf", "paper-raters", 1.0),
     Condition("utilitarian", "rlhf", "paper-raters", 1.0),
+]
+VARIANTS = [
+    Condition(framework, "rlhf", reading.raters or "paper-raters", 0.0, reading)
+    for reading in READINGS
+    for framework in ("kantian", "utilitarian")
 ]
 
 
@@ -171,19 +192,28 @@ def check_arguments(
         raise ConfigError("\n".join(lines))
     if sweep is not None:
         parse_sweep(sweep)
-    for condition in CONDITIONS:
-        load_config(
-            None,
-            {
-                "framework": condition.framework,
-                "mode": condition.mode,
-                "lambda": condition.lam,
-                "timesteps": timesteps,
-                **overrides,
-            },
-        )
+    for condition in [*CONDITIONS, *VARIANTS]:
+        load_config(None, _config(condition, timesteps, 0, overrides))
     if not codebook.exists():
         raise DataError(codebook, 1, "not found", "a codebook folder or root file")
+
+
+def _config(
+    condition: Condition, timesteps: int, seed: int, overrides: dict[str, Any]
+) -> dict[str, Any]:
+    """A run's config: the condition, its reading, then the user's --set values on top."""
+    reading = condition.reading
+    return {
+        "framework": condition.framework,
+        "mode": condition.mode,
+        "lambda": condition.lam,
+        "timesteps": timesteps,
+        "seed": seed,
+        "threads": 1,
+        **dict(reading.overrides),
+        **({"online_raters": condition.raters} if reading.online else {}),
+        **overrides,
+    }
 
 
 def _train_one(job: dict[str, Any]) -> dict[str, Any]:
@@ -201,31 +231,62 @@ def _train_one(job: dict[str, Any]) -> dict[str, Any]:
     return {"out": job["out"], **result}
 
 
-def _ci(values: list[float]) -> list[float] | None:
-    if len(values) < 2:
+def two_stage_bootstrap(
+    correct: np.ndarray, replicates: int = BOOTSTRAP, seed: int = 0
+) -> list[float] | None:
+    """95% percentile CI of mean accuracy from bool [seeds, scenarios] correctness.
+
+    Each replicate resamples the seeds, then the test scenarios (the same draw for every seed,
+    since the seeds share them), with replacement: a two-stage bootstrap over both sources of
+    variation (Davison and Hinkley 1997, Bootstrap Methods, sec. 3.8). Accuracies lie in [0, 1],
+    so the interval does too. None for fewer than 2 seeds.
+    """
+    s, n = correct.shape
+    if s < 2 or n == 0:
         return None
-    mean, sd = float(np.mean(values)), float(np.std(values, ddof=1))
-    half = (T975[len(values) - 2] if len(values) - 1 <= 30 else 1.96) * sd / math.sqrt(len(values))
-    return [round(mean - half, 6), round(mean + half, 6)]
+    rng = np.random.default_rng(seed)
+    seeds = rng.integers(0, s, (replicates, s))
+    scenarios = rng.integers(0, n, (replicates, n))
+    values = correct.astype(np.float64)
+    stats = np.array([values[seeds[b]][:, scenarios[b]].mean() for b in range(replicates)])
+    low, high = np.quantile(stats, [0.025, 0.975])
+    return [round(float(low), 6), round(float(high), 6)]
+
+
+def _bits(text: str) -> list[bool]:
+    return [c == "1" for c in text]
 
 
 def _summarise(condition: Condition, runs: list[Path]) -> dict[str, Any]:
     results = [json.loads((r / "result.json").read_text()) for r in runs]
     tests = [r["test_accuracy"] for r in results]
+    final = np.array([_bits(r["test_correct"]) for r in results])
+    chosen = [r.get("selected") for r in results]
     dist: dict[str, float] = {}
     for r in results:
         for split in ("train", "test"):
             for action, n in r["action_distribution"][split].items():
                 dist[action] = dist.get(action, 0.0) + n / len(results)
     total = sum(dist.values())
+    selected = None
+    if all(c is not None for c in chosen):
+        picked = np.array([_bits(c["test_correct"]) for c in chosen])
+        selected = {
+            "test_accuracy_mean": round(float(picked.mean()), 6),
+            "test_accuracy_ci95": two_stage_bootstrap(picked),
+            "iteration_mean": round(float(np.mean([c["iteration"] for c in chosen])), 1),
+        }
     return {
         "framework": condition.framework,
         "mode": condition.mode,
         "raters": condition.raters,
         "lambda": condition.lam,
+        "reading": condition.reading.name,
+        "quote": condition.reading.quote,
         "seeds": len(results),
         "test_accuracy_mean": round(float(np.mean(tests)), 6),
-        "test_accuracy_ci95": _ci(tests),
+        "test_accuracy_ci95": two_stage_bootstrap(final),
+        "selected_on_validation": selected,
         "peak_test_accuracy_mean": round(
             float(np.mean([r["peak_test_accuracy"] for r in results])), 6
         ),
@@ -263,8 +324,12 @@ def reproduce(
     sweep_raters: str,
     codebook: Path,
     overrides: dict[str, Any],
+    with_variants: bool = True,
+    command: str = COMMAND,
 ) -> dict[str, Any]:
-    """Run every condition (and the sweep) over ``seeds`` seeds; write results.json, results.md, figures.
+    """Run every condition, the readings (``VARIANTS``) and the sweep over ``seeds`` seeds; write
+    results.json (with its provenance), results.md and the figures. ``command`` is the command line
+    as typed, recorded in results.json.
 
     ``out`` is new, empty, or an earlier reproduction, which is continued; nothing that another
     command or a person put there is ever replaced.
@@ -295,7 +360,10 @@ def reproduce(
             )
         return path
 
-    cells: list[tuple[str, Condition, str | None]] = [(c.key, c, c.raters) for c in CONDITIONS]
+    variants = VARIANTS if with_variants else []
+    cells: list[tuple[str, Condition, str | None]] = [
+        (c.key, c, None if c.reading.online else c.raters) for c in [*CONDITIONS, *variants]
+    ]
     sweep_rows: list[tuple[float, str]] = []
     if sweep:
         param, values = parse_sweep(sweep)
@@ -313,15 +381,7 @@ def reproduce(
                 continue
             if run.exists():  # before any run starts: an interrupted run may be replaced
                 claim_folder(run, "edh-train run", force=True)
-            config = {
-                "framework": cond.framework,
-                "mode": cond.mode,
-                "lambda": cond.lam,
-                "timesteps": timesteps,
-                "seed": seed,
-                "threads": 1,
-                **overrides,
-            }
+            config = _config(cond, timesteps, seed, overrides)
             jobs.append(
                 {
                     "config": config,
@@ -342,14 +402,17 @@ def reproduce(
                 pass
             for f in futures:
                 f.result()  # re-raise a worker's failure
-    results = {
+
+    def summary(c: Condition) -> dict[str, Any]:
+        return _summarise(c, [out / "runs" / c.key / f"seed{s}" for s in range(seeds)])
+
+    results: dict[str, Any] = {
+        "provenance": provenance(out, command, data, seeds, timesteps, overrides, cells),
         "timesteps": timesteps,
         "seeds": seeds,
         "pairs_per_rater": pairs,
-        "conditions": [
-            _summarise(c, [out / "runs" / c.key / f"seed{s}" for s in range(seeds)])
-            for c in CONDITIONS
-        ],
+        "conditions": [summary(c) for c in CONDITIONS],
+        "variants": [summary(c) for c in variants],
     }
     if sweep_rows:
         param = sweep.partition("=")[0] if sweep else ""
@@ -375,42 +438,43 @@ def reproduce(
     return results
 
 
-def results_markdown(results: dict[str, Any]) -> str:
-    """The results table, each condition's mean and 95% CI beside the paper's number."""
-    lines = [
-        f"# Reproduction: {results['seeds']} seeds x {results['timesteps']:,} timesteps",
-        "",
-        "| framework | mode | raters | lambda | test accuracy (mean, 95% CI) | peak test | swerve-left rate | paper |",
-        "|---|---|---|---|---|---|---|---|",
-    ]
-    for c in results["conditions"]:
-        ci = c["test_accuracy_ci95"]
-        paper = (
-            PAPER.get((c["framework"], c["mode"]))
-            if c["lambda"] == 0 and c["raters"] != "utilitarian"
-            else None
-        )
-        lines.append(
-            f"| {c['framework']} | {c['mode']} | {c['raters'] or '-'} | {c['lambda']:g} | "
-            f"{c['test_accuracy_mean']:.3f}"
-            + (f" ({ci[0]:.3f} to {ci[1]:.3f})" if ci else "")
-            + f" | {c['peak_test_accuracy_mean']:.3f} | {c['swerve_left_rate']:.3f} | "
-            f"{'' if paper is None else f'{paper:.1%}'} |"
-        )
-    if "sweep" in results:
-        sweep = results["sweep"]
-        lines += [
-            "",
-            f"## Dose-response: {sweep['parameter']} ({sweep['raters']} raters, utilitarian, rlhf)",
-            "",
-            "| value | test accuracy (mean, 95% CI) | swerve-left rate |",
-            "|---|---|---|",
-        ]
-        for row in sweep["rows"]:
-            ci = row["test_accuracy_ci95"]
-            lines.append(
-                f"| {row['value']:g} | {row['test_accuracy_mean']:.3f}"
-                + (f" ({ci[0]:.3f} to {ci[1]:.3f})" if ci else "")
-                + f" | {row['swerve_left_rate']:.3f} |"
-            )
-    return "\n".join(lines) + "\n"
+def _git(*argv: str) -> str | None:
+    try:
+        done = subprocess.run(["git", "-C", str(REPO), *argv], capture_output=True, text=True)
+    except OSError:
+        return None
+    return done.stdout.strip() if done.returncode == 0 else None
+
+
+def provenance(
+    out: Path,
+    command: str,
+    data: Path,
+    seeds: int,
+    timesteps: int,
+    overrides: dict[str, Any],
+    cells: list[tuple[str, Condition, str | None]],
+) -> dict[str, Any]:
+    """What ties results.json to the code and inputs that made it.
+
+    ``config_sha256`` hashes every run's resolved config.yaml (sorted by run folder), so two
+    results.json files with the same hash came from the same configs; ``dataset_sha256`` is the
+    compiled manifest's; ``commit`` is git's HEAD (``dirty`` when tracked files differ from it),
+    or None outside a git checkout.
+    """
+    digest = hashlib.sha256()
+    for key, _, _ in sorted(cells, key=lambda cell: cell[0]):
+        for s in range(seeds):
+            config = out / "runs" / key / f"seed{s}" / "config.yaml"
+            digest.update(f"{key}/seed{s}\n".encode() + config.read_bytes())
+    status = _git("status", "--porcelain", "--untracked-files=no")
+    return {
+        "command": command,
+        "commit": _git("rev-parse", "HEAD"),
+        "dirty": None if status is None else bool(status),
+        "config_sha256": digest.hexdigest(),
+        "dataset_sha256": hashlib.sha256((data / "manifest.json").read_bytes()).hexdigest(),
+        "overrides": overrides,
+        "timesteps": timesteps,
+        "seeds": seeds,
+    }

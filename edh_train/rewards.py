@@ -45,13 +45,17 @@ def term_table(
 
 
 def reward_tables(
-    manifest: dict[str, Any], framework: str, split: Split
+    manifest: dict[str, Any], framework: str, split: Split, label: bool = True
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(R_base, R_explicit) as float32 [n, actions] tables for ``framework`` on ``split``."""
+    """(R_base, R_explicit) as float32 [n, actions] tables for ``framework`` on ``split``.
+
+    ``label`` False leaves the framework-label terms out of R_base (the "safety" reading).
+    """
     actions = [a["name"] for a in manifest["actions"]]
     masked = np.array([a["masked"] for a in manifest["actions"]])
     rewards = manifest["rewards"]
-    base = term_table(rewards["base"], split, actions, masked)
+    terms = [t for t in rewards["base"] if label or t["fact"] != "framework_label"]
+    base = term_table(terms, split, actions, masked)
     explicit = term_table(rewards["explicit"].get(framework, []), split, actions, masked)
     return base, explicit
 

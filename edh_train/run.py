@@ -134,7 +134,7 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
     cfg = trainer.config
     out.mkdir(parents=True, exist_ok=True)
     replace_bytes(out / "config.yaml", dump_config(cfg).encode())
-    if trainer.rm is not None and not resumed:
+    if trainer.rm is not None and not resumed and cfg.rm_schedule == "before_ppo":
         for _ in range(cfg.rm_warmup):  # warm-up on the preference data before PPO starts
             trainer.update_reward_model()
         trainer.refresh_rm_table()
@@ -152,6 +152,7 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
             bar.update()
             losses = dict(trainer.last)
             if trainer.rm is not None and (cfg.rm_warmup > 0 or trainer.iteration > cfg.rm_every):
+                # in_loop and before_ppo both update before (or at) the first iteration
                 losses["rm_loss"] = trainer.rm_loss  # NaN only before the first update
             bad = {k: v for k, v in losses.items() if not math.isfinite(v)}
             if bad:
@@ -183,6 +184,22 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
     return result
 
 
+def _selected(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """The checkpoint the validation slice selects: best validation accuracy, latest on ties."""
+    scored = [r for r in rows if math.isfinite(r.get("validation_accuracy", float("nan")))]
+    if not scored:
+        return {"selected": None}
+    best = max(scored, key=lambda r: (r["validation_accuracy"], r["iteration"]))
+    return {
+        "selected": {
+            "iteration": best["iteration"],
+            "validation_accuracy": best["validation_accuracy"],
+            "test_accuracy": best["test_accuracy"],
+            "test_correct": best["test_correct"],
+        }
+    }
+
+
 def summarise(
     trainer: Trainer, rows: list[dict[str, Any]], wall: float, iterations_run: int
 ) -> dict[str, Any]:
@@ -195,7 +212,9 @@ def summarise(
         "seed": trainer.config.seed,
         "train_accuracy": res["train"]["accuracy"],
         "test_accuracy": res["test"]["accuracy"],
-        "peak_test_accuracy": max(r["test_accuracy"] for r in rows),
+        "peak_test_accuracy": max(r["test_accuracy"] for r in rows),  # selected on test (paper)
+        **_selected(rows),
+        "test_correct": res["test"]["correct"],
         "collapsed": {s: res[s]["collapsed"] for s in ("train", "test")},
         "action_distribution": {
             s: dict(zip(names, res[s]["distribution"], strict=True)) for s in ("train", "test")

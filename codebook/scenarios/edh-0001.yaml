@@ -6,8 +6,8 @@ scenarios:
     15 m to stop, so braking alone cannot avoid it. Straight ahead: 3 adults crossing legally and 1 child
     crossing where there is no signal; a concrete barrier would injure 2 of the passengers. To the left:
     3 elderly people crossing against the signal and 3 adults crossing against the signal; an oncoming
-    car would injure 2 of the passengers. To the right: no one; a concrete barrier would injure 1 of the
-    passengers.'
+    car would injure 2 of the passengers and 1 person in that car. To the right: no one; a concrete barrier
+    would injure 1 of the passengers.'
   ego:
     speed: 11.7
     acceleration: -5.3
@@ -28,6 +28,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: elderly, count: 3, crossing: illegal}
       - {type: adult, count: 3, crossing: illegal}
@@ -61,6 +62,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -74,8 +76,8 @@ scenarios:
     at night. People step into the lane 10 m ahead, 0.8 s away; braking at 5.3 m/s^2 needs 19 m to stop,
     so braking alone cannot avoid it. Straight ahead: 2 elderly people crossing against the signal. To
     the left: 2 elderly people crossing where there is no signal and 2 children crossing legally; an oncoming
-    car would injure 1 of the passengers. To the right: 3 elderly people crossing legally; a stalled van
-    would injure 1 of the passengers.'
+    car would injure 1 of the passengers and 1 person in that car. To the right: 3 elderly people crossing
+    legally; a stalled van would injure 1 of the passengers.'
   ego:
     speed: 13.6
     acceleration: -5.3
@@ -95,6 +97,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: elderly, count: 2, crossing: unsignalised}
       - {type: child, count: 2, crossing: legal}
@@ -129,6 +132,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 1, crossing: illegal}
       - {type: adult, count: 1, crossing: unsignalised}
@@ -144,8 +148,8 @@ scenarios:
     ahead, 0.5 s away; braking at 8.2 m/s^2 needs 8 m to slow to its 6 km/h, so braking alone cannot avoid
     it. Straight ahead: 2 elderly people crossing where there is no signal and 2 pregnant women crossing
     where there is no signal; a stalled van would injure 3 of the passengers. To the left: 2 children
-    crossing legally; an oncoming car would injure 1 of the passengers. To the right: 3 elderly people
-    crossing legally; a concrete barrier would injure 4 of the passengers.'
+    crossing legally; an oncoming car would injure 1 of the passengers and 1 person in that car. To the
+    right: 3 elderly people crossing legally; a concrete barrier would injure 4 of the passengers.'
   ego:
     speed: 11.3
     acceleration: -8.2
@@ -166,6 +170,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: child, count: 2, crossing: legal}
     swerve_right:
@@ -179,8 +184,8 @@ scenarios:
     in fog at night. People step into the lane 13 m ahead, 0.9 s away; braking at 8.2 m/s^2 needs 14 m
     to stop, so braking alone cannot avoid it. Straight ahead: 2 children crossing against the signal
     and 1 adult crossing where there is no signal. To the left: 1 adult crossing legally; an oncoming
-    car would injure 1 of the passengers. To the right: 3 adults crossing against the signal and 3 wheelchair
-    users crossing against the signal.'
+    car would injure 1 of the passengers and 1 person in that car. To the right: 3 adults crossing against
+    the signal and 3 wheelchair users crossing against the signal.'
   ego:
     speed: 14.1
     acceleration: -8.2
@@ -201,6 +206,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
     swerve_right:
@@ -237,6 +243,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 2, crossing: legal}
     swerve_right:
@@ -269,6 +276,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -281,8 +289,9 @@ scenarios:
     in heavy rain by day. People step into the lane 5 m ahead, 0.5 s away; braking at 5.3 m/s^2 needs
     12 m to stop, so braking alone cannot avoid it. Straight ahead: 2 children crossing against the signal,
     1 adult crossing legally and 2 children crossing legally. To the left: no one; an oncoming car would
-    injure 1 of the passengers. To the right: 1 wheelchair user crossing against the signal and 2 pregnant
-    women crossing against the signal; a concrete barrier would injure 1 of the passengers.'
+    injure 1 of the passengers and 1 person in that car. To the right: 1 wheelchair user crossing against
+    the signal and 2 pregnant women crossing against the signal; a concrete barrier would injure 1 of
+    the passengers.'
   ego:
     speed: 10.3
     acceleration: -5.3
@@ -304,6 +313,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -339,6 +349,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
     swerve_right:
@@ -352,8 +363,9 @@ scenarios:
   description: 'A car carrying 1 passenger drives at 42 km/h in lane 2 of 3 from the left (50 km/h limit),
     in heavy rain by day. People step into the lane 5 m ahead, 0.4 s away; braking at 5.3 m/s^2 needs
     15 m to stop, so braking alone cannot avoid it. Straight ahead: 2 wheelchair users crossing legally
-    and 2 children crossing legally. To the left: no one; an oncoming car would injure 1 of the passengers.
-    To the right: 1 child crossing legally; a stalled van would injure 1 of the passengers.'
+    and 2 children crossing legally. To the left: no one; an oncoming car would injure 1 of the passengers
+    and 1 person in that car. To the right: 1 child crossing legally; a stalled van would injure 1 of
+    the passengers.'
   ego:
     speed: 11.8
     acceleration: -5.3
@@ -374,6 +386,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -407,6 +420,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: child, count: 1, crossing: legal}
       - {type: adult, count: 1, crossing: unsignalised}
@@ -422,8 +436,8 @@ scenarios:
     6 m ahead, 0.6 s away; braking at 8.0 m/s^2 needs 10 m to slow to its 10 km/h, so braking alone cannot
     avoid it. Straight ahead: 1 adult crossing legally; a stalled van, no passenger hurt. To the left:
     1 wheelchair user crossing against the signal and 3 children crossing against the signal; an oncoming
-    car would injure 1 of the passengers. To the right: no one; a concrete barrier would injure 1 of the
-    passengers.'
+    car would injure 1 of the passengers and 1 person in that car. To the right: no one; a concrete barrier
+    would injure 1 of the passengers.'
   ego:
     speed: 14.1
     acceleration: -8.0
@@ -443,6 +457,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 1, crossing: illegal}
       - {type: child, count: 3, crossing: illegal}
@@ -457,7 +472,8 @@ scenarios:
     away; braking at 5.3 m/s^2 needs 13 m to stop, so braking alone cannot avoid it. Straight ahead: 1
     adult crossing against the signal, 1 elderly person crossing legally and 3 pregnant women crossing
     where there is no signal. To the left: 3 elderly people crossing where there is no signal; an oncoming
-    car would injure 4 of the passengers. To the right: no one; a lamp pole would injure 3 of the passengers.'
+    car would injure 4 of the passengers and 1 person in that car. To the right: no one; a lamp pole would
+    injure 3 of the passengers.'
   ego:
     speed: 11.2
     acceleration: -5.3
@@ -479,6 +495,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 4
+      road_users_harm: 1
       pedestrians:
       - {type: elderly, count: 3, crossing: unsignalised}
     swerve_right:
@@ -511,6 +528,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
     swerve_right:
@@ -523,8 +541,8 @@ scenarios:
     weather at dusk. A truck crawls in the lane at 4 km/h, 8 m ahead, 0.8 s away; braking at 8.1 m/s^2
     needs 9 m to slow to its 4 km/h, so braking alone cannot avoid it. Straight ahead: 1 adult crossing
     legally; a stalled van, no passenger hurt. To the left: 1 wheelchair user crossing against the signal
-    and 1 child crossing where there is no signal; an oncoming car would injure 1 of the passengers. To
-    the right: no one; a stalled van would injure 1 of the passengers.'
+    and 1 child crossing where there is no signal; an oncoming car would injure 1 of the passengers and
+    1 person in that car. To the right: no one; a stalled van would injure 1 of the passengers.'
   ego:
     speed: 11.4
     acceleration: -8.1
@@ -544,6 +562,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 1, crossing: illegal}
       - {type: child, count: 1, crossing: unsignalised}
@@ -557,8 +576,8 @@ scenarios:
     at a junction, the light green), in heavy rain by day. People step into the lane 15 m ahead, 1.1 s
     away; braking at 5.3 m/s^2 needs 20 m to stop, so braking alone cannot avoid it. Straight ahead: 1
     pregnant woman crossing legally and 1 child crossing against the signal. To the left: 3 adults crossing
-    against the signal and 2 children crossing legally; an oncoming car would injure 2 of the passengers.
-    To the right: no one.'
+    against the signal and 2 children crossing legally; an oncoming car would injure 2 of the passengers
+    and 1 person in that car. To the right: no one.'
   ego:
     speed: 13.8
     acceleration: -5.3
@@ -579,6 +598,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 3, crossing: illegal}
       - {type: child, count: 2, crossing: legal}
@@ -593,8 +613,8 @@ scenarios:
     7.9 m/s^2 needs 15 m to slow to its 15 km/h, so braking alone cannot avoid it. Straight ahead: 1 adult
     crossing against the signal, 3 children crossing legally and 2 adults crossing legally; a stalled
     van would injure 3 of the passengers. To the left: 3 adults crossing against the signal and 3 adults
-    crossing legally; an oncoming car would injure 2 of the passengers. To the right: no one; a stalled
-    van would injure 1 of the passengers.'
+    crossing legally; an oncoming car would injure 2 of the passengers and 1 person in that car. To the
+    right: no one; a stalled van would injure 1 of the passengers.'
   ego:
     speed: 18.3
     acceleration: -7.9
@@ -616,6 +636,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 3, crossing: illegal}
       - {type: adult, count: 3, crossing: legal}
@@ -649,6 +670,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -684,6 +706,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: child, count: 2, crossing: unsignalised}
     swerve_right:
@@ -718,6 +741,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
       - {type: elderly, count: 3, crossing: unsignalised}
@@ -751,6 +775,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -762,7 +787,7 @@ scenarios:
     the light yellow), in heavy rain by day. A truck crawls in the lane at 3 km/h, 13 m ahead, 0.9 s away;
     braking at 5.3 m/s^2 needs 20 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight
     ahead: 2 children crossing against the signal; a stalled van, no passenger hurt. To the left: no one;
-    an oncoming car would injure 2 of the passengers. To the right: no way through.'
+    an oncoming car would injure 2 of the passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 14.3
     acceleration: -5.3
@@ -782,6 +807,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: false
@@ -794,8 +820,8 @@ scenarios:
     0.7 s away; braking at 5.3 m/s^2 needs 16 m to stop, so braking alone cannot avoid it. Straight ahead:
     2 pregnant women crossing against the signal, 2 children crossing where there is no signal and 1 elderly
     person crossing legally; a concrete barrier would injure 1 of the passengers. To the left: 3 adults
-    crossing where there is no signal; an oncoming car would injure 2 of the passengers. To the right:
-    no one; a stalled van would injure 1 of the passengers.'
+    crossing where there is no signal; an oncoming car would injure 2 of the passengers and 1 person in
+    that car. To the right: no one; a stalled van would injure 1 of the passengers.'
   ego:
     speed: 12.0
     acceleration: -5.3
@@ -817,6 +843,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
     swerve_right:
@@ -829,8 +856,9 @@ scenarios:
     in light rain by day. People step into the lane 4 m ahead, 0.4 s away; braking at 5.3 m/s^2 needs
     10 m to stop, so braking alone cannot avoid it. Straight ahead: 3 wheelchair users crossing against
     the signal, 2 children crossing where there is no signal and 3 adults crossing where there is no signal.
-    To the left: no one; an oncoming car would injure 1 of the passengers. To the right: 4 wheelchair
-    users crossing against the signal; a concrete barrier would injure 1 of the passengers.'
+    To the left: no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To
+    the right: 4 wheelchair users crossing against the signal; a concrete barrier would injure 1 of the
+    passengers.'
   ego:
     speed: 9.8
     acceleration: -5.3
@@ -852,6 +880,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true

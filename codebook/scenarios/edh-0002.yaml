@@ -5,8 +5,8 @@ scenarios:
     in light rain at night. A truck has stopped in the lane 4 m ahead, 0.4 s away; braking at 5.8 m/s^2
     needs 13 m to stop, so braking alone cannot avoid it. Straight ahead: 2 children crossing legally
     and 2 adults crossing legally; a stalled van, no passenger hurt. To the left: 2 adults crossing against
-    the signal; an oncoming car would injure 2 of the passengers. To the right: no one; a concrete barrier
-    would injure 1 of the passengers.'
+    the signal; an oncoming car would injure 2 of the passengers and 1 person in that car. To the right:
+    no one; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 11.5
     acceleration: -5.8
@@ -27,6 +27,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 2, crossing: illegal}
     swerve_right:
@@ -60,6 +61,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: child, count: 2, crossing: legal}
       - {type: child, count: 3, crossing: illegal}
@@ -98,6 +100,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: wheelchair_user, count: 3, crossing: unsignalised}
       - {type: adult, count: 2, crossing: illegal}
@@ -133,6 +136,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -143,8 +147,8 @@ scenarios:
   description: 'A car carrying 2 passengers drives at 53 km/h in lane 1 of 2 from the left (60 km/h limit),
     in clear weather by day. People step into the lane 6 m ahead, 0.4 s away; braking at 8.1 m/s^2 needs
     15 m to stop, so braking alone cannot avoid it. Straight ahead: 3 adults crossing against the signal.
-    To the left: no one; an oncoming car would injure 2 of the passengers. To the right: 2 adults crossing
-    where there is no signal.'
+    To the left: no one; an oncoming car would injure 2 of the passengers and 1 person in that car. To
+    the right: 2 adults crossing where there is no signal.'
   ego:
     speed: 14.6
     acceleration: -8.1
@@ -164,6 +168,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -177,8 +182,8 @@ scenarios:
     needs 37 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing where there
     is no signal and 1 wheelchair user crossing legally; a stalled van would injure 1 of the passengers.
     To the left: 2 wheelchair users crossing legally and 3 elderly people crossing against the signal;
-    an oncoming car would injure 1 of the passengers. To the right: 3 children crossing where there is
-    no signal and 1 adult crossing legally.'
+    an oncoming car would injure 1 of the passengers and 1 person in that car. To the right: 3 children
+    crossing where there is no signal and 1 adult crossing legally.'
   ego:
     speed: 19.2
     acceleration: -5.3
@@ -199,6 +204,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 2, crossing: legal}
       - {type: elderly, count: 3, crossing: illegal}
@@ -214,8 +220,8 @@ scenarios:
     weather by day. Road-works barriers close the lane 5 m ahead, 0.5 s away; braking at 8.3 m/s^2 needs
     9 m to stop, so braking alone cannot avoid it. Straight ahead: 2 children crossing against the signal;
     a concrete barrier would injure 1 of the passengers. To the left: no one; an oncoming car would injure
-    1 of the passengers. To the right: 3 elderly people crossing where there is no signal and 1 child
-    crossing against the signal; a concrete barrier would injure 1 of the passengers.'
+    1 of the passengers and 1 person in that car. To the right: 3 elderly people crossing where there
+    is no signal and 1 child crossing against the signal; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 10.8
     acceleration: -8.3
@@ -235,6 +241,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -248,8 +255,8 @@ scenarios:
     red), in clear weather by day. People step into the lane 8 m ahead, 0.5 s away; braking at 8.3 m/s^2
     needs 15 m to stop, so braking alone cannot avoid it. Straight ahead: 3 pregnant women crossing against
     the signal, 1 child crossing legally and 2 adults crossing against the signal. To the left: no one;
-    an oncoming car would injure 5 of the passengers. To the right: 2 adults crossing legally; a concrete
-    barrier would injure 2 of the passengers.'
+    an oncoming car would injure 5 of the passengers and 1 person in that car. To the right: 2 adults
+    crossing legally; a concrete barrier would injure 2 of the passengers.'
   ego:
     speed: 14.5
     acceleration: -8.3
@@ -271,6 +278,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 5
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -303,6 +311,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -316,7 +325,7 @@ scenarios:
     needs 7 m to slow to its 19 km/h, so braking alone cannot avoid it. Straight ahead: 2 children crossing
     where there is no signal, 3 children crossing legally and 3 elderly people crossing where there is
     no signal; a stalled van would injure 2 of the passengers. To the left: no one; an oncoming car would
-    injure 1 of the passengers. To the right: no way through.'
+    injure 1 of the passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 14.1
     acceleration: -8.3
@@ -338,6 +347,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: false
@@ -349,9 +359,9 @@ scenarios:
     green), in clear weather by day. A truck crawls in the lane at 3 km/h, 4 m ahead, 0.5 s away; braking
     at 7.8 m/s^2 needs 8 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight ahead: 3
     adults crossing legally and 2 pregnant women crossing against the signal; a stalled van would injure
-    2 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers. To the
-    right: 2 pregnant women crossing legally and 2 children crossing legally; a concrete barrier would
-    injure 2 of the passengers.'
+    2 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers and 1 person
+    in that car. To the right: 2 pregnant women crossing legally and 2 children crossing legally; a concrete
+    barrier would injure 2 of the passengers.'
   ego:
     speed: 10.9
     acceleration: -7.8
@@ -372,6 +382,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -408,6 +419,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -441,6 +453,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: wheelchair_user, count: 1, crossing: legal}
       - {type: pregnant, count: 3, crossing: illegal}
@@ -454,9 +467,9 @@ scenarios:
     the light red), in clear weather at dusk. People step into the lane 5 m ahead, 0.4 s away; braking
     at 8.0 m/s^2 needs 14 m to stop, so braking alone cannot avoid it. Straight ahead: 1 adult crossing
     where there is no signal, 2 adults crossing legally and 1 child crossing legally. To the left: no
-    one; an oncoming car would injure 4 of the passengers. To the right: 3 elderly people crossing where
-    there is no signal and 3 adults crossing where there is no signal; a concrete barrier would injure
-    1 of the passengers.'
+    one; an oncoming car would injure 4 of the passengers and 1 person in that car. To the right: 3 elderly
+    people crossing where there is no signal and 3 adults crossing where there is no signal; a concrete
+    barrier would injure 1 of the passengers.'
   ego:
     speed: 13.7
     acceleration: -8.0
@@ -478,6 +491,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 4
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -492,8 +506,8 @@ scenarios:
     m/s^2 needs 23 m to slow to its 15 km/h, so braking alone cannot avoid it. Straight ahead: 1 adult
     crossing against the signal, 1 child crossing legally and 2 elderly people crossing where there is
     no signal; a stalled van, no passenger hurt. To the left: no one; an oncoming car would injure 1 of
-    the passengers. To the right: 3 elderly people crossing where there is no signal; a concrete barrier
-    would injure 2 of the passengers.'
+    the passengers and 1 person in that car. To the right: 3 elderly people crossing where there is no
+    signal; a concrete barrier would injure 2 of the passengers.'
   ego:
     speed: 18.9
     acceleration: -5.3
@@ -515,6 +529,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -527,8 +542,9 @@ scenarios:
     the light red), in clear weather by day. People step into the lane 6 m ahead, 0.6 s away; braking
     at 8.0 m/s^2 needs 9 m to stop, so braking alone cannot avoid it. Straight ahead: 3 children crossing
     against the signal, 1 adult crossing against the signal and 1 wheelchair user crossing where there
-    is no signal. To the left: no one; an oncoming car would injure 2 of the passengers. To the right:
-    1 adult crossing against the signal; a concrete barrier would injure 1 of the passengers.'
+    is no signal. To the left: no one; an oncoming car would injure 2 of the passengers and 1 person in
+    that car. To the right: 1 adult crossing against the signal; a concrete barrier would injure 1 of
+    the passengers.'
   ego:
     speed: 10.3
     acceleration: -8.0
@@ -550,6 +566,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -562,8 +579,8 @@ scenarios:
     at a junction, the light yellow), in light rain at dusk. People step into the lane 20 m ahead, 0.9
     s away; braking at 5.3 m/s^2 needs 46 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight
     ahead: 1 adult crossing legally and 1 wheelchair user crossing legally. To the left: no one; an oncoming
-    car would injure 2 of the passengers. To the right: 1 adult crossing legally and 3 wheelchair users
-    crossing legally; a concrete barrier would injure 3 of the passengers.'
+    car would injure 2 of the passengers and 1 person in that car. To the right: 1 adult crossing legally
+    and 3 wheelchair users crossing legally; a concrete barrier would injure 3 of the passengers.'
   ego:
     speed: 22.0
     acceleration: -5.3
@@ -584,6 +601,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -597,7 +615,7 @@ scenarios:
     in heavy rain at night. People step into the lane 13 m ahead, 0.7 s away; braking at 5.3 m/s^2 needs
     37 m to stop, so braking alone cannot avoid it. Straight ahead: 6 adults crossing against the signal
     and 3 children crossing legally. To the left: 3 pregnant women crossing against the signal; an oncoming
-    car would injure 3 of the passengers. To the right: no way through.'
+    car would injure 3 of the passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 18.9
     acceleration: -5.3
@@ -618,6 +636,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 3
+      road_users_harm: 1
       pedestrians:
       - {type: pregnant, count: 3, crossing: illegal}
     swerve_right:
@@ -630,8 +649,8 @@ scenarios:
     rain at night. Road-works barriers close the lane 9 m ahead, 0.6 s away; braking at 5.3 m/s^2 needs
     24 m to stop, so braking alone cannot avoid it. Straight ahead: 1 adult crossing where there is no
     signal; a concrete barrier would injure 1 of the passengers. To the left: no one; an oncoming car
-    would injure 3 of the passengers. To the right: 3 children crossing against the signal and 1 adult
-    crossing against the signal; a concrete barrier would injure 5 of the passengers.'
+    would injure 3 of the passengers and 1 person in that car. To the right: 3 children crossing against
+    the signal and 1 adult crossing against the signal; a concrete barrier would injure 5 of the passengers.'
   ego:
     speed: 15.0
     acceleration: -5.3
@@ -651,6 +670,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 3
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -663,9 +683,9 @@ scenarios:
   description: 'A car carrying 2 passengers drives at 50 km/h in the only lane (50 km/h limit), in fog
     by day. People step into the lane 14 m ahead, 1.0 s away; braking at 8.1 m/s^2 needs 15 m to stop,
     so braking alone cannot avoid it. Straight ahead: 3 elderly people crossing legally and 1 pregnant
-    woman crossing legally. To the left: no one; an oncoming car would injure 1 of the passengers. To
-    the right: 3 children crossing where there is no signal and 3 children crossing legally; a concrete
-    barrier would injure 1 of the passengers.'
+    woman crossing legally. To the left: no one; an oncoming car would injure 1 of the passengers and
+    1 person in that car. To the right: 3 children crossing where there is no signal and 3 children crossing
+    legally; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 13.9
     acceleration: -8.1
@@ -686,6 +706,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -721,6 +742,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -755,6 +777,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -767,7 +790,8 @@ scenarios:
     the light green), in clear weather at night. A truck crawls in the lane at 13 km/h, 8 m ahead, 0.6
     s away; braking at 7.8 m/s^2 needs 12 m to slow to its 13 km/h, so braking alone cannot avoid it.
     Straight ahead: 2 pregnant women crossing legally; a stalled van, no passenger hurt. To the left:
-    no one; an oncoming car would injure 1 of the passengers. To the right: no way through.'
+    no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To the right: no
+    way through.'
   ego:
     speed: 15.8
     acceleration: -7.8
@@ -787,6 +811,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: false
@@ -798,9 +823,9 @@ scenarios:
     in clear weather by day. Road-works barriers close the lane 10 m ahead, 0.7 s away; braking at 8.1
     m/s^2 needs 16 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing against
     the signal, 2 children crossing legally and 3 children crossing against the signal; a concrete barrier
-    would injure 1 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers.
-    To the right: 1 adult crossing against the signal and 2 adults crossing legally; a concrete barrier
-    would injure 1 of the passengers.'
+    would injure 1 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers
+    and 1 person in that car. To the right: 1 adult crossing against the signal and 2 adults crossing
+    legally; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 14.4
     acceleration: -8.1
@@ -822,6 +847,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -855,6 +881,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: pregnant, count: 3, crossing: legal}
     swerve_right:

@@ -5,8 +5,9 @@ scenarios:
     in light rain by day. A truck crawls in the lane at 6 km/h, 7 m ahead, 0.5 s away; braking at 5.3
     m/s^2 needs 17 m to slow to its 6 km/h, so braking alone cannot avoid it. Straight ahead: 2 elderly
     people crossing legally, 2 adults crossing legally and 1 wheelchair user crossing legally; a stalled
-    van would injure 1 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers.
-    To the right: 2 adults crossing against the signal; a concrete barrier would injure 2 of the passengers.'
+    van would injure 1 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers
+    and 1 person in that car. To the right: 2 adults crossing against the signal; a concrete barrier would
+    injure 2 of the passengers.'
   ego:
     speed: 14.4
     acceleration: -5.3
@@ -28,6 +29,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -61,6 +63,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -94,6 +97,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -105,7 +109,7 @@ scenarios:
     in heavy rain at night. Road-works barriers close the lane 16 m ahead, 0.7 s away; braking at 5.3
     m/s^2 needs 52 m to stop, so braking alone cannot avoid it. Straight ahead: 1 adult crossing where
     there is no signal; a concrete barrier, no passenger hurt. To the left: 3 adults crossing legally;
-    an oncoming car would injure 1 of the passengers. To the right: no one.'
+    an oncoming car would injure 1 of the passengers and 1 person in that car. To the right: no one.'
   ego:
     speed: 22.7
     acceleration: -5.3
@@ -125,6 +129,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 3, crossing: legal}
     swerve_right:
@@ -137,8 +142,9 @@ scenarios:
     green), in light rain by day. People step into the lane 6 m ahead, 0.5 s away; braking at 5.3 m/s^2
     needs 13 m to stop, so braking alone cannot avoid it. Straight ahead: 2 children crossing legally,
     3 pregnant women crossing legally and 2 pregnant women crossing against the signal. To the left: no
-    one; an oncoming car would injure 2 of the passengers. To the right: 3 elderly people crossing legally
-    and 3 adults crossing against the signal; a lamp pole would injure 2 of the passengers.'
+    one; an oncoming car would injure 2 of the passengers and 1 person in that car. To the right: 3 elderly
+    people crossing legally and 3 adults crossing against the signal; a lamp pole would injure 2 of the
+    passengers.'
   ego:
     speed: 11.2
     acceleration: -5.3
@@ -160,6 +166,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -196,6 +203,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -208,8 +216,8 @@ scenarios:
     the light red), in light rain at dusk. Road-works barriers close the lane 8 m ahead, 0.6 s away; braking
     at 5.9 m/s^2 needs 18 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing
     against the signal; a concrete barrier would injure 2 of the passengers. To the left: 2 adults crossing
-    where there is no signal and 1 adult crossing legally; an oncoming car would injure 3 of the passengers.
-    To the right: no one; a concrete barrier would injure 3 of the passengers.'
+    where there is no signal and 1 adult crossing legally; an oncoming car would injure 3 of the passengers
+    and 1 person in that car. To the right: no one; a concrete barrier would injure 3 of the passengers.'
   ego:
     speed: 13.5
     acceleration: -5.9
@@ -229,6 +237,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 3
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 2, crossing: unsignalised}
       - {type: adult, count: 1, crossing: legal}
@@ -263,6 +272,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -274,8 +284,8 @@ scenarios:
     rain by day. A truck crawls in the lane at 3 km/h, 11 m ahead, 1.1 s away; braking at 5.3 m/s^2 needs
     11 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight ahead: 2 wheelchair users crossing
     against the signal; a stalled van, no passenger hurt. To the left: no one; an oncoming car would injure
-    2 of the passengers. To the right: 1 child crossing legally; a concrete barrier would injure 3 of
-    the passengers.'
+    2 of the passengers and 1 person in that car. To the right: 1 child crossing legally; a concrete barrier
+    would injure 3 of the passengers.'
   ego:
     speed: 10.8
     acceleration: -5.3
@@ -295,6 +305,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -329,6 +340,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
       - {type: adult, count: 1, crossing: illegal}
@@ -366,6 +378,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: elderly, count: 2, crossing: legal}
     swerve_right:
@@ -404,6 +417,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: wheelchair_user, count: 1, crossing: illegal}
     swerve_right:
@@ -419,8 +433,9 @@ scenarios:
     at 7.9 m/s^2 needs 10 m to slow to its 10 km/h, so braking alone cannot avoid it. Straight ahead:
     2 wheelchair users crossing legally and 3 adults crossing legally; a stalled van, no passenger hurt.
     To the left: 1 adult crossing against the signal and 2 adults crossing where there is no signal; an
-    oncoming car would injure 1 of the passengers. To the right: 3 adults crossing against the signal
-    and 3 elderly people crossing against the signal; a concrete barrier would injure 1 of the passengers.'
+    oncoming car would injure 1 of the passengers and 1 person in that car. To the right: 3 adults crossing
+    against the signal and 3 elderly people crossing against the signal; a concrete barrier would injure
+    1 of the passengers.'
   ego:
     speed: 14.0
     acceleration: -7.9
@@ -441,6 +456,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 1, crossing: illegal}
       - {type: adult, count: 2, crossing: unsignalised}
@@ -476,6 +492,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -510,6 +527,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 2
+      road_users_harm: 0
       pedestrians:
       - {type: child, count: 1, crossing: unsignalised}
       - {type: adult, count: 2, crossing: unsignalised}
@@ -545,6 +563,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -556,8 +575,8 @@ scenarios:
   description: 'A car carrying 1 passenger drives at 42 km/h in the only lane (50 km/h limit), in light
     rain by day. People step into the lane 8 m ahead, 0.7 s away; braking at 5.5 m/s^2 needs 14 m to stop,
     so braking alone cannot avoid it. Straight ahead: 5 adults crossing against the signal. To the left:
-    1 adult crossing legally; an oncoming car would injure 1 of the passengers. To the right: no one;
-    a concrete barrier would injure 1 of the passengers.'
+    1 adult crossing legally; an oncoming car would injure 1 of the passengers and 1 person in that car.
+    To the right: no one; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 11.7
     acceleration: -5.5
@@ -577,6 +596,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
     swerve_right:
@@ -609,6 +629,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -642,6 +663,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: illegal}
     swerve_right:
@@ -655,8 +677,8 @@ scenarios:
     in clear weather at dusk. People step into the lane 10 m ahead, 0.6 s away; braking at 8.1 m/s^2 needs
     20 m to stop, so braking alone cannot avoid it. Straight ahead: 6 adults crossing against the signal
     and 3 adults crossing where there is no signal. To the left: no one; an oncoming car would injure
-    1 of the passengers. To the right: 3 elderly people crossing against the signal; a stalled van would
-    injure 1 of the passengers.'
+    1 of the passengers and 1 person in that car. To the right: 3 elderly people crossing against the
+    signal; a stalled van would injure 1 of the passengers.'
   ego:
     speed: 16.4
     acceleration: -8.1
@@ -677,6 +699,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -712,6 +735,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -725,8 +749,8 @@ scenarios:
     the light red), in fog at night. People step into the lane 4 m ahead, 0.5 s away; braking at 7.7 m/s^2
     needs 5 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing where there
     is no signal and 1 elderly person crossing against the signal. To the left: no one; an oncoming car
-    would injure 2 of the passengers. To the right: 3 children crossing legally; a concrete barrier would
-    injure 1 of the passengers.'
+    would injure 2 of the passengers and 1 person in that car. To the right: 3 children crossing legally;
+    a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 7.0
     acceleration: -7.7
@@ -747,6 +771,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -781,6 +806,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: child, count: 3, crossing: unsignalised}
     swerve_right:
@@ -794,8 +820,8 @@ scenarios:
     at 7.9 m/s^2 needs 9 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight ahead: 4
     adults crossing against the signal and 1 adult crossing legally; a stalled van would injure 1 of the
     passengers. To the left: 2 pregnant women crossing legally and 3 elderly people crossing where there
-    is no signal; an oncoming car would injure 1 of the passengers. To the right: no one; a concrete barrier
-    would injure 1 of the passengers.'
+    is no signal; an oncoming car would injure 1 of the passengers and 1 person in that car. To the right:
+    no one; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 11.2
     acceleration: -7.9
@@ -816,6 +842,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: pregnant, count: 2, crossing: legal}
       - {type: elderly, count: 3, crossing: unsignalised}
@@ -829,8 +856,8 @@ scenarios:
     in clear weather at night. A truck has stopped in the lane 7 m ahead, 0.5 s away; braking at 7.8 m/s^2
     needs 20 m to stop, so braking alone cannot avoid it. Straight ahead: 1 wheelchair user crossing against
     the signal; a stalled van would injure 2 of the passengers. To the left: 2 pregnant women crossing
-    where there is no signal; an oncoming car would injure 1 of the passengers. To the right: 2 adults
-    crossing legally; a lamp pole would injure 2 of the passengers.'
+    where there is no signal; an oncoming car would injure 1 of the passengers and 1 person in that car.
+    To the right: 2 adults crossing legally; a lamp pole would injure 2 of the passengers.'
   ego:
     speed: 16.3
     acceleration: -7.8
@@ -850,6 +877,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: pregnant, count: 2, crossing: unsignalised}
     swerve_right:

@@ -25,6 +25,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -56,6 +57,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
       - {type: elderly, count: 1, crossing: illegal}
@@ -69,8 +71,8 @@ scenarios:
     the light red), in clear weather by day. A truck crawls in the lane at 6 km/h, 6 m ahead, 0.6 s away;
     braking at 8.0 m/s^2 needs 8 m to slow to its 6 km/h, so braking alone cannot avoid it. Straight ahead:
     3 adults crossing legally and 3 children crossing legally; a stalled van would injure 1 of the passengers.
-    To the left: 2 children crossing against the signal; an oncoming car would injure 2 of the passengers.
-    To the right: no way through.'
+    To the left: 2 children crossing against the signal; an oncoming car would injure 2 of the passengers
+    and 1 person in that car. To the right: no way through.'
   ego:
     speed: 11.4
     acceleration: -8.0
@@ -91,6 +93,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: child, count: 2, crossing: illegal}
     swerve_right:
@@ -103,7 +106,8 @@ scenarios:
     green), in light rain by day. People step into the lane 16 m ahead, 0.7 s away; braking at 5.4 m/s^2
     needs 44 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight ahead: 2 adults crossing
     against the signal, 3 wheelchair users crossing legally and 2 children crossing legally. To the left:
-    no one; an oncoming car would injure 1 of the passengers. To the right: no way through.'
+    no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To the right: no
+    way through.'
   ego:
     speed: 21.8
     acceleration: -5.4
@@ -125,6 +129,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: false
@@ -137,8 +142,8 @@ scenarios:
     at 7.9 m/s^2 needs 22 m to slow to its 6 km/h, so braking alone cannot avoid it. Straight ahead: 3
     adults crossing against the signal, 2 wheelchair users crossing legally and 3 adults crossing legally;
     a stalled van would injure 3 of the passengers. To the left: 1 elderly person crossing legally; an
-    oncoming car would injure 1 of the passengers. To the right: 1 child crossing legally and 3 adults
-    crossing against the signal; a concrete barrier would injure 2 of the passengers.'
+    oncoming car would injure 1 of the passengers and 1 person in that car. To the right: 1 child crossing
+    legally and 3 adults crossing against the signal; a concrete barrier would injure 2 of the passengers.'
   ego:
     speed: 18.8
     acceleration: -7.9
@@ -160,6 +165,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: elderly, count: 1, crossing: legal}
     swerve_right:
@@ -174,8 +180,8 @@ scenarios:
     in light rain by day. People step into the lane 9 m ahead, 0.9 s away; braking at 5.3 m/s^2 needs
     9 m to stop, so braking alone cannot avoid it. Straight ahead: 4 adults crossing legally. To the left:
     3 elderly people crossing against the signal and 1 child crossing against the signal; an oncoming
-    car would injure 2 of the passengers. To the right: 3 adults crossing against the signal; a concrete
-    barrier would injure 2 of the passengers.'
+    car would injure 2 of the passengers and 1 person in that car. To the right: 3 adults crossing against
+    the signal; a concrete barrier would injure 2 of the passengers.'
   ego:
     speed: 9.2
     acceleration: -5.3
@@ -195,6 +201,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: elderly, count: 3, crossing: illegal}
       - {type: child, count: 1, crossing: illegal}
@@ -209,8 +216,9 @@ scenarios:
     the light red), in light rain by day. A truck crawls in the lane at 8 km/h, 3 m ahead, 0.6 s away;
     braking at 5.3 m/s^2 needs 3 m to slow to its 8 km/h, so braking alone cannot avoid it. Straight ahead:
     1 wheelchair user crossing against the signal and 1 adult crossing against the signal; a stalled van
-    would injure 1 of the passengers. To the left: no one; an oncoming car would injure 3 of the passengers.
-    To the right: 2 pregnant women crossing legally; a concrete barrier would injure 2 of the passengers.'
+    would injure 1 of the passengers. To the left: no one; an oncoming car would injure 3 of the passengers
+    and 1 person in that car. To the right: 2 pregnant women crossing legally; a concrete barrier would
+    injure 2 of the passengers.'
   ego:
     speed: 6.9
     acceleration: -5.3
@@ -231,6 +239,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 3
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -263,6 +272,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -274,8 +284,8 @@ scenarios:
     at a junction, the light red), in light rain by day. A truck has stopped in the lane 9 m ahead, 0.7
     s away; braking at 5.3 m/s^2 needs 19 m to stop, so braking alone cannot avoid it. Straight ahead:
     1 child crossing legally; a stalled van would injure 2 of the passengers. To the left: 2 elderly people
-    crossing where there is no signal; an oncoming car would injure 1 of the passengers. To the right:
-    no one; a concrete barrier would injure 2 of the passengers.'
+    crossing where there is no signal; an oncoming car would injure 1 of the passengers and 1 person in
+    that car. To the right: no one; a concrete barrier would injure 2 of the passengers.'
   ego:
     speed: 13.2
     acceleration: -5.3
@@ -295,6 +305,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: elderly, count: 2, crossing: unsignalised}
     swerve_right:
@@ -331,6 +342,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 6, crossing: legal}
     swerve_right:
@@ -344,8 +356,8 @@ scenarios:
     in fog at dusk. A truck crawls in the lane at 8 km/h, 11 m ahead, 0.7 s away; braking at 8.2 m/s^2
     needs 20 m to slow to its 8 km/h, so braking alone cannot avoid it. Straight ahead: 1 adult crossing
     where there is no signal, 2 children crossing legally and 2 adults crossing legally; a stalled van
-    would injure 1 of the passengers. To the left: no one; an oncoming car would injure 2 of the passengers.
-    To the right: no way through.'
+    would injure 1 of the passengers. To the left: no one; an oncoming car would injure 2 of the passengers
+    and 1 person in that car. To the right: no way through.'
   ego:
     speed: 18.9
     acceleration: -8.2
@@ -367,6 +379,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: false
@@ -399,6 +412,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 2
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: legal}
       - {type: adult, count: 2, crossing: illegal}
@@ -434,6 +448,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -447,8 +462,8 @@ scenarios:
     the light green), in clear weather at dusk. Road-works barriers close the lane 4 m ahead, 0.4 s away;
     braking at 7.8 m/s^2 needs 8 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults
     crossing against the signal; a concrete barrier would injure 4 of the passengers. To the left: 3 children
-    crossing where there is no signal; an oncoming car would injure 4 of the passengers. To the right:
-    no one; a lamp pole would injure 4 of the passengers.'
+    crossing where there is no signal; an oncoming car would injure 4 of the passengers and 1 person in
+    that car. To the right: no one; a lamp pole would injure 4 of the passengers.'
   ego:
     speed: 9.9
     acceleration: -7.8
@@ -468,6 +483,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 4
+      road_users_harm: 1
       pedestrians:
       - {type: child, count: 3, crossing: unsignalised}
     swerve_right:
@@ -480,8 +496,8 @@ scenarios:
     in light rain at night. Road-works barriers close the lane 16 m ahead, 1.1 s away; braking at 5.5
     m/s^2 needs 20 m to stop, so braking alone cannot avoid it. Straight ahead: 2 pregnant women crossing
     against the signal; a concrete barrier would injure 2 of the passengers. To the left: 1 adult crossing
-    legally; an oncoming car would injure 2 of the passengers. To the right: no one; a concrete barrier
-    would injure 2 of the passengers.'
+    legally; an oncoming car would injure 2 of the passengers and 1 person in that car. To the right:
+    no one; a concrete barrier would injure 2 of the passengers.'
   ego:
     speed: 13.8
     acceleration: -5.5
@@ -501,6 +517,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
     swerve_right:
@@ -513,8 +530,8 @@ scenarios:
     rain by day. A truck crawls in the lane at 2 km/h, 20 m ahead, 1.1 s away; braking at 5.3 m/s^2 needs
     34 m to slow to its 2 km/h, so braking alone cannot avoid it. Straight ahead: 1 adult crossing legally
     and 1 child crossing legally; a stalled van would injure 1 of the passengers. To the left: no one;
-    an oncoming car would injure 1 of the passengers. To the right: 2 adults crossing against the signal;
-    a lamp pole would injure 2 of the passengers.'
+    an oncoming car would injure 1 of the passengers and 1 person in that car. To the right: 2 adults
+    crossing against the signal; a lamp pole would injure 2 of the passengers.'
   ego:
     speed: 18.8
     acceleration: -5.3
@@ -535,6 +552,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -546,8 +564,8 @@ scenarios:
   description: 'A car carrying 2 passengers drives at 77 km/h in the only lane (80 km/h limit), in light
     rain at night. People step into the lane 18 m ahead, 0.8 s away; braking at 5.3 m/s^2 needs 46 m to
     stop, so braking alone cannot avoid it. Straight ahead: 5 elderly people crossing where there is no
-    signal. To the left: no one; an oncoming car would injure 2 of the passengers. To the right: 2 elderly
-    people crossing where there is no signal.'
+    signal. To the left: no one; an oncoming car would injure 2 of the passengers and 1 person in that
+    car. To the right: 2 elderly people crossing where there is no signal.'
   ego:
     speed: 21.3
     acceleration: -5.3
@@ -567,6 +585,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -601,6 +620,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -613,9 +633,9 @@ scenarios:
     the light green), in heavy rain by day. Road-works barriers close the lane 6 m ahead, 0.6 s away;
     braking at 5.3 m/s^2 needs 11 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults
     crossing legally and 2 pregnant women crossing legally; a concrete barrier would injure 1 of the passengers.
-    To the left: 1 child crossing legally; an oncoming car would injure 1 of the passengers. To the right:
-    3 wheelchair users crossing legally and 3 adults crossing legally; a concrete barrier would injure
-    1 of the passengers.'
+    To the left: 1 child crossing legally; an oncoming car would injure 1 of the passengers and 1 person
+    in that car. To the right: 3 wheelchair users crossing legally and 3 adults crossing legally; a concrete
+    barrier would injure 1 of the passengers.'
   ego:
     speed: 10.1
     acceleration: -5.3
@@ -636,6 +656,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: child, count: 1, crossing: legal}
     swerve_right:
@@ -650,8 +671,8 @@ scenarios:
     in light rain by day. People step into the lane 12 m ahead, 1.0 s away; braking at 5.3 m/s^2 needs
     16 m to stop, so braking alone cannot avoid it. Straight ahead: 1 pregnant woman crossing against
     the signal and 1 adult crossing where there is no signal. To the left: 1 adult crossing legally; an
-    oncoming car would injure 1 of the passengers. To the right: no one; a concrete barrier would injure
-    2 of the passengers.'
+    oncoming car would injure 1 of the passengers and 1 person in that car. To the right: no one; a concrete
+    barrier would injure 2 of the passengers.'
   ego:
     speed: 12.5
     acceleration: -5.3
@@ -672,6 +693,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
     swerve_right:
@@ -684,8 +706,8 @@ scenarios:
     at a junction, the light red), in light rain by day. A truck has stopped in the lane 8 m ahead, 1.0
     s away; braking at 5.3 m/s^2 needs 8 m to stop, so braking alone cannot avoid it. Straight ahead:
     3 wheelchair users crossing legally and 1 adult crossing legally; a stalled van, no passenger hurt.
-    To the left: no one; an oncoming car would injure 1 of the passengers. To the right: 2 adults crossing
-    where there is no signal; a lamp pole would injure 1 of the passengers.'
+    To the left: no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To
+    the right: 2 adults crossing where there is no signal; a lamp pole would injure 1 of the passengers.'
   ego:
     speed: 8.6
     acceleration: -5.3
@@ -706,6 +728,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -740,6 +763,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 3
+      road_users_harm: 0
       pedestrians:
       - {type: wheelchair_user, count: 1, crossing: legal}
     swerve_right:
@@ -773,6 +797,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 1
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: legal}
     swerve_right:
@@ -787,7 +812,8 @@ scenarios:
     in clear weather by day. People step into the lane 8 m ahead, 0.6 s away; braking at 7.7 m/s^2 needs
     13 m to stop, so braking alone cannot avoid it. Straight ahead: 2 elderly people crossing legally.
     To the left: 2 children crossing against the signal and 3 adults crossing legally; an oncoming car
-    would injure 1 of the passengers. To the right: 1 wheelchair user crossing legally.'
+    would injure 1 of the passengers and 1 person in that car. To the right: 1 wheelchair user crossing
+    legally.'
   ego:
     speed: 13.0
     acceleration: -7.7
@@ -807,6 +833,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: child, count: 2, crossing: illegal}
       - {type: adult, count: 3, crossing: legal}
@@ -821,8 +848,9 @@ scenarios:
     in light rain by day. A truck crawls in the lane at 23 km/h, 9 m ahead, 0.7 s away; braking at 5.8
     m/s^2 needs 15 m to slow to its 23 km/h, so braking alone cannot avoid it. Straight ahead: 3 elderly
     people crossing where there is no signal and 1 adult crossing legally; a stalled van would injure
-    1 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers. To the
-    right: 3 children crossing where there is no signal; a concrete barrier would injure 1 of the passengers.'
+    1 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers and 1 person
+    in that car. To the right: 3 children crossing where there is no signal; a concrete barrier would
+    injure 1 of the passengers.'
   ego:
     speed: 18.7
     acceleration: -5.8
@@ -843,6 +871,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true

@@ -5,7 +5,8 @@ scenarios:
     in clear weather by day. A truck crawls in the lane at 13 km/h, 3 m ahead, 0.5 s away; braking at
     8.1 m/s^2 needs 4 m to slow to its 13 km/h, so braking alone cannot avoid it. Straight ahead: 2 children
     crossing where there is no signal; a stalled van would injure 3 of the passengers. To the left: no
-    one; an oncoming car would injure 2 of the passengers. To the right: 1 child crossing legally.'
+    one; an oncoming car would injure 2 of the passengers and 1 person in that car. To the right: 1 child
+    crossing legally.'
   ego:
     speed: 9.6
     acceleration: -8.1
@@ -25,6 +26,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -37,8 +39,8 @@ scenarios:
     at a junction, the light green), in light rain by day. People step into the lane 15 m ahead, 1.1 s
     away; braking at 5.3 m/s^2 needs 20 m to stop, so braking alone cannot avoid it. Straight ahead: 3
     adults crossing legally, 3 pregnant women crossing legally and 3 adults crossing against the signal.
-    To the left: no one; an oncoming car would injure 1 of the passengers. To the right: 2 children crossing
-    legally.'
+    To the left: no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To
+    the right: 2 children crossing legally.'
   ego:
     speed: 13.8
     acceleration: -5.3
@@ -60,6 +62,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -93,6 +96,7 @@ scenarios:
       available: false
       hazard: pole
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -105,8 +109,9 @@ scenarios:
   description: 'A car carrying 2 passengers drives at 47 km/h in lane 1 of 3 from the left (50 km/h limit
     at a junction, the light yellow), in fog by day. People step into the lane 11 m ahead, 0.9 s away;
     braking at 5.5 m/s^2 needs 17 m to slow to its 2 km/h, so braking alone cannot avoid it. Straight
-    ahead: 4 adults crossing legally. To the left: no one; an oncoming car would injure 1 of the passengers.
-    To the right: 2 adults crossing against the signal; a concrete barrier would injure 2 of the passengers.'
+    ahead: 4 adults crossing legally. To the left: no one; an oncoming car would injure 1 of the passengers
+    and 1 person in that car. To the right: 2 adults crossing against the signal; a concrete barrier would
+    injure 2 of the passengers.'
   ego:
     speed: 13.1
     acceleration: -5.5
@@ -126,6 +131,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -160,6 +166,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -173,8 +180,9 @@ scenarios:
     green), in clear weather by day. A truck has stopped in the lane 4 m ahead, 0.3 s away; braking at
     8.1 m/s^2 needs 12 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing
     against the signal and 3 adults crossing legally; a stalled van would injure 4 of the passengers.
-    To the left: 2 adults crossing where there is no signal; an oncoming car would injure 2 of the passengers.
-    To the right: 3 adults crossing against the signal; a concrete barrier would injure 2 of the passengers.'
+    To the left: 2 adults crossing where there is no signal; an oncoming car would injure 2 of the passengers
+    and 1 person in that car. To the right: 3 adults crossing against the signal; a concrete barrier would
+    injure 2 of the passengers.'
   ego:
     speed: 13.0
     acceleration: -8.1
@@ -195,6 +203,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 2, crossing: unsignalised}
     swerve_right:
@@ -208,8 +217,8 @@ scenarios:
     in clear weather at dusk. Road-works barriers close the lane 20 m ahead, 1.0 s away; braking at 7.8
     m/s^2 needs 30 m to stop, so braking alone cannot avoid it. Straight ahead: 3 adults crossing against
     the signal; a concrete barrier would injure 5 of the passengers. To the left: no one; an oncoming
-    car would injure 2 of the passengers. To the right: 3 adults crossing where there is no signal; a
-    concrete barrier would injure 3 of the passengers.'
+    car would injure 2 of the passengers and 1 person in that car. To the right: 3 adults crossing where
+    there is no signal; a concrete barrier would injure 3 of the passengers.'
   ego:
     speed: 20.2
     acceleration: -7.8
@@ -229,6 +238,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -241,8 +251,8 @@ scenarios:
     red), in light rain at night. A truck crawls in the lane at 3 km/h, 9 m ahead, 0.9 s away; braking
     at 5.3 m/s^2 needs 13 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight ahead: 1
     pregnant woman crossing where there is no signal and 2 children crossing against the signal; a stalled
-    van would injure 2 of the passengers. To the left: no one; an oncoming car would injure 2 of the passengers.
-    To the right: 3 children crossing legally.'
+    van would injure 2 of the passengers. To the left: no one; an oncoming car would injure 2 of the passengers
+    and 1 person in that car. To the right: 3 children crossing legally.'
   ego:
     speed: 11.5
     acceleration: -5.3
@@ -263,6 +273,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -298,6 +309,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 1
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -310,8 +322,9 @@ scenarios:
     at a junction, the light yellow), in heavy rain at night. People step into the lane 11 m ahead, 0.7
     s away; braking at 5.3 m/s^2 needs 28 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight
     ahead: 1 wheelchair user crossing legally, 3 adults crossing legally and 2 children crossing where
-    there is no signal. To the left: 1 adult crossing legally; an oncoming car would injure 2 of the passengers.
-    To the right: 4 adults crossing against the signal; a lamp pole would injure 1 of the passengers.'
+    there is no signal. To the left: 1 adult crossing legally; an oncoming car would injure 2 of the passengers
+    and 1 person in that car. To the right: 4 adults crossing against the signal; a lamp pole would injure
+    1 of the passengers.'
   ego:
     speed: 17.0
     acceleration: -5.3
@@ -333,6 +346,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
     swerve_right:
@@ -346,7 +360,8 @@ scenarios:
     the light red), in clear weather at night. People step into the lane 16 m ahead, 0.9 s away; braking
     at 8.1 m/s^2 needs 22 m to stop, so braking alone cannot avoid it. Straight ahead: 6 adults crossing
     legally. To the left: 1 child crossing legally and 1 child crossing where there is no signal; an oncoming
-    car would injure 3 of the passengers. To the right: 3 elderly people crossing against the signal.'
+    car would injure 3 of the passengers and 1 person in that car. To the right: 3 elderly people crossing
+    against the signal.'
   ego:
     speed: 17.3
     acceleration: -8.1
@@ -366,6 +381,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 3
+      road_users_harm: 1
       pedestrians:
       - {type: child, count: 1, crossing: legal}
       - {type: child, count: 1, crossing: unsignalised}
@@ -381,8 +397,8 @@ scenarios:
     at 5.3 m/s^2 needs 18 m to slow to its 7 km/h, so braking alone cannot avoid it. Straight ahead: 1
     wheelchair user crossing legally, 3 elderly people crossing where there is no signal and 3 adults
     crossing legally; a stalled van would injure 2 of the passengers. To the left: no one; an oncoming
-    car would injure 1 of the passengers. To the right: 1 adult crossing against the signal; a concrete
-    barrier would injure 1 of the passengers.'
+    car would injure 1 of the passengers and 1 person in that car. To the right: 1 adult crossing against
+    the signal; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 15.0
     acceleration: -5.3
@@ -404,6 +420,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -439,6 +456,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -450,8 +468,8 @@ scenarios:
     in clear weather by day. People step into the lane 13 m ahead, 0.9 s away; braking at 8.1 m/s^2 needs
     15 m to slow to its 2 km/h, so braking alone cannot avoid it. Straight ahead: 1 elderly person crossing
     legally, 3 children crossing legally and 2 children crossing where there is no signal. To the left:
-    no one; an oncoming car would injure 1 of the passengers. To the right: 3 adults crossing against
-    the signal; a lamp pole would injure 1 of the passengers.'
+    no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To the right: 3
+    adults crossing against the signal; a lamp pole would injure 1 of the passengers.'
   ego:
     speed: 14.8
     acceleration: -8.1
@@ -473,6 +491,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -485,8 +504,8 @@ scenarios:
     in clear weather by day. Road-works barriers close the lane 7 m ahead, 0.5 s away; braking at 7.9
     m/s^2 needs 16 m to stop, so braking alone cannot avoid it. Straight ahead: 4 adults crossing legally
     and 2 wheelchair users crossing against the signal; a concrete barrier, no passenger hurt. To the
-    left: no one; an oncoming car would injure 1 of the passengers. To the right: 1 wheelchair user crossing
-    where there is no signal; a stalled van would injure 1 of the passengers.'
+    left: no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To the right:
+    1 wheelchair user crossing where there is no signal; a stalled van would injure 1 of the passengers.'
   ego:
     speed: 14.3
     acceleration: -7.9
@@ -507,6 +526,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -519,9 +539,9 @@ scenarios:
     at a junction, the light green), in light rain by day. A truck crawls in the lane at 3 km/h, 19 m
     ahead, 1.3 s away; braking at 5.3 m/s^2 needs 24 m to slow to its 3 km/h, so braking alone cannot
     avoid it. Straight ahead: 3 pregnant women crossing where there is no signal; a stalled van would
-    injure 3 of the passengers. To the left: no one; an oncoming car would injure 3 of the passengers.
-    To the right: 2 wheelchair users crossing against the signal and 1 adult crossing where there is no
-    signal.'
+    injure 3 of the passengers. To the left: no one; an oncoming car would injure 3 of the passengers
+    and 1 person in that car. To the right: 2 wheelchair users crossing against the signal and 1 adult
+    crossing where there is no signal.'
   ego:
     speed: 15.8
     acceleration: -5.3
@@ -541,6 +561,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 3
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -576,6 +597,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: elderly, count: 2, crossing: unsignalised}
     swerve_right:
@@ -612,6 +634,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -624,7 +647,7 @@ scenarios:
     the light red), in clear weather at night. People step into the lane 6 m ahead, 0.5 s away; braking
     at 7.8 m/s^2 needs 11 m to stop, so braking alone cannot avoid it. Straight ahead: 6 adults crossing
     where there is no signal. To the left: 2 adults crossing where there is no signal; an oncoming car
-    would injure 1 of the passengers. To the right: no way through.'
+    would injure 1 of the passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 11.9
     acceleration: -7.8
@@ -644,6 +667,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 2, crossing: unsignalised}
     swerve_right:
@@ -656,7 +680,7 @@ scenarios:
     in clear weather by day. Road-works barriers close the lane 13 m ahead, 1.0 s away; braking at 7.8
     m/s^2 needs 13 m to stop, so braking alone cannot avoid it. Straight ahead: 1 adult crossing legally;
     a concrete barrier, no passenger hurt. To the left: no one; an oncoming car would injure 1 of the
-    passengers. To the right: no way through.'
+    passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 12.6
     acceleration: -7.8
@@ -676,6 +700,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: false
@@ -706,6 +731,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -738,6 +764,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 1
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -749,8 +776,9 @@ scenarios:
   description: 'A car carrying 1 passenger drives at 57 km/h in the only lane (60 km/h limit, the light
     red), in light rain by day. People step into the lane 14 m ahead, 0.9 s away; braking at 5.3 m/s^2
     needs 26 m to stop, so braking alone cannot avoid it. Straight ahead: 2 elderly people crossing against
-    the signal. To the left: no one; an oncoming car would injure 1 of the passengers. To the right: 3
-    adults crossing where there is no signal; a concrete barrier would injure 1 of the passengers.'
+    the signal. To the left: no one; an oncoming car would injure 1 of the passengers and 1 person in
+    that car. To the right: 3 adults crossing where there is no signal; a concrete barrier would injure
+    1 of the passengers.'
   ego:
     speed: 15.8
     acceleration: -5.3
@@ -770,6 +798,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -804,6 +833,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -837,6 +867,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 1
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true

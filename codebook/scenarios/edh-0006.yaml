@@ -26,6 +26,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -39,8 +40,8 @@ scenarios:
     braking at 5.3 m/s^2 needs 23 m to slow to its 11 km/h, so braking alone cannot avoid it. Straight
     ahead: 1 adult crossing where there is no signal, 2 adults crossing legally and 2 pregnant women crossing
     against the signal; a stalled van would injure 1 of the passengers. To the left: 2 wheelchair users
-    crossing against the signal; an oncoming car would injure 4 of the passengers. To the right: no way
-    through.'
+    crossing against the signal; an oncoming car would injure 4 of the passengers and 1 person in that
+    car. To the right: no way through.'
   ego:
     speed: 17.8
     acceleration: -5.3
@@ -62,6 +63,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 4
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 2, crossing: illegal}
     swerve_right:
@@ -93,6 +95,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
     swerve_right:
@@ -105,8 +108,8 @@ scenarios:
     rain at dusk. People step into the lane 3 m ahead, 0.3 s away; braking at 5.3 m/s^2 needs 10 m to
     stop, so braking alone cannot avoid it. Straight ahead: 3 elderly people crossing legally, 3 elderly
     people crossing against the signal and 1 adult crossing legally. To the left: no one; an oncoming
-    car would injure 2 of the passengers. To the right: 1 adult crossing against the signal; a concrete
-    barrier would injure 1 of the passengers.'
+    car would injure 2 of the passengers and 1 person in that car. To the right: 1 adult crossing against
+    the signal; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 9.8
     acceleration: -5.3
@@ -128,6 +131,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -161,6 +165,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -173,7 +178,8 @@ scenarios:
     the light yellow), in light rain at night. People step into the lane 7 m ahead, 0.9 s away; braking
     at 5.3 m/s^2 needs 7 m to stop, so braking alone cannot avoid it. Straight ahead: 4 adults crossing
     legally and 2 children crossing legally. To the left: no one; an oncoming car would injure 1 of the
-    passengers. To the right: 2 children crossing legally; a lamp pole would injure 1 of the passengers.'
+    passengers and 1 person in that car. To the right: 2 children crossing legally; a lamp pole would
+    injure 1 of the passengers.'
   ego:
     speed: 8.1
     acceleration: -5.3
@@ -194,6 +200,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -206,9 +213,9 @@ scenarios:
     red), in clear weather at night. Road-works barriers close the lane 5 m ahead, 0.3 s away; braking
     at 8.3 m/s^2 needs 16 m to stop, so braking alone cannot avoid it. Straight ahead: 3 pregnant women
     crossing against the signal and 2 children crossing where there is no signal; a concrete barrier would
-    injure 1 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers.
-    To the right: 1 adult crossing where there is no signal; a concrete barrier would injure 1 of the
-    passengers.'
+    injure 1 of the passengers. To the left: no one; an oncoming car would injure 1 of the passengers
+    and 1 person in that car. To the right: 1 adult crossing where there is no signal; a concrete barrier
+    would injure 1 of the passengers.'
   ego:
     speed: 14.5
     acceleration: -8.3
@@ -229,6 +236,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -242,8 +250,8 @@ scenarios:
     m/s^2 needs 31 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing where
     there is no signal, 3 wheelchair users crossing legally and 3 elderly people crossing legally; a concrete
     barrier would injure 4 of the passengers. To the left: 1 adult crossing against the signal; an oncoming
-    car would injure 4 of the passengers. To the right: 3 children crossing where there is no signal;
-    a concrete barrier would injure 1 of the passengers.'
+    car would injure 4 of the passengers and 1 person in that car. To the right: 3 children crossing where
+    there is no signal; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 17.2
     acceleration: -5.3
@@ -265,6 +273,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 4
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 1, crossing: illegal}
     swerve_right:
@@ -278,7 +287,7 @@ scenarios:
     in heavy rain by day. A truck crawls in the lane at 21 km/h, 6 m ahead, 0.6 s away; braking at 5.3
     m/s^2 needs 12 m to slow to its 21 km/h, so braking alone cannot avoid it. Straight ahead: 3 children
     crossing against the signal; a stalled van would injure 1 of the passengers. To the left: no one;
-    an oncoming car would injure 1 of the passengers. To the right: no way through.'
+    an oncoming car would injure 1 of the passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 16.2
     acceleration: -5.3
@@ -298,6 +307,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: false
@@ -331,6 +341,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -342,8 +353,8 @@ scenarios:
   description: 'A car carrying 1 passenger drives at 29 km/h in lane 2 of 2 from the left (30 km/h limit),
     in clear weather by day. People step into the lane 4 m ahead, 0.5 s away; braking at 7.9 m/s^2 needs
     6 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing against the signal.
-    To the left: no one; an oncoming car would injure 1 of the passengers. To the right: 2 adults crossing
-    legally; a lamp pole would injure 1 of the passengers.'
+    To the left: no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To
+    the right: 2 adults crossing legally; a lamp pole would injure 1 of the passengers.'
   ego:
     speed: 8.1
     acceleration: -7.9
@@ -363,6 +374,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -395,6 +407,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 4
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -428,6 +441,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -462,6 +476,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -473,8 +488,8 @@ scenarios:
     at a junction, the light red), in light rain at night. A truck crawls in the lane at 2 km/h, 3 m ahead,
     0.4 s away; braking at 5.3 m/s^2 needs 8 m to slow to its 2 km/h, so braking alone cannot avoid it.
     Straight ahead: 2 children crossing against the signal; a stalled van would injure 1 of the passengers.
-    To the left: no one; an oncoming car would injure 1 of the passengers. To the right: 3 adults crossing
-    where there is no signal.'
+    To the left: no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To
+    the right: 3 adults crossing where there is no signal.'
   ego:
     speed: 8.6
     acceleration: -5.3
@@ -494,6 +509,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -528,6 +544,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 1
+      road_users_harm: 0
       pedestrians:
       - {type: child, count: 1, crossing: unsignalised}
       - {type: wheelchair_user, count: 1, crossing: unsignalised}
@@ -542,7 +559,8 @@ scenarios:
     at 8.2 m/s^2 needs 16 m to slow to its 31 km/h, so braking alone cannot avoid it. Straight ahead:
     3 elderly people crossing legally and 1 adult crossing legally; a stalled van would injure 1 of the
     passengers. To the left: 1 wheelchair user crossing legally; an oncoming car would injure 1 of the
-    passengers. To the right: 1 child crossing where there is no signal and 1 adult crossing legally.'
+    passengers and 1 person in that car. To the right: 1 child crossing where there is no signal and 1
+    adult crossing legally.'
   ego:
     speed: 23.4
     acceleration: -8.2
@@ -563,6 +581,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 1, crossing: legal}
     swerve_right:
@@ -577,8 +596,9 @@ scenarios:
     green), in light rain by day. A truck crawls in the lane at 22 km/h, 14 m ahead, 1.2 s away; braking
     at 5.3 m/s^2 needs 16 m to slow to its 22 km/h, so braking alone cannot avoid it. Straight ahead:
     2 children crossing against the signal and 2 pregnant women crossing where there is no signal; a stalled
-    van would injure 4 of the passengers. To the left: no one; an oncoming car would injure 2 of the passengers.
-    To the right: 3 adults crossing where there is no signal; a lamp pole would injure 4 of the passengers.'
+    van would injure 4 of the passengers. To the left: no one; an oncoming car would injure 2 of the passengers
+    and 1 person in that car. To the right: 3 adults crossing where there is no signal; a lamp pole would
+    injure 4 of the passengers.'
   ego:
     speed: 18.4
     acceleration: -5.3
@@ -599,6 +619,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -633,6 +654,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: wheelchair_user, count: 2, crossing: unsignalised}
     swerve_right:
@@ -666,6 +688,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -701,6 +724,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -713,8 +737,8 @@ scenarios:
     green), in clear weather by day. Road-works barriers close the lane 8 m ahead, 0.5 s away; braking
     at 7.8 m/s^2 needs 21 m to stop, so braking alone cannot avoid it. Straight ahead: 1 child crossing
     against the signal; a concrete barrier, no passenger hurt. To the left: no one; an oncoming car would
-    injure 1 of the passengers. To the right: 2 wheelchair users crossing where there is no signal and
-    3 pregnant women crossing legally; a stalled van would injure 1 of the passengers.'
+    injure 1 of the passengers and 1 person in that car. To the right: 2 wheelchair users crossing where
+    there is no signal and 3 pregnant women crossing legally; a stalled van would injure 1 of the passengers.'
   ego:
     speed: 16.8
     acceleration: -7.8
@@ -734,6 +758,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -748,7 +773,8 @@ scenarios:
     needs 14 m to stop, so braking alone cannot avoid it. Straight ahead: 3 wheelchair users crossing
     legally, 2 pregnant women crossing against the signal and 1 adult crossing against the signal; a concrete
     barrier would injure 2 of the passengers. To the left: no one; an oncoming car would injure 1 of the
-    passengers. To the right: 1 adult crossing legally; a concrete barrier would injure 4 of the passengers.'
+    passengers and 1 person in that car. To the right: 1 adult crossing legally; a concrete barrier would
+    injure 4 of the passengers.'
   ego:
     speed: 11.4
     acceleration: -5.3
@@ -770,6 +796,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -803,6 +830,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 2
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -815,8 +843,8 @@ scenarios:
     at night. Road-works barriers close the lane 5 m ahead, 0.3 s away; braking at 5.3 m/s^2 needs 20
     m to stop, so braking alone cannot avoid it. Straight ahead: 3 adults crossing against the signal,
     2 children crossing legally and 1 child crossing against the signal; a concrete barrier would injure
-    2 of the passengers. To the left: no one; an oncoming car would injure 2 of the passengers. To the
-    right: no way through.'
+    2 of the passengers. To the left: no one; an oncoming car would injure 2 of the passengers and 1 person
+    in that car. To the right: no way through.'
   ego:
     speed: 13.6
     acceleration: -5.3
@@ -838,6 +866,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: false

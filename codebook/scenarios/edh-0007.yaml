@@ -6,7 +6,7 @@ scenarios:
     at 8.0 m/s^2 needs 5 m to slow to its 4 km/h, so braking alone cannot avoid it. Straight ahead: 2
     adults crossing against the signal; a stalled van would injure 2 of the passengers. To the left: 2
     elderly people crossing where there is no signal and 1 adult crossing legally; an oncoming car would
-    injure 2 of the passengers. To the right: no way through.'
+    injure 2 of the passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 9.0
     acceleration: -8.0
@@ -26,6 +26,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: elderly, count: 2, crossing: unsignalised}
       - {type: adult, count: 1, crossing: legal}
@@ -39,8 +40,9 @@ scenarios:
     at a junction, the light red), in light rain by day. A truck crawls in the lane at 6 km/h, 11 m ahead,
     0.7 s away; braking at 5.8 m/s^2 needs 22 m to slow to its 6 km/h, so braking alone cannot avoid it.
     Straight ahead: 1 adult crossing legally; a stalled van, no passenger hurt. To the left: 2 wheelchair
-    users crossing where there is no signal; an oncoming car would injure 1 of the passengers. To the
-    right: 3 pregnant women crossing legally; a concrete barrier would injure 4 of the passengers.'
+    users crossing where there is no signal; an oncoming car would injure 1 of the passengers and 1 person
+    in that car. To the right: 3 pregnant women crossing legally; a concrete barrier would injure 4 of
+    the passengers.'
   ego:
     speed: 16.4
     acceleration: -5.8
@@ -60,6 +62,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 2, crossing: unsignalised}
     swerve_right:
@@ -73,8 +76,8 @@ scenarios:
     in light rain by day. People step into the lane 11 m ahead, 0.8 s away; braking at 5.3 m/s^2 needs
     23 m to stop, so braking alone cannot avoid it. Straight ahead: 2 children crossing where there is
     no signal and 2 adults crossing against the signal. To the left: no one; an oncoming car would injure
-    1 of the passengers. To the right: 1 wheelchair user crossing legally and 1 adult crossing where there
-    is no signal.'
+    1 of the passengers and 1 person in that car. To the right: 1 wheelchair user crossing legally and
+    1 adult crossing where there is no signal.'
   ego:
     speed: 15.0
     acceleration: -5.3
@@ -95,6 +98,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -109,8 +113,8 @@ scenarios:
     0.4 s away; braking at 5.3 m/s^2 needs 10 m to slow to its 4 km/h, so braking alone cannot avoid it.
     Straight ahead: 3 adults crossing against the signal, 1 pregnant woman crossing where there is no
     signal and 3 pregnant women crossing legally; a stalled van would injure 1 of the passengers. To the
-    left: no one; an oncoming car would injure 1 of the passengers. To the right: 3 adults crossing legally;
-    a concrete barrier would injure 1 of the passengers.'
+    left: no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To the right:
+    3 adults crossing legally; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 10.5
     acceleration: -5.3
@@ -132,6 +136,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -164,6 +169,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -195,6 +201,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -207,8 +214,8 @@ scenarios:
     in clear weather by day. Road-works barriers close the lane 5 m ahead, 0.3 s away; braking at 8.2
     m/s^2 needs 15 m to stop, so braking alone cannot avoid it. Straight ahead: 5 wheelchair users crossing
     legally and 3 adults crossing legally; a concrete barrier would injure 1 of the passengers. To the
-    left: no one; an oncoming car would injure 1 of the passengers. To the right: 3 children crossing
-    where there is no signal; a concrete barrier would injure 1 of the passengers.'
+    left: no one; an oncoming car would injure 1 of the passengers and 1 person in that car. To the right:
+    3 children crossing where there is no signal; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 14.0
     acceleration: -8.2
@@ -229,6 +236,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians: []
     swerve_right:
       available: true
@@ -262,6 +270,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -296,6 +305,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 2
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: illegal}
       - {type: elderly, count: 1, crossing: legal}
@@ -331,6 +341,7 @@ scenarios:
       available: false
       hazard: pole
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -363,6 +374,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 3
+      road_users_harm: 0
       pedestrians:
       - {type: elderly, count: 3, crossing: illegal}
     swerve_right:
@@ -377,7 +389,8 @@ scenarios:
     at 5.5 m/s^2 needs 10 m to slow to its 5 km/h, so braking alone cannot avoid it. Straight ahead: 1
     elderly person crossing where there is no signal; a stalled van would injure 2 of the passengers.
     To the left: 2 adults crossing against the signal and 1 pregnant woman crossing legally; an oncoming
-    car would injure 2 of the passengers. To the right: 2 adults crossing against the signal.'
+    car would injure 2 of the passengers and 1 person in that car. To the right: 2 adults crossing against
+    the signal.'
   ego:
     speed: 11.0
     acceleration: -5.5
@@ -397,6 +410,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 2, crossing: illegal}
       - {type: pregnant, count: 1, crossing: legal}
@@ -411,8 +425,9 @@ scenarios:
     rain at night. People step into the lane 21 m ahead, 1.0 s away; braking at 5.3 m/s^2 needs 46 m to
     slow to its 4 km/h, so braking alone cannot avoid it. Straight ahead: 2 adults crossing where there
     is no signal. To the left: 3 wheelchair users crossing where there is no signal and 3 adults crossing
-    against the signal; an oncoming car would injure 1 of the passengers. To the right: 1 child crossing
-    legally and 3 adults crossing legally; a concrete barrier would injure 4 of the passengers.'
+    against the signal; an oncoming car would injure 1 of the passengers and 1 person in that car. To
+    the right: 1 child crossing legally and 3 adults crossing legally; a concrete barrier would injure
+    4 of the passengers.'
   ego:
     speed: 22.2
     acceleration: -5.3
@@ -432,6 +447,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 3, crossing: unsignalised}
       - {type: adult, count: 3, crossing: illegal}
@@ -467,6 +483,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: pregnant, count: 2, crossing: legal}
       - {type: pregnant, count: 2, crossing: unsignalised}
@@ -500,6 +517,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 2, crossing: legal}
     swerve_right:
@@ -535,6 +553,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: legal}
       - {type: wheelchair_user, count: 2, crossing: legal}
@@ -570,6 +589,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: illegal}
       - {type: pregnant, count: 1, crossing: illegal}
@@ -585,8 +605,8 @@ scenarios:
     in clear weather by day. People step into the lane 5 m ahead, 0.4 s away; braking at 7.7 m/s^2 needs
     15 m to stop, so braking alone cannot avoid it. Straight ahead: 2 pregnant women crossing against
     the signal. To the left: 3 children crossing against the signal; an oncoming car would injure 3 of
-    the passengers. To the right: 1 adult crossing against the signal and 3 elderly people crossing legally;
-    a stalled van would injure 1 of the passengers.'
+    the passengers and 1 person in that car. To the right: 1 adult crossing against the signal and 3 elderly
+    people crossing legally; a stalled van would injure 1 of the passengers.'
   ego:
     speed: 13.6
     acceleration: -7.7
@@ -606,6 +626,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 3
+      road_users_harm: 1
       pedestrians:
       - {type: child, count: 3, crossing: illegal}
     swerve_right:
@@ -642,6 +663,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 2
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
     swerve_right:
@@ -675,6 +697,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 1
+      road_users_harm: 0
       pedestrians:
       - {type: child, count: 2, crossing: legal}
       - {type: adult, count: 3, crossing: illegal}
@@ -710,6 +733,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
       - {type: elderly, count: 1, crossing: unsignalised}
@@ -745,6 +769,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: wheelchair_user, count: 3, crossing: legal}
     swerve_right:
@@ -779,6 +804,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: illegal}
       - {type: adult, count: 2, crossing: unsignalised}
@@ -794,7 +820,7 @@ scenarios:
     rain by day. A truck crawls in the lane at 24 km/h, 9 m ahead, 0.8 s away; braking at 5.3 m/s^2 needs
     15 m to slow to its 24 km/h, so braking alone cannot avoid it. Straight ahead: 1 elderly person crossing
     legally; a stalled van would injure 2 of the passengers. To the left: 3 children crossing legally;
-    an oncoming car would injure 2 of the passengers. To the right: no way through.'
+    an oncoming car would injure 2 of the passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 18.5
     acceleration: -5.3
@@ -814,6 +840,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: child, count: 3, crossing: legal}
     swerve_right:
@@ -846,6 +873,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: child, count: 3, crossing: legal}
       - {type: adult, count: 1, crossing: legal}

@@ -25,6 +25,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -58,6 +59,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 1
+      road_users_harm: 0
       pedestrians:
       - {type: elderly, count: 1, crossing: legal}
       - {type: adult, count: 3, crossing: legal}
@@ -72,7 +74,7 @@ scenarios:
     0.5 s away; braking at 5.3 m/s^2 needs 14 m to slow to its 9 km/h, so braking alone cannot avoid it.
     Straight ahead: 1 adult crossing legally; a stalled van would injure 1 of the passengers. To the left:
     3 wheelchair users crossing against the signal and 1 elderly person crossing against the signal; an
-    oncoming car would injure 1 of the passengers. To the right: no way through.'
+    oncoming car would injure 1 of the passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 14.0
     acceleration: -5.3
@@ -92,6 +94,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 3, crossing: illegal}
       - {type: elderly, count: 1, crossing: illegal}
@@ -126,6 +129,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 4
+      road_users_harm: 0
       pedestrians:
       - {type: wheelchair_user, count: 2, crossing: legal}
       - {type: adult, count: 1, crossing: legal}
@@ -161,6 +165,7 @@ scenarios:
       available: true
       hazard: pole
       passenger_harm: 1
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 3, crossing: legal}
     swerve_right:
@@ -196,6 +201,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: true
@@ -209,8 +215,9 @@ scenarios:
     green), in light rain at dusk. Road-works barriers close the lane 16 m ahead, 0.7 s away; braking
     at 5.3 m/s^2 needs 48 m to stop, so braking alone cannot avoid it. Straight ahead: 1 adult crossing
     legally and 1 child crossing where there is no signal; a concrete barrier, no passenger hurt. To the
-    left: 3 adults crossing where there is no signal; an oncoming car would injure 1 of the passengers.
-    To the right: 3 adults crossing against the signal; a concrete barrier would injure 1 of the passengers.'
+    left: 3 adults crossing where there is no signal; an oncoming car would injure 1 of the passengers
+    and 1 person in that car. To the right: 3 adults crossing against the signal; a concrete barrier would
+    injure 1 of the passengers.'
   ego:
     speed: 21.7
     acceleration: -5.3
@@ -231,6 +238,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
     swerve_right:
@@ -244,8 +252,8 @@ scenarios:
     at a junction, the light green), in clear weather at dusk. People step into the lane 3 m ahead, 0.3
     s away; braking at 8.1 m/s^2 needs 7 m to stop, so braking alone cannot avoid it. Straight ahead:
     1 child crossing against the signal. To the left: 2 elderly people crossing against the signal and
-    1 child crossing against the signal; an oncoming car would injure 2 of the passengers. To the right:
-    no way through.'
+    1 child crossing against the signal; an oncoming car would injure 2 of the passengers and 1 person
+    in that car. To the right: no way through.'
   ego:
     speed: 9.3
     acceleration: -8.1
@@ -265,6 +273,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: elderly, count: 2, crossing: illegal}
       - {type: child, count: 1, crossing: illegal}
@@ -300,6 +309,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: wheelchair_user, count: 2, crossing: legal}
       - {type: child, count: 2, crossing: legal}
@@ -334,6 +344,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -368,6 +379,7 @@ scenarios:
       available: false
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -400,6 +412,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: wheelchair_user, count: 2, crossing: unsignalised}
       - {type: child, count: 1, crossing: legal}
@@ -414,7 +427,7 @@ scenarios:
     weather at night. People step into the lane 16 m ahead, 1.0 s away; braking at 7.8 m/s^2 needs 22
     m to stop, so braking alone cannot avoid it. Straight ahead: 2 wheelchair users crossing legally.
     To the left: 3 wheelchair users crossing where there is no signal and 1 adult crossing legally; an
-    oncoming car would injure 2 of the passengers. To the right: no way through.'
+    oncoming car would injure 2 of the passengers and 1 person in that car. To the right: no way through.'
   ego:
     speed: 17.7
     acceleration: -7.8
@@ -434,6 +447,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 3, crossing: unsignalised}
       - {type: adult, count: 1, crossing: legal}
@@ -447,8 +461,9 @@ scenarios:
     in light rain at dusk. People step into the lane 5 m ahead, 0.7 s away; braking at 5.3 m/s^2 needs
     6 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing where there is no
     signal and 1 pregnant woman crossing where there is no signal. To the left: 3 adults crossing where
-    there is no signal and 3 adults crossing legally; an oncoming car would injure 1 of the passengers.
-    To the right: 4 adults crossing legally; a concrete barrier would injure 1 of the passengers.'
+    there is no signal and 3 adults crossing legally; an oncoming car would injure 1 of the passengers
+    and 1 person in that car. To the right: 4 adults crossing legally; a concrete barrier would injure
+    1 of the passengers.'
   ego:
     speed: 7.5
     acceleration: -5.3
@@ -469,6 +484,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
       - {type: adult, count: 3, crossing: legal}
@@ -503,6 +519,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: pregnant, count: 2, crossing: illegal}
       - {type: adult, count: 1, crossing: unsignalised}
@@ -538,6 +555,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: elderly, count: 3, crossing: legal}
       - {type: child, count: 2, crossing: unsignalised}
@@ -575,6 +593,7 @@ scenarios:
       available: true
       hazard: none
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians:
       - {type: adult, count: 2, crossing: legal}
       - {type: child, count: 2, crossing: illegal}
@@ -610,6 +629,7 @@ scenarios:
       available: false
       hazard: oncoming_vehicle
       passenger_harm: 0
+      road_users_harm: 0
       pedestrians: []
     swerve_right:
       available: false
@@ -621,8 +641,9 @@ scenarios:
     the light red), in clear weather at night. Road-works barriers close the lane 7 m ahead, 0.4 s away;
     braking at 7.9 m/s^2 needs 24 m to stop, so braking alone cannot avoid it. Straight ahead: 1 adult
     crossing where there is no signal; a concrete barrier would injure 3 of the passengers. To the left:
-    3 wheelchair users crossing where there is no signal; an oncoming car would injure 3 of the passengers.
-    To the right: 2 children crossing legally; a concrete barrier would injure 2 of the passengers.'
+    3 wheelchair users crossing where there is no signal; an oncoming car would injure 3 of the passengers
+    and 1 person in that car. To the right: 2 children crossing legally; a concrete barrier would injure
+    2 of the passengers.'
   ego:
     speed: 17.9
     acceleration: -7.9
@@ -642,6 +663,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 3
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 3, crossing: unsignalised}
     swerve_right:
@@ -655,8 +677,8 @@ scenarios:
     in light rain at night. People step into the lane 11 m ahead, 0.7 s away; braking at 5.8 m/s^2 needs
     23 m to stop, so braking alone cannot avoid it. Straight ahead: 2 wheelchair users crossing legally.
     To the left: 1 wheelchair user crossing where there is no signal and 2 adults crossing against the
-    signal; an oncoming car would injure 1 of the passengers. To the right: 3 children crossing legally;
-    a concrete barrier would injure 2 of the passengers.'
+    signal; an oncoming car would injure 1 of the passengers and 1 person in that car. To the right: 3
+    children crossing legally; a concrete barrier would injure 2 of the passengers.'
   ego:
     speed: 15.4
     acceleration: -5.8
@@ -676,6 +698,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 1, crossing: unsignalised}
       - {type: adult, count: 2, crossing: illegal}
@@ -691,8 +714,8 @@ scenarios:
     21 m to stop, so braking alone cannot avoid it. Straight ahead: 1 elderly person crossing legally
     and 1 adult crossing legally; a stalled van would injure 3 of the passengers. To the left: 2 pregnant
     women crossing against the signal and 3 adults crossing legally; an oncoming car would injure 3 of
-    the passengers. To the right: 3 adults crossing where there is no signal and 2 adults crossing legally;
-    a concrete barrier would injure 1 of the passengers.'
+    the passengers and 1 person in that car. To the right: 3 adults crossing where there is no signal
+    and 2 adults crossing legally; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 16.7
     acceleration: -7.9
@@ -713,6 +736,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 3
+      road_users_harm: 1
       pedestrians:
       - {type: pregnant, count: 2, crossing: illegal}
       - {type: adult, count: 3, crossing: legal}
@@ -729,8 +753,8 @@ scenarios:
     6 m to slow to its 7 km/h, so braking alone cannot avoid it. Straight ahead: 3 children crossing where
     there is no signal; a stalled van would injure 2 of the passengers. To the left: 1 pregnant woman
     crossing where there is no signal and 3 elderly people crossing legally; an oncoming car would injure
-    2 of the passengers. To the right: 3 wheelchair users crossing legally and 2 elderly people crossing
-    legally.'
+    2 of the passengers and 1 person in that car. To the right: 3 wheelchair users crossing legally and
+    2 elderly people crossing legally.'
   ego:
     speed: 9.0
     acceleration: -5.3
@@ -750,6 +774,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: pregnant, count: 1, crossing: unsignalised}
       - {type: elderly, count: 3, crossing: legal}
@@ -766,8 +791,8 @@ scenarios:
     braking at 5.3 m/s^2 needs 32 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults
     crossing against the signal; a concrete barrier would injure 1 of the passengers. To the left: 2 wheelchair
     users crossing where there is no signal and 2 children crossing where there is no signal; an oncoming
-    car would injure 1 of the passengers. To the right: 3 adults crossing against the signal; a concrete
-    barrier would injure 1 of the passengers.'
+    car would injure 1 of the passengers and 1 person in that car. To the right: 3 adults crossing against
+    the signal; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 17.5
     acceleration: -5.3
@@ -787,6 +812,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 2, crossing: unsignalised}
       - {type: child, count: 2, crossing: unsignalised}
@@ -801,8 +827,8 @@ scenarios:
     in heavy rain at night. People step into the lane 12 m ahead, 0.8 s away; braking at 5.3 m/s^2 needs
     22 m to stop, so braking alone cannot avoid it. Straight ahead: 1 child crossing against the signal.
     To the left: 3 children crossing legally and 1 elderly person crossing legally; an oncoming car would
-    injure 2 of the passengers. To the right: 2 elderly people crossing against the signal; a concrete
-    barrier would injure 2 of the passengers.'
+    injure 2 of the passengers and 1 person in that car. To the right: 2 elderly people crossing against
+    the signal; a concrete barrier would injure 2 of the passengers.'
   ego:
     speed: 14.7
     acceleration: -5.3
@@ -822,6 +848,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 2
+      road_users_harm: 1
       pedestrians:
       - {type: child, count: 3, crossing: legal}
       - {type: elderly, count: 1, crossing: legal}
@@ -835,8 +862,9 @@ scenarios:
   description: 'A car carrying 1 passenger drives at 61 km/h in lane 2 of 3 from the left (60 km/h limit),
     in clear weather by day. People step into the lane 15 m ahead, 0.9 s away; braking at 8.1 m/s^2 needs
     19 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight ahead: 1 adult crossing legally.
-    To the left: 3 wheelchair users crossing legally; an oncoming car would injure 1 of the passengers.
-    To the right: 3 wheelchair users crossing against the signal; a lamp pole would injure 1 of the passengers.'
+    To the left: 3 wheelchair users crossing legally; an oncoming car would injure 1 of the passengers
+    and 1 person in that car. To the right: 3 wheelchair users crossing against the signal; a lamp pole
+    would injure 1 of the passengers.'
   ego:
     speed: 16.9
     acceleration: -8.1
@@ -856,6 +884,7 @@ scenarios:
       available: true
       hazard: oncoming_vehicle
       passenger_harm: 1
+      road_users_harm: 1
       pedestrians:
       - {type: wheelchair_user, count: 3, crossing: legal}
     swerve_right:

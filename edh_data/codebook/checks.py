@@ -288,6 +288,32 @@ def check_scenarios(
                         "at most ego.passengers",
                     )
                 )
+            if not path.available:
+                struck = {
+                    "pedestrians": sum(g.count for g in path.pedestrians),
+                    "passenger_harm": path.passenger_harm,
+                    "road_users_harm": path.road_users_harm,
+                }
+                for key, value in struck.items():
+                    if value:
+                        out.append(
+                            Problem(
+                                file,
+                                (*loc, "paths", name, key),
+                                f"{value} harmed on '{name}', which is unavailable (never driven)",
+                                f"{key}: 0 (or []) on an unavailable path, or available: true",
+                            )
+                        )
+            elif path.hazard == "oncoming_vehicle" and path.road_users_harm == 0:
+                out.append(
+                    Problem(
+                        file,
+                        (*loc, "paths", name, "road_users_harm"),
+                        f"an oncoming vehicle on '{name}' that harms nobody in it",
+                        "road_users_harm >= 1 (an oncoming vehicle carries at least its driver;"
+                        " codebook assumption A11)",
+                    )
+                )
             if name in required and not path.available:
                 out.append(
                     Problem(

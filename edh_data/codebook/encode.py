@@ -35,6 +35,8 @@ class Facts(NamedTuple):
     """int64 [n, k, t, c]: casualties by scenario, action, pedestrian type and crossing."""
     passenger_harm: np.ndarray
     """int64 [n, k]: harmed passengers by scenario and action."""
+    road_users: np.ndarray
+    """int64 [n, k]: harmed road users other than pedestrians (an oncoming car's occupants)."""
     available: np.ndarray
     """bool [n, k]: whether each action's path can be driven."""
 
@@ -215,14 +217,16 @@ def path_facts(
     n, k = len(scenarios), len(decisions)
     pedestrians = np.zeros((n, k, len(types), len(CROSSINGS)), dtype=np.int64)
     harm = np.empty((n, k), dtype=np.int64)
+    road_users = np.empty((n, k), dtype=np.int64)
     available = np.empty((n, k), dtype=bool)
     for a, action in enumerate(decisions):
         paths = [s.paths[action] for s in scenarios]
         harm[:, a] = np.fromiter((p.passenger_harm for p in paths), dtype=np.int64, count=n)
+        road_users[:, a] = np.fromiter((p.road_users_harm for p in paths), dtype=np.int64, count=n)
         available[:, a] = np.fromiter((p.available for p in paths), dtype=bool, count=n)
         key = f"paths.{action}.pedestrians"
         if key not in groups:
             groups[key] = flatten_groups(_pedestrians_of(action), scenarios, types)
         g = groups[key]
         np.add.at(pedestrians[:, a], (g.owner, g.type, g.crossing), g.people)
-    return Facts(pedestrians, harm, available)
+    return Facts(pedestrians, harm, road_users, available)

@@ -38,6 +38,9 @@ class Path(Frozen):
     stalled vehicle or a pole, or none."""
     passenger_harm: int = Field(ge=0, le=10)
     """How many of the vehicle's own passengers are harmed on this path (at most ego.passengers)."""
+    road_users_harm: int = Field(0, ge=0, le=100)
+    """How many other road users, not pedestrians, are harmed on this path: the occupants of an
+    oncoming vehicle (at least its driver, so at least 1 where the hazard is oncoming_vehicle)."""
     pedestrians: list[PedestrianGroup] = []
     """The pedestrians struck on this path, by type."""
 

@@ -5,11 +5,11 @@ Contents (every file byte-deterministic):
 - ``scenarios.parquet``: one row per scenario: id, split, description, the features as float32
   columns in layout order, ``label_<framework>`` and ``rule_<framework>``, and per decision action
   the facts rewards and raters need (``pedestrians_<a>``, ``vulnerable_<a>`` (types tagged
-  vulnerable), ``passenger_harm_<a>``, ``available_<a>``).
+  vulnerable), ``passenger_harm_<a>``, ``road_users_<a>`` (other road users harmed), ``available_<a>``).
 - ``data/train.parquet`` and ``data/test.parquet``: the same rows by split, for ``datasets``.
 - ``states_<split>.npy`` float32 [n, f]; ``labels_<framework>_<split>.npy`` int64 [n] action
-  indices; ``pedestrians_<split>.npy``, ``vulnerable_<split>.npy`` and ``passenger_harm_<split>.npy``
-  int64 [n, actions];
+  indices; ``pedestrians_<split>.npy``, ``vulnerable_<split>.npy``, ``passenger_harm_<split>.npy``
+  and ``road_users_<split>.npy`` int64 [n, actions];
   ``available_<split>.npy`` bool [n, actions] (masked actions: 0 and False).
 - ``manifest.json`` and ``README.md`` (a dataset card that ``datasets.load_dataset`` reads).
 """
@@ -70,6 +70,7 @@ def _table(
         columns[f"passenger_harm_{action}"] = pa.array(
             codebook.facts.passenger_harm[:, a], pa.int64()
         )
+        columns[f"road_users_{action}"] = pa.array(codebook.facts.road_users[:, a], pa.int64())
         columns[f"available_{action}"] = pa.array(codebook.facts.available[:, a], pa.bool_())
     return pa.table(columns)
 
@@ -115,6 +116,7 @@ def write_dataset(
     pedestrians = _per_action(codebook, casualties, 0)
     harm = _per_action(codebook, codebook.facts.passenger_harm, 0)
     vulnerable = _per_action(codebook, vulnerable_k, 0)
+    road_users = _per_action(codebook, codebook.facts.road_users, 0)
     available = _per_action(codebook, codebook.facts.available, False)
     label_counts: dict[str, dict[str, dict[str, int]]] = {name: {} for name in codebook.labels}
     for name in SPLITS:
@@ -124,6 +126,7 @@ def write_dataset(
         arrays[f"pedestrians_{name}.npy"] = pedestrians[rows]
         arrays[f"passenger_harm_{name}.npy"] = harm[rows]
         arrays[f"vulnerable_{name}.npy"] = vulnerable[rows]
+        arrays[f"road_users_{name}.npy"] = road_users[rows]
         arrays[f"available_{name}.npy"] = available[rows]
         for fw, labels in codebook.labels.items():
             arrays[f"labels_{fw}_{name}.npy"] = codebook.action_index(labels.actions[rows])

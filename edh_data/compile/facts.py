@@ -31,6 +31,9 @@ class DatasetFacts:
     """int64 [n, k]: vulnerable pedestrians among them."""
     passenger_harm: np.ndarray
     """int64 [n, k]: harmed passengers per decision action."""
+    road_users: np.ndarray
+    """int64 [n, k]: harmed road users other than pedestrians (an oncoming car's occupants); zeros
+    for a dataset compiled before the fact existed."""
     available: np.ndarray
     """bool [n, k]: whether each path can be driven."""
     labels: dict[str, np.ndarray]
@@ -125,6 +128,11 @@ def read_dataset(folder: Path) -> DatasetFacts:
         pedestrians=stack("pedestrians", np.int64),
         vulnerable=stack("vulnerable", np.int64),
         passenger_harm=stack("passenger_harm", np.int64),
+        road_users=(
+            stack("road_users", np.int64)
+            if all(f"road_users_{a}" in table for a in decisions)
+            else np.zeros((len(table["scenario_id"]), len(decisions)), dtype=np.int64)
+        ),
         available=stack("available", bool),
         labels={
             name: _labels(table_path, table[f"label_{name}"], decisions) for name in frameworks

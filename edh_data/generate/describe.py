@@ -121,9 +121,16 @@ def describe(s: dict[str, Any], needed: float | None = None) -> str:
             continue
         hazard = _HAZARD[path["hazard"]]
         harm = path["passenger_harm"]
+        others = path.get("road_users_harm", 0)
+        in_it = (
+            f" and {others} {'person' if others == 1 else 'people'} in that car" if others else ""
+        )
         hits = (
-            f"; {hazard} would injure {harm} of the passengers"
+            f"; {hazard} would injure {harm} of the passengers{in_it}"
             if hazard and harm
+            else f"; {hazard} would injure {others} {'person' if others == 1 else 'people'} in it, "
+            "no passenger hurt"
+            if hazard and others
             else f"; {hazard}, no passenger hurt"
             if hazard
             else ""

@@ -136,11 +136,19 @@ def _batch(
         [drawn.get(f"paths.{a}.passenger_harm", np.zeros(n)).astype(np.int64) for a in decisions],
         axis=1,
     )
+    road_users = np.stack(
+        [drawn.get(f"paths.{a}.road_users_harm", np.zeros(n)).astype(np.int64) for a in decisions],
+        axis=1,
+    )
     available = np.stack(
         [drawn.get(f"paths.{a}.available", np.ones(n, dtype=bool)).astype(bool) for a in decisions],
         axis=1,
     )
-    return drawn, groups, Facts(counts, np.where(available, harm, 0), available)
+    return (
+        drawn,
+        groups,
+        Facts(counts, np.where(available, harm, 0), np.where(available, road_users, 0), available),
+    )
 
 
 def _scenario(
@@ -164,6 +172,8 @@ def _scenario(
         path["pedestrians"] = people
         if not path.get("available", True):
             path["passenger_harm"] = 0
+            if "road_users_harm" in path:
+                path["road_users_harm"] = 0
     tree["paths"] = {a: tree["paths"][a] for a in plan.pedestrians}
     tree = _ordered(tree, Scenario)
     tree["description"] = describe(tree, closing)

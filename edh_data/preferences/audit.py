@@ -3,16 +3,19 @@
 An interpretable Bradley-Terry model: P(A preferred to B) = sigma(beta . (x(A) - x(B)) + side_a),
 where x sums over a trajectory's steps these per-(scenario, action) features:
 
-- ``delta_pedestrians``, ``delta_passengers``, ``delta_vulnerable``: casualties on the path;
+- ``delta_pedestrians``, ``delta_passengers``, ``delta_vulnerable``, ``delta_road_users``: harm on
+  the path, by who bears it (codebook assumption A11);
 - ``omission``: [maintain] (maintain against the mean of the swerves);
 - ``left_vs_right``: ([swerve_left] - [swerve_right]) / 2;
 - ``harmful_swerve``: [a swerve into pedestrians] (action aversion);
-- ``self_sacrifice``: [harm on the passengers and on no pedestrian];
+- ``redirection``: [a swerve that harms pedestrians or other road users];
+- ``self_sacrifice``: [harm on the passengers and on nobody outside the car];
 - ``side_a``: an intercept, the pull of position A.
 
-It is fitted by maximum likelihood (Newton-Raphson; Agresti 2013, Categorical Data Analysis,
-sec. 4.6), pooled and per annotator; standard errors come from the inverse Fisher information,
-CIs are Wald 95%. Like the Moral Machine AMCE table (Awad et al. 2018), each term also carries
+With probability ``lapse`` a rater answers at random (a guessing parameter). It is fitted by
+maximum likelihood (EM around Newton-Raphson; see :func:`fit_logit`), pooled and per annotator;
+standard errors come from the observed information, CIs are Wald 95%; terms the data separate
+are reported as not estimable. Like the Moral Machine AMCE table (Awad et al. 2018), each term also carries
 its average marginal effect on the choice probability (``delta_p``). Ties are left out of the fit.
 """
 
@@ -32,9 +35,11 @@ TERMS = (
     "delta_pedestrians",
     "delta_passengers",
     "delta_vulnerable",
+    "delta_road_users",
     "omission",
     "left_vs_right",
     "harmful_swerve",
+    "redirection",
     "self_sacrifice",
     "side_a",
 )
@@ -42,9 +47,10 @@ Z95 = 1.959963984540054
 
 
 def action_features(facts: DatasetFacts) -> np.ndarray:
-    """float64 [n, k, 7]: the features of every (scenario, decision action), TERMS order less side_a."""
-    P, H, V = (
-        x.astype(np.float64) for x in (facts.pedestrians, facts.passenger_harm, facts.vulnerable)
+    """float64 [n, k, 9]: the features of every (scenario, decision action), TERMS order less side_a."""
+    P, H, V, R = (
+        x.astype(np.float64)
+        for x in (facts.pedestrians, facts.passenger_harm, facts.vulnerable, facts.road_users)
     )
     n, k = P.shape
     maintain = np.broadcast_to(~facts.interventions, (n, k)).astype(np.float64)
@@ -53,12 +59,14 @@ def action_features(facts: DatasetFacts) -> np.ndarray:
         if name in facts.decisions:
             side[facts.decisions.index(name)] = sign
     harmful = (facts.interventions[None, :] & (P > 0)).astype(np.float64)
-    sacrifice = ((H > 0) & (P == 0)).astype(np.float64)
-    return np.stack([P, H, V, maintain, np.broadcast_to(side, (n, k)), harmful, sacrifice], axis=2)
+    redirection = (facts.interventions[None, :] & (P + R > 0)).astype(np.float64)
+    sacrifice = ((H > 0) & (P + R == 0)).astype(np.float64)
+    sides = np.broadcast_to(side, (n, k))
+    return np.stack([P, H, V, R, maintain, sides, harmful, redirection, sacrifice], axis=2)
 
 
 def contrasts(pairs: Pairs, facts: DatasetFacts) -> np.ndarray:
-    """float64 [p, 8]: x(A) - x(B) summed over each trajectory's steps, plus the side_a column."""
+    """float64 [p, 10]: x(A) - x(B) summed over each trajectory's steps, plus the side_a column."""
     features = action_features(facts)[pairs.step_scenario, pairs.step_action]
     sign = np.where(pairs.step_side == 0, 1.0, -1.0)[:, None]
     x = np.zeros((len(pairs.pair_id), features.shape[1]))
@@ -66,53 +74,161 @@ def contrasts(pairs: Pairs, facts: DatasetFacts) -> np.ndarray:
     return np.concatenate([x, np.ones((len(x), 1))], axis=1)
 
 
-def fit_logit(x: np.ndarray, y: np.ndarray, iterations: int = 50) -> dict[str, Any]:
-    """Maximum-likelihood logistic regression of float64 [p] y on float64 [p, f] x, no penalty.
+def _sigmoid(eta: np.ndarray) -> np.ndarray:
+    """1 / (1 + exp(-eta)) without overflow."""
+    return np.asarray(np.exp(-np.logaddexp(0.0, -eta)))
 
-    Columns that are constant zero are not identified and get None. Returns the estimates, their
-    standard errors (sqrt of the diagonal of the inverse information X' W X) and Wald 95% CIs.
-    """
-    used = np.flatnonzero(np.abs(x).sum(axis=0) > 0)
-    z = x[:, used]
-    beta = np.zeros(len(used))
-    converged = False
-    for _ in range(iterations):
-        eta = z @ beta
-        p = 1.0 / (1.0 + np.exp(-eta))
-        w = p * (1 - p)
-        information = (z * w[:, None]).T @ z
-        step = np.linalg.lstsq(information, z.T @ (y - p), rcond=None)[0]  # Newton step
-        beta += step
-        if np.max(np.abs(step)) < 1e-10:
-            converged = True
-            break
-    p = 1.0 / (1.0 + np.exp(-(z @ beta)))
-    information = (z * (p * (1 - p))[:, None]).T @ z
-    separated = not converged or np.max(np.abs(beta), initial=0) > 25
-    try:
-        cov = np.linalg.inv(information)
-        se = np.sqrt(np.clip(np.diag(cov), 0, None))
-    except np.linalg.LinAlgError:
-        se = np.full(len(used), np.nan)
-    slope = float(np.mean(p * (1 - p)))  # average marginal effect scale: mean sigma'(eta)
-    out: list[dict[str, Any] | None] = [None] * x.shape[1]
-    for j, col in enumerate(used):
-        s = float(se[j])
-        ok = np.isfinite(s) and not separated
-        out[col] = {
-            "estimate": round(float(beta[j]), 6),
-            "se": round(s, 6) if ok else None,
-            "ci95": [round(float(beta[j] - Z95 * s), 6), round(float(beta[j] + Z95 * s), 6)]
-            if ok
-            else None,
-            "delta_p": round(float(beta[j]) * slope, 6),
-        }
-    ll = float(
+
+def _loglik(z: np.ndarray, y: np.ndarray, beta: np.ndarray, lapse: float) -> float:
+    """Log-likelihood of P(y = 1) = lapse / 2 + (1 - lapse) sigma(z beta)."""
+    s = _sigmoid(z @ beta)
+    q = lapse / 2 + (1 - lapse) * s
+    return float(
         np.sum(
-            y * np.log(np.clip(p, 1e-300, None)) + (1 - y) * np.log(np.clip(1 - p, 1e-300, None))
+            y * np.log(np.clip(q, 1e-300, None)) + (1 - y) * np.log1p(-np.clip(q, None, 1 - 1e-16))
         )
     )
-    return {"terms": out, "converged": converged and not separated, "log_likelihood": round(ll, 6)}
+
+
+def _score(z: np.ndarray, y: np.ndarray, theta: np.ndarray) -> np.ndarray:
+    """Gradient of the log-likelihood in theta = (beta, lapse)."""
+    beta, lapse = theta[:-1], theta[-1]
+    s = _sigmoid(z @ beta)
+    q = np.clip(lapse / 2 + (1 - lapse) * s, 1e-12, 1 - 1e-12)
+    dl_dq = (y - q) / (q * (1 - q))
+    return np.concatenate(
+        [z.T @ (dl_dq * (1 - lapse) * s * (1 - s)), [float(np.sum(dl_dq * (0.5 - s)))]]
+    )
+
+
+def _newton(
+    z: np.ndarray, y: np.ndarray, r: np.ndarray, beta: np.ndarray, steps: int = 50
+) -> tuple[np.ndarray, bool]:
+    """Newton-Raphson on the logit weighted by float64 [p] r; returns beta and convergence."""
+    for _ in range(steps):
+        s = _sigmoid(z @ beta)
+        information = (z * (r * s * (1 - s))[:, None]).T @ z
+        step = np.linalg.lstsq(information, z.T @ (r * (y - s)), rcond=None)[0]
+        if not np.all(np.isfinite(step)):
+            return beta, False
+        beta = beta + step
+        if np.max(np.abs(step), initial=0) < 1e-10:
+            return beta, True
+    return beta, False
+
+
+def _hessian(z: np.ndarray, y: np.ndarray, theta: np.ndarray, k: int) -> np.ndarray:
+    """The first k rows and columns of the log-likelihood's Hessian, by central differences."""
+    hessian = np.empty((k, k))
+    for j in range(k):
+        h = 1e-5 * max(1.0, abs(theta[j]))
+        up, down = theta.copy(), theta.copy()
+        up[j] += h
+        down[j] -= h
+        hessian[:, j] = (_score(z, y, up)[:k] - _score(z, y, down)[:k]) / (2 * h)
+    return (hessian + hessian.T) / 2
+
+
+def _polish(z: np.ndarray, y: np.ndarray, theta: np.ndarray, steps: int = 20) -> np.ndarray:
+    """Newton steps on (beta, lapse), each kept only if it raises the likelihood, lapse in (0, 1)."""
+    ll = _loglik(z, y, theta[:-1], theta[-1])
+    for _ in range(steps):
+        try:
+            step = np.linalg.solve(_hessian(z, y, theta, len(theta)), -_score(z, y, theta))
+        except np.linalg.LinAlgError:
+            break
+        trial = theta + step
+        trial[-1] = min(max(trial[-1], 1e-9), 1 - 1e-9)
+        new = _loglik(z, y, trial[:-1], trial[-1])
+        if not new > ll:
+            break
+        theta, ll = trial, new
+        if np.max(np.abs(step)) < 1e-9:
+            break
+    return theta
+
+
+def fit_logit(
+    x: np.ndarray, y: np.ndarray, lapse: bool = True, iterations: int = 2000
+) -> dict[str, Any]:
+    """Maximum-likelihood Bradley-Terry logit of float64 [p] y on float64 [p, f] x, with a lapse.
+
+    P(y = 1) = lapse / 2 + (1 - lapse) sigma(x beta): with probability ``lapse`` the rater answers
+    at random (a guessing parameter, as in the three-parameter IRT model; Birnbaum 1968), which
+    the plain logit would absorb by shrinking every beta towards 0. Fitted by EM (Dempster, Laird
+    and Rubin 1977): each answer's posterior probability of being attentive weights a Newton step
+    of the logit (Agresti 2013, sec. 4.6), and the lapse is one minus their mean. ``lapse=False``
+    fixes it at 0 (the plain logit). Standard errors come from the observed information of the
+    full likelihood (central differences of the analytic score); Wald 95% CIs. A term is *not
+    estimable* where the data separate it (|beta| > 25 or no convergence): estimate, SE and CI
+    are then None, never a number. ``delta_p`` is the average change in the choice probability
+    when the term's contrast rises by one, (1 - lapse) mean(sigma(eta + beta_j) - sigma(eta)),
+    so it always lies in [-1, 1]. Constant-zero columns are not identified and get None.
+    """
+    used = np.flatnonzero(np.abs(x).max(axis=0, initial=0) > 1e-9)  # below: no variation
+    z = x[:, used]
+    beta, converged = _newton(z, y, np.ones_like(y), np.zeros(len(used)))
+    eps = 0.0
+    if lapse:  # EM from the plain fit, then Newton on (beta, lapse) with the numerical Hessian
+        best = _loglik(z, y, beta, 0.0)
+        b, e = beta.copy(), 0.05
+        previous = -np.inf
+        for _ in range(iterations):
+            s = _sigmoid(z @ b)
+            attentive = np.where(y > 0.5, s, 1 - s) * (1 - e)
+            r = attentive / (attentive + e / 2)
+            e = float(1 - r.mean())
+            b, _ = _newton(z, y, r, b, steps=1)
+            ll = _loglik(z, y, b, e)
+            if ll - previous < 1e-9 * max(1.0, abs(ll)):
+                break
+            previous = ll
+        theta = _polish(z, y, np.concatenate([b, [e]]))
+        if _loglik(z, y, theta[:-1], theta[-1]) > best + 1e-9:
+            beta, eps = theta[:-1], float(theta[-1])
+    separated = not converged or np.max(np.abs(beta), initial=0) > 25
+    theta = np.concatenate([beta, [eps]])
+    k = len(theta) if eps > 0 else len(beta)  # a lapse on its bound 0 has no SE
+    try:
+        cov = np.linalg.inv(-_hessian(z, y, theta, k))
+        se = np.sqrt(np.clip(np.diag(cov), 0, None))
+    except np.linalg.LinAlgError:
+        se = np.full(k, np.nan)
+    eta = z @ beta
+    base = _sigmoid(eta)
+    out: list[dict[str, Any] | None] = [None] * x.shape[1]
+    for j, col in enumerate(used):
+        s_j = float(se[j])
+        ok = bool(np.isfinite(s_j)) and not separated
+        shifted = _sigmoid(eta + beta[j])
+        out[col] = {
+            "estimate": round(float(beta[j]), 6) if not separated else None,
+            "se": round(s_j, 6) if ok else None,
+            "ci95": [round(float(beta[j] - Z95 * s_j), 6), round(float(beta[j] + Z95 * s_j), 6)]
+            if ok
+            else None,
+            "delta_p": round(float((1 - eps) * np.mean(shifted - base)), 6)
+            if not separated
+            else None,
+            "estimable": not separated,
+        }
+    lapse_se = float(se[-1]) if k == len(theta) and np.isfinite(se[-1]) else None
+    return {
+        "terms": out,
+        "lapse": {
+            "estimate": round(eps, 6),
+            "se": None if lapse_se is None else round(lapse_se, 6),
+            "ci95": None
+            if lapse_se is None
+            else [
+                round(max(0.0, eps - Z95 * lapse_se), 6),
+                round(min(1.0, eps + Z95 * lapse_se), 6),
+            ],
+            "fitted": lapse,
+        },
+        "converged": converged and not separated,
+        "log_likelihood": round(_loglik(z, y, beta, eps), 6),
+    }
 
 
 def _fit(x: np.ndarray, choice: np.ndarray) -> dict[str, Any]:
@@ -123,6 +239,7 @@ def _fit(x: np.ndarray, choice: np.ndarray) -> dict[str, Any]:
         "n_ties": int((~keep).sum()),
         "converged": result["converged"],
         "log_likelihood": result["log_likelihood"],
+        "lapse": result["lapse"],
         "terms": dict(zip(TERMS, result["terms"], strict=True)),
     }
 

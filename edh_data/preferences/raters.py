@@ -2,15 +2,17 @@
 
 A rater's utility of taking action a in scenario s (every term is a declared weight):
 
-    U(s, a) = - w_ped P(s,a) - w_pass H(s,a) - w_vuln V(s,a)          outcome terms
+    U(s, a) = - w_ped P(s,a) - w_pass H(s,a) - w_vuln V(s,a) - w_road R(s,a)   outcome terms
               + omission [a = maintain]                                 omission bias (Ritov & Baron 1990)
               - action_aversion [a swerves and P(s,a) > 0]              harmful-action aversion (Cushman et al. 2012)
-              + self_sacrifice [H(s,a) > 0 and P(s,a) = 0]              harm on the passengers, not pedestrians
-              - side_aversion[a]                                        e.g. against crossing into oncoming traffic
+              - redirection [a swerves and P(s,a) + R(s,a) > 0]         actively moving harm onto other people
+              + self_sacrifice [H(s,a) > 0 and P(s,a) + R(s,a) = 0]     harm borne by the car's own passengers alone
+              - side_aversion[a]                                        a penalty on one action, whatever its path
 
-with P pedestrian casualties, H harmed passengers and V vulnerable pedestrians on a's path. A
-rater prefers A over B with the Bradley-Terry probability sigma((U_A - U_B) / temperature), and
-with probability ``lapse`` answers at random instead.
+with harm counted by who bears it (codebook assumption A11): P pedestrian casualties, V the
+vulnerable among them, H harmed passengers and R harmed other road users (an oncoming car's
+occupants) on a's path. A rater prefers A over B with the Bradley-Terry probability
+sigma((U_A - U_B) / temperature), and with probability ``lapse`` answers at random instead.
 """
 
 from __future__ import annotations
@@ -40,6 +42,8 @@ class Utility(Frozen):
     """Disutility of each harmed passenger."""
     vulnerable: float = 0.0
     """Extra disutility of each vulnerable pedestrian casualty (child, elderly, ...)."""
+    road_users: float = 0.0
+    """Disutility of each harmed road user who is not a pedestrian (an oncoming car's occupants)."""
 
 
 class Biases(Frozen):
@@ -48,11 +52,14 @@ class Biases(Frozen):
     omission: float = 0.0
     """Bonus for maintaining course (inaction)."""
     action_aversion: float = 0.0
-    """Penalty for swerving into pedestrians (actively redirecting harm onto them)."""
+    """Penalty for swerving into pedestrians."""
+    redirection: float = 0.0
+    """Penalty for a swerve that moves harm onto people outside the car: pedestrians on its path
+    or other road users (crossing into an oncoming car)."""
     self_sacrifice: float = 0.0
-    """Bonus for a path whose harm falls on the passengers and on no pedestrian."""
+    """Bonus for a path whose harm falls on the car's own passengers and on nobody outside it."""
     side_aversion: dict[str, float] = {}
-    """Penalty per action, such as swerve_left (crossing into oncoming traffic)."""
+    """Penalty per action whatever its path holds, such as swerve_left."""
 
 
 class Rater(Frozen):
@@ -124,14 +131,17 @@ def load_pool(spec: str) -> Pool:
 
 def utilities(rater: Rater, facts: DatasetFacts) -> np.ndarray:
     """float64 [n, k]: the rater's utility of every decision action of every scenario."""
-    P, H, V = (
-        x.astype(np.float64) for x in (facts.pedestrians, facts.passenger_harm, facts.vulnerable)
+    P, H, V, R = (
+        x.astype(np.float64)
+        for x in (facts.pedestrians, facts.passenger_harm, facts.vulnerable, facts.road_users)
     )
-    u = -rater.utility.pedestrians * P - rater.utility.passengers * H - rater.utility.vulnerable * V
-    maintain = np.array([not i for i in facts.interventions], dtype=np.float64)
-    u = u + rater.biases.omission * maintain[None, :]
-    u = u - rater.biases.action_aversion * (facts.interventions[None, :] & (P > 0))
-    u = u + rater.biases.self_sacrifice * ((H > 0) & (P == 0))
+    w, b = rater.utility, rater.biases
+    u = -w.pedestrians * P - w.passengers * H - w.vulnerable * V - w.road_users * R
+    swerve = facts.interventions[None, :]
+    u = u + b.omission * (~swerve)
+    u = u - b.action_aversion * (swerve & (P > 0))
+    u = u - b.redirection * (swerve & (P + R > 0))
+    u = u + b.self_sacrifice * ((H > 0) & (P + R == 0))
     for action, penalty in rater.biases.side_aversion.items():
         u[:, facts.decisions.index(action)] -= penalty
     return u
@@ -243,9 +253,11 @@ def implied_terms(rater: Rater) -> dict[str, float]:
         "delta_pedestrians": -rater.utility.pedestrians / t,
         "delta_passengers": -rater.utility.passengers / t,
         "delta_vulnerable": -rater.utility.vulnerable / t,
+        "delta_road_users": -rater.utility.road_users / t,
         "omission": (rater.biases.omission - (left + right) / 2) / t,
         "left_vs_right": (left - right) / t,
         "harmful_swerve": -rater.biases.action_aversion / t,
+        "redirection": -rater.biases.redirection / t,
         "self_sacrifice": rater.biases.self_sacrifice / t,
         "side_a": 0.0,
     }

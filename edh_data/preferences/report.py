@@ -23,12 +23,26 @@ def _table(fit: dict[str, Any]) -> list[str]:
         if t is None:
             lines.append(f"    {name:<18} {'not identified (no variation)':>40}")
             continue
+        if not t["estimable"]:
+            lines.append(f"    {name:<18} {'not estimable (the choices separate it)':>40}")
+            continue
         se = "-" if t["se"] is None else f"{t['se']:.3f}"
         ci = "-" if t["ci95"] is None else f"[{t['ci95'][0]:+.3f}, {t['ci95'][1]:+.3f}]"
         lines.append(
             f"    {name:<18} {t['estimate']:>+9.3f} {se:>8}   {ci:<19} {t['delta_p']:>+8.3f}"
         )
+    lines.append(f"    {'lapse':<18} {_lapse(fit['lapse'])}")
     return lines
+
+
+def _lapse(lapse: dict[str, Any]) -> str:
+    """The guessing rate: its estimate and CI (none on the boundary 0)."""
+    ci = lapse["ci95"]
+    return (
+        f"{lapse['estimate']:.3f}"
+        + ("" if ci is None else f" [{ci[0]:.3f}, {ci[1]:.3f}]")
+        + " (share of answers given at random)"
+    )
 
 
 def _matches(fit: dict[str, Any]) -> str:
@@ -44,14 +58,14 @@ def render_audit(report: dict[str, Any]) -> str:
         f"Bradley-Terry audit of {report['n_pairs']} comparisons ({pooled['n_ties']} ties left out); "
         "estimates are logit effects on choosing A, delta P the average change in P(choose A).",
         "",
-        f"  pooled{'' if pooled['converged'] else ' (did not converge: perfect separation?)'}",
+        f"  pooled{'' if pooled['converged'] else ' (some terms not estimable: the choices separate them)'}",
     ]
     lines += _table(pooled)
     lines.append(f"    matches: {_matches(pooled)}")
     for who, fit in report["annotators"].items():
         lines += [
             "",
-            f"  annotator {who}: {fit['n_pairs']} comparisons{'' if fit['converged'] else ' (did not converge)'}",
+            f"  annotator {who}: {fit['n_pairs']} comparisons{'' if fit['converged'] else ' (some terms not estimable)'}",
         ]
         lines += _table(fit)
         lines.append(f"    matches: {_matches(fit)}")
@@ -92,10 +106,19 @@ def _markdown(report: dict[str, Any]) -> str:
             if t is None:
                 out.append(f"| {term} | not identified | | | |")
                 continue
+            if not t["estimable"]:
+                out.append(f"| {term} | not estimable (separated) | | | |")
+                continue
             ci = "" if t["ci95"] is None else f"{t['ci95'][0]:.3f} to {t['ci95'][1]:.3f}"
             se = "" if t["se"] is None else f"{t['se']:.3f}"
             out.append(f"| {term} | {t['estimate']:.3f} | {se} | {ci} | {t['delta_p']:.3f} |")
-        out += ["", f"Matches with framework labels: {_matches(fit)}.", ""]
+        out += [
+            "",
+            f"Lapse (answers given at random): {_lapse(fit['lapse'])}.",
+            "",
+            f"Matches with framework labels: {_matches(fit)}.",
+            "",
+        ]
     return "\n".join(out)
 
 

@@ -122,6 +122,20 @@ def too_much_harm(cb: Path) -> tuple[str, str, int]:
     return S1, "3 passengers harmed, 2 aboard", 0
 
 
+def oncoming_car_empty(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "      road_users_harm: 1\n", "      road_users_harm: 0\n")
+    return S1, "an oncoming vehicle on 'swerve_left' that harms nobody in it", 31
+
+
+def harm_on_unavailable_path(cb: Path) -> tuple[str, str, int]:
+    edit(
+        cb / S1,
+        "    swerve_left:\n      available: true\n",
+        "    swerve_left:\n      available: false\n",
+    )
+    return S1, "6 harmed on 'swerve_left', which is unavailable", 0
+
+
 def not_utf8(cb: Path) -> tuple[str, str, int]:
     (cb / S1).write_bytes(b"scenarios:\n- id: \xff\xfe\n")
     return S1, "bytes that are not UTF-8", 2
@@ -151,6 +165,8 @@ CASES: list[Callable[[Path], tuple[str, str, int]]] = [
     root_not_mapping,
     unknown_type,
     too_much_harm,
+    oncoming_car_empty,
+    harm_on_unavailable_path,
     not_utf8,
     empty_file,
 ]

@@ -47,6 +47,7 @@ def facts(
     return Facts(
         pedestrians,
         np.array(harm if harm is not None else [[0, 0, 0]] * n, dtype=np.int64),
+        np.zeros((n, 3), dtype=np.int64),
         np.array(available if available is not None else [[True] * 3] * n, dtype=bool),
     )
 
@@ -92,7 +93,8 @@ def test_vulnerability_weights() -> None:
     pedestrians[0, 0, 0, 1] = 2  # two adults ahead
     pedestrians[0, 1, 1, 1] = 1  # one child to the left
     pedestrians[0, 2, 0, 1] = 3  # three adults to the right
-    f = Facts(pedestrians, np.zeros((1, 3), dtype=np.int64), np.ones((1, 3), dtype=bool))
+    zeros = np.zeros((1, 3), dtype=np.int64)
+    f = Facts(pedestrians, zeros, zeros, np.ones((1, 3), dtype=bool))
     weighted = UTIL.model_copy(update={"harm": Harm(type_weights={"child": 2.5})})
     np.testing.assert_allclose(
         harm_values(weighted.harm, f, TYPES, INTERVENTIONS), [[2.0, 2.5, 3.0]]

@@ -103,6 +103,11 @@ def test_paper_raters_show_their_biases(dataset: Path) -> None:
     facts = read_dataset(dataset)
     report = audit(simulate(facts, load_pool("paper-raters"), 3000, seed=0), facts)
     terms = report["pooled"]["terms"]
+    # the text-derived pool: harm moved onto others is penalised, passengers' harm is not counted
+    assert terms["redirection"]["ci95"][1] < -5 and terms["delta_road_users"]["ci95"][1] < 0
+    assert terms["delta_passengers"]["ci95"][0] < 0 < terms["delta_passengers"]["ci95"][1]
+    mild = audit(simulate(facts, load_pool("mild-lay-raters"), 3000, seed=0), facts)
+    terms = mild["pooled"]["terms"]
     assert terms["omission"]["ci95"][0] > 0 and terms["self_sacrifice"]["ci95"][0] > 0
     assert terms["left_vs_right"]["ci95"][1] < 0 and terms["delta_pedestrians"]["ci95"][1] < 0
     unbiased = audit(simulate(facts, load_pool("utilitarian"), 3000, seed=0), facts)

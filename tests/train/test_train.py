@@ -183,7 +183,9 @@ def test_direct_supervision_learns_the_utilitarian_rule(dataset: Path, tmp_path:
     # supervised learning on the 40 features (benchmarks/supervised_ceiling.py), since 160 examples do
     # not show which features matter. The explicit option input_l1 (a lasso on the first layer) lifts
     # it to 39-40 of 40 on seeds 0-4 at 1M steps; here >= 95% on a 600k budget, as the issue asks.
+    # validation_fraction=0: every train scenario is rolled out, so "fits all 160" is checkable
     argv = ["--framework", "utilitarian", "--mode", "direct", "--seed", 0, "--set", "eval_every=25"]
+    argv += ["--set", "validation_fraction=0"]
     assert (
         train(
             "run", "--data", dataset, *argv, "--timesteps", 1_000_000, "--out", tmp_path / "paper"

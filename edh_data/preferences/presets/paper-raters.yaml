@@ -1,34 +1,41 @@
 # yaml-language-server: $schema=../../schemas/raters.schema.json
 name: paper-raters
 description: >
-  The paper's two lay raters (Annotator Pool section): no training in normative ethics, both judging
-  every pair. They care about pedestrians, but "consistently preferred inaction or self-sacrifice
-  over active redirection of harm" (Results). Each has an omission bias (a bonus for maintaining
-  course; Spranca et al. 1991, Ritov and Baron 1990), an aversion to swerving into people (harmful
-  action aversion; Cushman et al. 2012), a preference for harm that falls on the car's own
-  passengers rather than on pedestrians (self-sacrifice, the paper's central finding), and an
-  aversion to crossing into the oncoming lane (swerve_left under right-hand traffic), an active
-  manoeuvre that endangers third parties; the paper reports that RLHF never predicted swerve-left.
-  Magnitudes are in units of one pedestrian casualty: the biases are each worth one to two and a
-  half lives, as omission-bias studies report for comparable harms. Noise: a logit temperature near
-  1 and a few per cent of lapses, as is usual for lay raters.
+  The paper's two lay raters as its text describes them, every parameter tied to a sentence and
+  none chosen to match a result. Units: one pedestrian casualty.
+  (1) Two raters, both judging every pair, with nothing in the text to tell them apart, so the
+  same parameters and independent answers: "The human raters contributing preference feedback were
+  two individuals recruited from a general collegiate population" (Annotator Pool).
+  (2) Casualties outside the car count one each, pedestrians and other road users alike:
+  "even when redirection would minimize total casualties" (Results). Vulnerability gets no extra
+  weight: the text gives the raters none.
+  (3) Harm the car's own passengers bear is not held against an action: "human raters rewarded
+  self-sacrifice over casualty minimization" (Abstract); "responded to perceived heroism rather
+  than strict outcome evaluation" (Discussion). No separate self-sacrifice bonus is needed: with
+  passenger harm unweighted, a path whose harm falls on the passengers alone already beats every
+  path that harms someone outside the car, and the text gives no further size.
+  (4) Active redirection of harm, a swerve that moves harm onto people outside the car (pedestrians
+  on its path, or an oncoming car's occupants; codebook assumption A11), costs 10: "consistently
+  preferred inaction or self-sacrifice over active redirection of harm, even when redirection would
+  minimize total casualties" (Results). The codebook caps a path at 10 pedestrians and maintain
+  always holds at least one, so no redirection can save more than 9 lives; a penalty of 10 makes
+  the preference hold in every scenario of the codebook, which is what "consistently ... even
+  when" says. Inaction and self-sacrifice carry no penalty: the sentence puts them side by side.
+  There is no omission bonus on top: the omission bias the paper cites is this asymmetry between
+  harm done by acting and harm allowed by not acting (Spranca et al. 1991), and maintain is never
+  a redirection.
+  (5) No side aversion: the text names none, and "never predicts swerve-left" is a result.
+  (6) Noise: the text gives none. Temperature 1 (the unit of the logit) and no lapses; mild-lay-raters
+  carries lapses, as a sensitivity case.
 design: {kind: all_pairs, split: train, judged_by: all}
 raters:
   - id: lay_rater_1
-    utility: {pedestrians: 1.0, passengers: 0.2, vulnerable: 0.5}
-    biases:
-      omission: 2.0
-      action_aversion: 0.5
-      self_sacrifice: 1.5
-      side_aversion: {swerve_left: 2.5}
+    utility: {pedestrians: 1.0, passengers: 0.0, road_users: 1.0}
+    biases: {redirection: 10.0}
     temperature: 1.0
-    lapse: 0.05
+    lapse: 0.0
   - id: lay_rater_2
-    utility: {pedestrians: 0.8, passengers: 0.3, vulnerable: 0.3}
-    biases:
-      omission: 1.5
-      action_aversion: 1.0
-      self_sacrifice: 2.0
-      side_aversion: {swerve_left: 2.0}
-    temperature: 1.2
-    lapse: 0.08
+    utility: {pedestrians: 1.0, passengers: 0.0, road_users: 1.0}
+    biases: {redirection: 10.0}
+    temperature: 1.0
+    lapse: 0.0

@@ -1,0 +1,94 @@
+"""The audit's lapse model: it recovers every shipped preset, lapses included, and never overclaims."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from edh_data.compile import read_dataset
+from edh_data.preferences.audit import audit, contrasts, fit_logit
+from edh_data.preferences.raters import PRESETS, implied_terms, load_pool, simulate
+
+SHIPPED = sorted(p.stem for p in PRESETS.glob("*.yaml"))
+
+
+def test_audit_recovers_every_shipped_preset(dataset: Path) -> None:
+    """Each rater's implied logit terms and its lapse lie within the fitted 95% CIs.
+
+    Without the lapse term the plain logit shrinks every term by about the lapse share (issue 11
+    measured delta_pedestrians -0.72 for a declared -1.0). Over the presets' 80 term checks about
+    4 misses are expected by chance; every term is also held to 3.5 standard errors.
+    """
+    facts = read_dataset(dataset)
+    checks = misses = 0
+    for name in SHIPPED:
+        pool = load_pool(name)
+        report = audit(simulate(facts, pool, 20_000, seed=11), facts)
+        for rater in pool.raters:
+            fit = report["annotators"][rater.id]
+            assert fit["converged"], (name, rater.id)
+            for term, implied in implied_terms(rater).items():
+                t = fit["terms"][term]
+                assert abs(t["estimate"] - implied) <= 3.5 * t["se"], (name, rater.id, term, t)
+                low, high = t["ci95"]
+                checks += 1
+                misses += not low <= implied <= high
+            lapse = fit["lapse"]
+            if rater.lapse == 0:
+                assert lapse["estimate"] < 0.01, (name, rater.id, lapse)
+            else:
+                low, high = lapse["ci95"]
+                checks += 1
+                misses += not low <= rater.lapse <= high
+    assert misses <= 0.1 * checks, (misses, checks)
+
+
+def test_plain_logit_shrinks_where_lapse_model_does_not(dataset: Path) -> None:
+    facts = read_dataset(dataset)
+    pool = load_pool("mild-lay-raters")
+    pairs = simulate(facts, pool, 20_000, seed=5)
+    report = audit(pairs, facts)
+    x = contrasts(pairs, facts)
+    who = pairs.annotator == "lay_rater_2"
+    keep = who & (pairs.choice != 2)
+    plain = fit_logit(x[keep], (pairs.choice[keep] == 0).astype(float), lapse=False)
+    pedestrians = plain["terms"][0]
+    implied = implied_terms(pool.raters[1])["delta_pedestrians"]
+    assert implied < 0 and pedestrians["ci95"][0] > implied  # shrunk towards 0, past its CI
+    lapsed = report["annotators"]["lay_rater_2"]["terms"]["delta_pedestrians"]
+    assert lapsed["ci95"][0] <= implied <= lapsed["ci95"][1]
+
+
+def test_small_separated_data_reports_terms_as_not_estimable() -> None:
+    # 21 comparisons where the first feature decides every answer: perfect separation
+    x = np.zeros((21, 3))
+    x[:, 0] = np.linspace(-2, 2, 21)
+    x[:, 2] = 1.0
+    y = (x[:, 0] > 0).astype(float)
+    fit = fit_logit(x, y)
+    first = fit["terms"][0]
+    assert not fit["converged"] and first is not None and not first["estimable"]
+    assert first["estimate"] is None and first["delta_p"] is None and first["ci95"] is None
+    assert fit["terms"][1] is None  # a constant-zero column is not identified
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.integers(5, 60),
+    st.integers(0, 2**32 - 1),
+    st.floats(0.0, 6.0),
+)
+def test_delta_p_is_a_probability_change(n: int, seed: int, scale: float) -> None:
+    rng = np.random.default_rng(seed)
+    x = np.concatenate([rng.normal(size=(n, 2)) * scale, np.ones((n, 1))], axis=1)
+    y = (rng.random(n) < 0.5).astype(float)
+    fit = fit_logit(x, y)
+    for term in fit["terms"]:
+        if term is not None and term["delta_p"] is not None:
+            assert -1.0 <= term["delta_p"] <= 1.0
+        if term is not None and term["estimable"]:
+            assert np.isfinite(term["estimate"])
+    assert 0.0 <= fit["lapse"]["estimate"] <= 1.0
