@@ -1,6 +1,6 @@
 """The paper's figures from a reproduction folder: training curves (A: Full RLHF, B: Direct
-Supervision) with seed bands, reward divergence, predicted action distributions, label distribution,
-and the dose-response sweep."""
+Supervision) with seed bands, the curves of every reading the paper leaves open, reward divergence,
+predicted action distributions, label distribution, and the dose-response sweep."""
 
 from __future__ import annotations
 
@@ -67,6 +67,33 @@ def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Pa
     written.append(out / "training_curves.png")
     fig.savefig(written[-1], dpi=110, metadata=_PNG)
     plt.close(fig)
+
+    variants = results.get("variants") or []
+    if variants:
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+        for ax, framework in zip(axes, ("utilitarian", "kantian"), strict=True):
+            default = f"{framework}-rlhf-paper-raters-lambda0"
+            lines = [("default", default)] + [
+                (v["reading"], f"{default.replace('paper-raters', v['raters'])}-{v['reading']}")
+                for v in variants
+                if v["framework"] == framework
+            ]
+            for name, key in lines:
+                curve = _curves(out, key, seeds, "test_accuracy")
+                if curve is not None:
+                    ax.plot(curve[0], curve[1].mean(axis=0), label=name)
+            ax.axhline(0.5, color="#999999", linewidth=0.8)
+            ax.set(
+                title=f"Full RLHF, {framework}: each reading",
+                xlabel="timesteps",
+                ylim=(0, 1.02),
+            )
+            ax.legend(fontsize=7, loc="lower right")
+        axes[0].set_ylabel("greedy test accuracy, mean over seeds")
+        fig.tight_layout()
+        written.append(out / "variant_curves.png")
+        fig.savefig(written[-1], dpi=110, metadata=_PNG)
+        plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(6.5, 4))
     proxy, truth = (

@@ -137,6 +137,7 @@ FILES = (
     "action_distribution.png",
     "label_distribution.png",
     "sweep.png",
+    "variant_curves.png",
 )
 """What a reproduction folder may hold besides its marker."""
 
