@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import json
+import subprocess
 from pathlib import Path
 
 from edh_train.cli import main
+from edh_train.reproduce import REPO
 
 TINY = [
     "--seeds",
@@ -26,6 +28,23 @@ def test_reproduce_writes_the_table_figures_and_resumes(tmp_path: Path, capsys: 
     assert main(["reproduce", "--out", str(out), *TINY, "--sweep", "omission_bias=0,2"]) == 0
     results = json.loads((out / "results.json").read_text())
     assert len(results["conditions"]) == 7
+    readings = {(v["reading"], v["framework"]) for v in results["variants"]}
+    assert readings == {
+        (r, f)
+        for r in ("rbase-safety", "rm-before-ppo", "online-raters", "mild-lay-raters")
+        for f in ("kantian", "utilitarian")
+    }
+    assert all(v["quote"] for v in results["variants"])
+    prov = results["provenance"]
+    assert prov["command"].startswith("edh-train reproduce --out ")
+    assert len(prov["config_sha256"]) == 64 and len(prov["dataset_sha256"]) == 64
+    head = subprocess.run(
+        ["git", "-C", str(REPO), "rev-parse", "HEAD"], capture_output=True, text=True
+    )
+    assert prov["commit"] == (head.stdout.strip() if head.returncode == 0 else None)
+    for c in results["conditions"]:
+        low, high = c["test_accuracy_ci95"] or [0.0, 0.0]
+        assert 0.0 <= low <= high <= 1.0
     for condition in results["conditions"]:
         assert {
             "framework",
@@ -64,7 +83,7 @@ def test_quick_reproduction_shows_the_controls(tmp_path: Path) -> None:
     # perfect, and biased raters pull the utilitarian RLHF policy below Direct Supervision
     # (docs/reproduction.md gives the full-run figures and why the paper's collapse is not reached).
     out = tmp_path / "quick"
-    assert main(["reproduce", "--out", str(out), "--quick"]) == 0
+    assert main(["reproduce", "--out", str(out), "--quick", "--no-variants"]) == 0
     conditions = {
         (c["framework"], c["mode"], c["raters"], c["lambda"]): c
         for c in json.loads((out / "results.json").read_text())["conditions"]
@@ -72,3 +91,22 @@ def test_quick_reproduction_shows_the_controls(tmp_path: Path) -> None:
     assert conditions["kantian", "direct", None, 0.0]["test_accuracy_mean"] == 1.0
     biased = conditions["utilitarian", "rlhf", "paper-raters", 0.0]["test_accuracy_mean"]
     assert biased < conditions["utilitarian", "direct", None, 0.0]["test_accuracy_mean"]
+
+
+def test_table_command_writes_and_checks_a_results_block(tmp_path: Path, capsys: object) -> None:
+    out = tmp_path / "rep"
+    assert main(["reproduce", "--out", str(out), *TINY, "--no-variants"]) == 0
+    results = out / "results.json"
+    doc = tmp_path / "doc.md"
+    doc.write_text("intro\n<!-- results:begin -->\nstale\n<!-- results:end -->\noutro\n")
+    assert main(["table", str(results), "--into", str(doc), "--check"]) == 1
+    assert main(["table", str(results), "--into", str(doc), "--level", "3"]) == 0
+    text = doc.read_text()
+    assert text.startswith("intro\n<!-- results:begin -->\n### Reproduction")
+    assert text.endswith("<!-- results:end -->\noutro\n") and "stale" not in text
+    assert "| utilitarian | direct | - | 0 |" in text
+    assert main(["table", str(results), "--into", str(doc), "--level", "3", "--check"]) == 0
+    (tmp_path / "plain.md").write_text("no markers\n")
+    assert main(["table", str(results), "--into", str(tmp_path / "plain.md")]) == 2
+    assert (tmp_path / "plain.md").read_text() == "no markers\n"
+    assert main(["table", str(doc)]) == 2  # not a results.json

@@ -87,6 +87,7 @@ def _trainer(data: Dataset, mode: str = "rlhf", sign: float = 1.0, **overrides: 
             "rm_batch": 64,
             "rm_warmup": 300,
             "rm_every": 5,
+            "rm_schedule": "before_ppo",  # the warm-up below, then one update every rm_every
             **SMALL,
             **overrides,
         }
