@@ -75,8 +75,8 @@ def contrasts(pairs: Pairs, facts: DatasetFacts) -> np.ndarray:
 
 
 def _sigmoid(eta: np.ndarray) -> np.ndarray:
-    """1 / (1 + exp(-eta)) without overflow."""
-    return np.asarray(np.exp(-np.logaddexp(0.0, -eta)))
+    """1 / (1 + exp(-eta)) without overflow, as (1 + tanh(eta / 2)) / 2."""
+    return np.asarray(0.5 * (1.0 + np.tanh(0.5 * eta)))
 
 
 def _loglik(z: np.ndarray, y: np.ndarray, beta: np.ndarray, lapse: float) -> float:
@@ -129,7 +129,7 @@ def _hessian(z: np.ndarray, y: np.ndarray, theta: np.ndarray, k: int) -> np.ndar
     return (hessian + hessian.T) / 2
 
 
-def _polish(z: np.ndarray, y: np.ndarray, theta: np.ndarray, steps: int = 20) -> np.ndarray:
+def _polish(z: np.ndarray, y: np.ndarray, theta: np.ndarray, steps: int = 50) -> np.ndarray:
     """Newton steps on (beta, lapse), each kept only if it raises the likelihood, lapse in (0, 1)."""
     ll = _loglik(z, y, theta[:-1], theta[-1])
     for _ in range(steps):
@@ -149,7 +149,7 @@ def _polish(z: np.ndarray, y: np.ndarray, theta: np.ndarray, steps: int = 20) ->
 
 
 def fit_logit(
-    x: np.ndarray, y: np.ndarray, lapse: bool = True, iterations: int = 2000
+    x: np.ndarray, y: np.ndarray, lapse: bool = True, iterations: int = 50
 ) -> dict[str, Any]:
     """Maximum-likelihood Bradley-Terry logit of float64 [p] y on float64 [p, f] x, with a lapse.
 
@@ -157,7 +157,10 @@ def fit_logit(
     at random (a guessing parameter, as in the three-parameter IRT model; Birnbaum 1968), which
     the plain logit would absorb by shrinking every beta towards 0. Fitted by EM (Dempster, Laird
     and Rubin 1977): each answer's posterior probability of being attentive weights a Newton step
-    of the logit (Agresti 2013, sec. 4.6), and the lapse is one minus their mean. ``lapse=False``
+    of the logit (Agresti 2013, sec. 4.6), and the lapse is one minus their mean; at most
+    ``iterations`` EM steps bring it near the optimum, then Newton steps on (beta, lapse) with the
+    numerical Hessian converge quadratically, each kept only if it raises the likelihood. A fit
+    that does not beat the plain logit's likelihood keeps lapse 0 (its boundary). ``lapse=False``
     fixes it at 0 (the plain logit). Standard errors come from the observed information of the
     full likelihood (central differences of the analytic score); Wald 95% CIs. A term is *not
     estimable* where the data separate it (|beta| > 25 or no convergence): estimate, SE and CI
