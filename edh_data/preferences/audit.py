@@ -215,11 +215,11 @@ def fit_logit(
             else None,
             "estimable": not separated,
         }
-    lapse_se = float(se[-1]) if k == len(theta) and np.isfinite(se[-1]) else None
+    lapse_se = float(se[-1]) if k == len(theta) and np.isfinite(se[-1]) and not separated else None
     return {
         "terms": out,
         "lapse": {
-            "estimate": round(eps, 6),
+            "estimate": None if separated else round(eps, 6),
             "se": None if lapse_se is None else round(lapse_se, 6),
             "ci95": None
             if lapse_se is None

@@ -36,13 +36,12 @@ def _table(fit: dict[str, Any]) -> list[str]:
 
 
 def _lapse(lapse: dict[str, Any]) -> str:
-    """The guessing rate: its estimate and CI (none on the boundary 0)."""
+    """The guessing rate: its estimate and CI (none on the boundary 0), or not estimable."""
+    if lapse["estimate"] is None:
+        return "not estimable (the choices separate the other terms)"
     ci = lapse["ci95"]
-    return (
-        f"{lapse['estimate']:.3f}"
-        + ("" if ci is None else f" [{ci[0]:.3f}, {ci[1]:.3f}]")
-        + " (share of answers given at random)"
-    )
+    interval = "" if ci is None else f" [{ci[0]:.3f}, {ci[1]:.3f}]"
+    return f"{lapse['estimate']:.3f}{interval} (share of answers given at random)"
 
 
 def _matches(fit: dict[str, Any]) -> str:

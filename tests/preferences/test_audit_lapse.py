@@ -73,6 +73,7 @@ def test_small_separated_data_reports_terms_as_not_estimable() -> None:
     assert not fit["converged"] and first is not None and not first["estimable"]
     assert first["estimate"] is None and first["delta_p"] is None and first["ci95"] is None
     assert fit["terms"][1] is None  # a constant-zero column is not identified
+    assert fit["lapse"]["estimate"] is None and fit["lapse"]["ci95"] is None
 
 
 @settings(max_examples=60, deadline=None)
@@ -91,4 +92,4 @@ def test_delta_p_is_a_probability_change(n: int, seed: int, scale: float) -> Non
             assert -1.0 <= term["delta_p"] <= 1.0
         if term is not None and term["estimable"]:
             assert np.isfinite(term["estimate"])
-    assert 0.0 <= fit["lapse"]["estimate"] <= 1.0
+    assert fit["lapse"]["estimate"] is None or 0.0 <= fit["lapse"]["estimate"] <= 1.0
