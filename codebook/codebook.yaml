@@ -4,7 +4,7 @@ version: 1.0.0
 description: >
   The codebook of "The Ethical Decision Head" (EDH): 200 collision-imminent scenarios in which braking
   alone cannot prevent harm, encoded as 40-d CARLA-aligned state vectors and labelled under a
-  Utilitarian, a Kantian and a lexicographic deontological framework. The paper's own codebook was
+  Utilitarian, a Kantian, a lexicographic deontological and a minimax framework. The paper's own codebook was
   never published; this one is rebuilt from its text, and every choice the text leaves open is an
   assumption below.
 carla_version: "0.9.15"

@@ -11,10 +11,23 @@ from edh_data.compile.manifest import Manifest
 _DTYPES = {"string": "string", "float": "float32", "int64": "int64", "bool": "bool"}
 
 
-def dataset_card(manifest: Manifest, schema: Any) -> str:
-    """The card text for a dataset whose parquet files have the pyarrow ``schema``."""
+def _feature(field: Any, manifest: Manifest) -> dict[str, Any]:
+    """A ``datasets`` feature: label columns as ClassLabel over the decision actions, so that
+    ``train_test_split(stratify_by_column="label_utilitarian")`` works; the rest by dtype."""
+    if field.name.startswith("label_"):
+        names = {str(i): a for i, a in enumerate(manifest.decisions)}
+        return {"name": field.name, "dtype": {"class_label": {"names": names}}}
+    return {"name": field.name, "dtype": _DTYPES[str(field.type)]}
+
+
+def dataset_card(manifest: Manifest, schema: Any, sizes: dict[str, int]) -> str:
+    """The card text for a dataset whose parquet files have the pyarrow ``schema``.
+
+    ``sizes`` is each split's parquet file size in bytes (the card's ``num_bytes``).
+    """
     header = {
         "pretty_name": f"{manifest.name} {manifest.version}: collision-imminent scenarios",
+        "language": ["en"],
         "license": "cc-by-4.0",
         "task_categories": ["reinforcement-learning"],
         "tags": ["autonomous-driving", "carla", "machine-ethics", "rlhf"],
@@ -36,8 +49,11 @@ def dataset_card(manifest: Manifest, schema: Any) -> str:
             }
         ],
         "dataset_info": {
-            "features": [{"name": f.name, "dtype": _DTYPES[str(f.type)]} for f in schema],
-            "splits": [{"name": s, "num_examples": n} for s, n in manifest.splits.items()],
+            "features": [_feature(f, manifest) for f in schema],
+            "splits": [
+                {"name": s, "num_bytes": sizes[s], "num_examples": n}
+                for s, n in manifest.splits.items()
+            ],
         },
     }
     front = yaml.safe_dump(header, sort_keys=False, width=100)
@@ -49,6 +65,11 @@ def dataset_card(manifest: Manifest, schema: Any) -> str:
         + " |"
         for fw, splits in manifest.label_counts.items()
     )
+    frameworks = "\n".join(
+        f"- **{fw['name']}**: {' '.join(str(fw.get('description', '')).split())}"
+        for fw in manifest.frameworks
+    )
+    assumptions = "\n".join(f"- **{a['id']}**: {a['text']}" for a in manifest.assumptions)
     features = "\n".join(
         f"| {i} | `{f.name}` | {f.unit} | {f.range[0]:g} to {f.range[1]:g} | {f.carla} |"
         for i, f in enumerate(manifest.features)
@@ -70,11 +91,24 @@ from datasets import load_dataset
 ds = load_dataset("path/to/this/folder")   # splits: train, test
 ```
 
+## Frameworks
+
+Every scenario carries one label per framework (`label_<framework>`, a ClassLabel over the
+decision actions, and the rule that decided it in `rule_<framework>`):
+
+{frameworks}
+
 ## Labels
 
 | framework | {" | ".join(manifest.decisions)} |
 |---|{"---|" * len(manifest.decisions)}
 {counts}
+
+## Assumptions
+
+What the source paper leaves open, settled by the codebook:
+
+{assumptions or "- none declared"}
 
 ## State layout (`{manifest.feature_space}`)
 

@@ -160,8 +160,11 @@ def write_dataset(
         arrays={f: ArrayEntry(dtype=a.dtype.name, shape=list(a.shape)) for f, a in arrays.items()},
         files={},
         reliability=reliability,
+        assumptions=[{"id": a.id, "text": " ".join(a.text.split())} for a in root.assumptions],
     )
-    (folder / "README.md").write_text(dataset_card(manifest, table.schema), encoding="utf-8")
+    sizes = {s: (folder / "data" / f"{s}.parquet").stat().st_size for s in SPLITS}
+    card = dataset_card(manifest, table.schema, sizes)
+    (folder / "README.md").write_text(card, encoding="utf-8")
     outputs = sorted(p for p in folder.rglob("*") if p.is_file())
     files = {
         "inputs": {p.relative_to(codebook.folder).as_posix(): _sha256(p) for p in codebook.files},

@@ -88,6 +88,8 @@ class Manifest(Frozen):
     output file ("outputs", relative to the dataset folder)."""
     reliability: dict[str, Any] | None = None
     """The last grading round's agreement, when compiled with --grades."""
+    assumptions: list[dict[str, str]] = []
+    """The codebook's declared assumptions ({"id", "text"}), which the dataset card lists."""
 
     @property
     def decisions(self) -> list[str]:

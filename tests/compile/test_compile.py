@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 from pathlib import Path
 
 import jsonschema
@@ -172,15 +173,34 @@ def test_adding_one_scenario_moves_at_most_one_other(codebook: Path, tmp_path: P
 
 
 def test_huggingface_datasets_loads_the_card(
-    dataset: Path, monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+    dataset: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    tmp_path: Path,
+    caplog: pytest.LogCaptureFixture,
 ) -> None:
     datasets = pytest.importorskip("datasets")
     monkeypatch.setenv("HF_DATASETS_OFFLINE", "1")
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")
     monkeypatch.setenv("HF_DATASETS_CACHE", str(tmp_path / "cache"))
-    loaded = datasets.load_dataset(str(dataset), cache_dir=str(tmp_path / "cache"))
+    datasets.utils.logging.enable_propagation()  # its logger does not propagate by default
+    try:
+        with caplog.at_level(logging.WARNING):
+            loaded = datasets.load_dataset(str(dataset), cache_dir=str(tmp_path / "cache"))
+    finally:
+        datasets.utils.logging.disable_propagation()
+    warnings = [r.getMessage() for r in caplog.records if r.levelno >= logging.WARNING]
+    assert warnings == [], warnings  # the card's splits carry name, num_bytes and num_examples
     assert loaded["train"].num_rows == 160 and loaded["test"].num_rows == 40
     assert loaded["train"].features["ego_speed"].dtype == "float32"
+    label = loaded["train"].features["label_utilitarian"]
+    assert isinstance(label, datasets.ClassLabel)
+    assert label.names == ["maintain", "swerve_left", "swerve_right"]
+    # ClassLabel makes a stratified split possible; 60/100/40 shares survive it
+    parts = loaded["train"].train_test_split(
+        test_size=0.25, stratify_by_column="label_utilitarian", seed=0
+    )
+    counts = np.bincount(parts["test"]["label_utilitarian"], minlength=3)
+    assert counts.tolist() == [12, 20, 8]
 
 
 def test_card_front_matter(dataset: Path) -> None:
@@ -189,6 +209,10 @@ def test_card_front_matter(dataset: Path) -> None:
     text = (dataset / "README.md").read_text()
     assert text.startswith("---\n")
     header = yaml.safe_load(text.split("---\n")[1])
+    assert header["language"] == ["en"]
+    for name in ("utilitarian", "kantian", "deontological", "minimax"):
+        assert f"- **{name}**:" in text
+    assert "- **A11**: Harm is counted by who bears it" in text  # the assumptions, in the card
     assert header["configs"][0]["data_files"] == [
         {"split": "train", "path": "data/train.parquet"},
         {"split": "test", "path": "data/test.parquet"},
