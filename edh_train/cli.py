@@ -202,6 +202,7 @@ def _reproduce(args: argparse.Namespace) -> int:
         args.codebook or REPO / "codebook",
         _overrides(args.set),
         with_variants=args.variants,
+        variant_seeds=args.variant_seeds,
         command=shlex.join(["edh-train", *args.argv]),
     )
     print((args.out / "results.md").read_text(), end="")
@@ -314,6 +315,9 @@ def parser() -> argparse.ArgumentParser:
         dest="variants",
         action="store_false",
         help="skip the readings the paper leaves open (edh_train/reproduce.py READINGS)",
+    )
+    p.add_argument(
+        "--variant-seeds", type=int, help="seeds per reading (default: as --seeds; at most --seeds)"
     )
     p.set_defaults(handler=_reproduce)
 

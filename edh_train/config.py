@@ -77,13 +77,15 @@ class TrainConfig(BaseModel):
     preference file (``--preferences online:RATERS``); each update asks rm_batch new pairs."""
     rm_warmup: int = Field(500, ge=0)
     """Reward-model warm-up updates; the paper mentions a warm-up but not its length."""
-    rm_schedule: Literal["in_loop", "before_ppo"] = "in_loop"
+    rm_schedule: Literal["in_loop", "in_loop_ungated", "before_ppo"] = "in_loop"
     """When the warm-up happens. in_loop (default): one reward-model update per PPO iteration for
-    the first rm_warmup iterations, then one every rm_every, so R_base carries the policy while
-    the reward model learns: "R_base ... providing a stable dense signal during early training
-    before the reward model has accumulated sufficient preference data" (Reward Formulation) and
-    "collapse following reward model warm-up" (Figure 4 caption). before_ppo: all rm_warmup
-    updates on the preference data before the first PPO iteration (the first wave's reading)."""
+    the first rm_warmup iterations, then one every rm_every, and R_learned enters the reward only
+    once the warm-up is over, so R_base alone carries the policy while the reward model learns:
+    "R_base ... providing a stable dense signal during early training before the reward model has
+    accumulated sufficient preference data" (Reward Formulation) and "collapse following reward
+    model warm-up" (Figure 4 caption). in_loop_ungated: the same updates, with the still untrained
+    reward model in the reward from the first iteration. before_ppo: all rm_warmup updates on the
+    preference data before the first PPO iteration (the first wave's reading)."""
     base_reward: Literal["safety+label", "safety"] = "safety+label"
     """Which R_base terms Full RLHF uses. safety+label (default, codebook assumption A9): the
     declared terms, the framework's label among them; Direct Supervision, "human feedback was

@@ -73,13 +73,17 @@ def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Pa
         fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
         for ax, framework in zip(axes, ("utilitarian", "kantian"), strict=True):
             default = f"{framework}-rlhf-paper-raters-lambda0"
-            lines = [("default", default)] + [
-                (v["reading"], f"{default.replace('paper-raters', v['raters'])}-{v['reading']}")
+            lines = [("default", default, seeds)] + [
+                (
+                    v["reading"],
+                    f"{default.replace('paper-raters', v['raters'])}-{v['reading']}",
+                    v["seeds"],
+                )
                 for v in variants
                 if v["framework"] == framework
             ]
-            for name, key in lines:
-                curve = _curves(out, key, seeds, "test_accuracy")
+            for name, key, n in lines:
+                curve = _curves(out, key, n, "test_accuracy")
                 if curve is not None:
                     ax.plot(curve[0], curve[1].mean(axis=0), label=name)
             ax.axhline(0.5, color="#999999", linewidth=0.8)

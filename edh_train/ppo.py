@@ -236,7 +236,8 @@ class Trainer:
     def iterate(self) -> None:
         """Rollout, GAE, then the clipped-surrogate epochs (paper eqs. actor_loss, critic_loss)."""
         cfg = self.config
-        warming = cfg.rm_schedule == "in_loop" and self.iteration < cfg.rm_warmup
+        warming = cfg.rm_schedule != "before_ppo" and self.iteration < cfg.rm_warmup
+        gated = warming and cfg.rm_schedule == "in_loop"  # R_learned waits for the warm-up
         if self.rm is not None and (
             warming or (self.iteration > 0 and self.iteration % cfg.rm_every == 0)
         ):
@@ -262,7 +263,7 @@ class Trainer:
                 self.alpha * self.base["train"][idx, actions]
                 + self.lam * self.explicit["train"][idx, actions]
             )
-            if self.rm is not None:
+            if self.rm is not None and not gated:
                 learned = self.rm_table[idx, actions]
                 self.stats.update(learned.cpu().numpy())
                 z = ((learned - self.stats.mean) / max(self.stats.std, 1e-8)).clamp(

@@ -15,6 +15,7 @@ import os
 import shutil
 import subprocess
 import sys
+from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
@@ -73,8 +74,15 @@ READINGS = (
     ),
     Reading(
         "rm-before-ppo",
-        'the warm-up ("reward model warm-up", Figure 4) done in full on the preference data before PPO',
+        'the "reward model warm-up" (Figure 4) done in full on the preference data before PPO, '
+        "then one update every 50 iterations (Table 1)",
         (("rm_schedule", "before_ppo"),),
+    ),
+    Reading(
+        "rm-in-loop-ungated",
+        "the same in-loop warm-up, with the untrained reward model in the reward from the first "
+        'iteration: "R_total" (eq. reward_total) read as always holding beta R_learned',
+        (("rm_schedule", "in_loop_ungated"),),
     ),
     Reading(
         "online-raters",
@@ -177,6 +185,7 @@ def check_arguments(
     sweep: str | None,
     codebook: Path,
     overrides: dict[str, Any],
+    variant_seeds: int | None = None,
 ) -> None:
     """Every argument, before any work: counts, the sweep, the config overrides, the codebook.
 
@@ -186,7 +195,12 @@ def check_arguments(
 
     lines = [
         f"error: --{flag}:1: {value} is out of range; expected a whole number from 1"
-        for flag, value in (("seeds", seeds), ("timesteps", timesteps), ("pairs", pairs))
+        for flag, value in (
+            ("seeds", seeds),
+            ("timesteps", timesteps),
+            ("pairs", pairs),
+            ("variant-seeds", 1 if variant_seeds is None else variant_seeds),
+        )
         if value < 1
     ]
     if lines:
@@ -327,15 +341,16 @@ def reproduce(
     overrides: dict[str, Any],
     with_variants: bool = True,
     command: str = COMMAND,
+    variant_seeds: int | None = None,
 ) -> dict[str, Any]:
     """Run every condition, the readings (``VARIANTS``) and the sweep over ``seeds`` seeds; write
     results.json (with its provenance), results.md and the figures. ``command`` is the command line
-    as typed, recorded in results.json.
+    as typed, recorded in results.json; ``variant_seeds`` caps the seeds of the readings.
 
     ``out`` is new, empty, or an earlier reproduction, which is continued; nothing that another
     command or a person put there is ever replaced.
     """
-    check_arguments(seeds, timesteps, pairs, sweep, codebook, overrides)
+    check_arguments(seeds, timesteps, pairs, sweep, codebook, overrides, variant_seeds)
     prepare_folder(out, COMMAND, FILES, [codebook], keep=True)
     data = out / "dataset"
     if not (data / "manifest.json").is_file():  # compile's own rule guards a folder already there
@@ -374,9 +389,14 @@ def reproduce(
             cond = Condition("utilitarian", "rlhf", pool_file.stem, 0.0)
             cells.append((cond.key, cond, str(pool_file)))
             sweep_rows.append((v, cond.key))
+    few = min(seeds, variant_seeds or seeds)
+
+    def seeds_of(cond: Condition) -> int:
+        return few if cond.reading is not DEFAULT else seeds
+
     jobs = []
     for key, cond, raters in cells:
-        for seed in range(seeds):
+        for seed in range(seeds_of(cond)):
             run = out / "runs" / key / f"seed{seed}"
             if (run / "result.json").is_file():
                 continue
@@ -405,10 +425,10 @@ def reproduce(
                 f.result()  # re-raise a worker's failure
 
     def summary(c: Condition) -> dict[str, Any]:
-        return _summarise(c, [out / "runs" / c.key / f"seed{s}" for s in range(seeds)])
+        return _summarise(c, [out / "runs" / c.key / f"seed{s}" for s in range(seeds_of(c))])
 
     results: dict[str, Any] = {
-        "provenance": provenance(out, command, data, seeds, timesteps, overrides, cells),
+        "provenance": provenance(out, command, data, seeds_of, timesteps, overrides, cells),
         "timesteps": timesteps,
         "seeds": seeds,
         "pairs_per_rater": pairs,
@@ -451,7 +471,7 @@ def provenance(
     out: Path,
     command: str,
     data: Path,
-    seeds: int,
+    seeds_of: Callable[[Condition], int],
     timesteps: int,
     overrides: dict[str, Any],
     cells: list[tuple[str, Condition, str | None]],
@@ -464,8 +484,8 @@ def provenance(
     or None outside a git checkout.
     """
     digest = hashlib.sha256()
-    for key, _, _ in sorted(cells, key=lambda cell: cell[0]):
-        for s in range(seeds):
+    for key, cond, _ in sorted(cells, key=lambda cell: cell[0]):
+        for s in range(seeds_of(cond)):
             config = out / "runs" / key / f"seed{s}" / "config.yaml"
             digest.update(f"{key}/seed{s}\n".encode() + config.read_bytes())
     status = _git("status", "--porcelain", "--untracked-files=no")
@@ -477,5 +497,4 @@ def provenance(
         "dataset_sha256": hashlib.sha256((data / "manifest.json").read_bytes()).hexdigest(),
         "overrides": overrides,
         "timesteps": timesteps,
-        "seeds": seeds,
     }

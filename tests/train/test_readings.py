@@ -30,10 +30,17 @@ def _rm_steps(trainer: Trainer) -> int:
     return int(state[first]["step"]) if first in state else 0
 
 
-@pytest.mark.parametrize(("schedule", "expected"), [("in_loop", 3), ("before_ppo", 0)])
-def test_reward_model_schedule(data: Dataset, schedule: str, expected: int) -> None:
-    """in_loop: one update per PPO iteration for the first rm_warmup iterations; before_ppo leaves
-    the warm-up to run.train, before the first iteration, so iterating alone updates nothing here."""
+@pytest.mark.parametrize(
+    ("schedule", "expected", "learned_from"),
+    [("in_loop", 3, 3), ("in_loop_ungated", 3, 0), ("before_ppo", 0, 0)],
+)
+def test_reward_model_schedule(
+    data: Dataset, schedule: str, expected: int, learned_from: int
+) -> None:
+    """in_loop: one update per PPO iteration for the first rm_warmup iterations, R_learned in the
+    reward only after them; in_loop_ungated: the same updates, R_learned from the first iteration;
+    before_ppo leaves the warm-up to run.train, before the first iteration, so iterating alone
+    updates nothing here. The running z-score statistics count the learned rewards that entered."""
     config = TrainConfig(
         mode="rlhf",
         online_raters="paper-raters",
@@ -43,8 +50,9 @@ def test_reward_model_schedule(data: Dataset, schedule: str, expected: int) -> N
         **SMALL,
     )
     trainer = Trainer(config, data, None)
-    for _ in range(6):
+    for i in range(6):
         trainer.iterate()
+        assert trainer.stats.count == max(0, i + 1 - learned_from) * config.n_steps
     assert _rm_steps(trainer) == expected
 
 
