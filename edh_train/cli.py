@@ -192,6 +192,9 @@ def _reproduce(args: argparse.Namespace) -> int:
         args.timesteps if args.timesteps is not None else (200_000 if args.quick else 2_000_000)
     )
     pairs = args.pairs if args.pairs is not None else (1000 if args.quick else 2000)
+    overrides = _overrides(args.set)
+    if args.quick:  # the warm-up scaled with the steps (500 of 976 iterations; 50 of 98)
+        overrides.setdefault("rm_warmup", 50)
     results = reproduce(
         args.out,
         seeds,
@@ -200,7 +203,7 @@ def _reproduce(args: argparse.Namespace) -> int:
         args.sweep,
         args.sweep_raters,
         args.codebook or REPO / "codebook",
-        _overrides(args.set),
+        overrides,
         with_variants=args.variants,
         variant_seeds=args.variant_seeds,
         command=shlex.join(["edh-train", *args.argv]),
@@ -290,7 +293,9 @@ def parser() -> argparse.ArgumentParser:
         "--pairs", type=int, help="simulated comparisons per rater (default 2000; --quick 1000)"
     )
     p.add_argument(
-        "--quick", action="store_true", help="fewer steps and seeds, the same conditions"
+        "--quick",
+        action="store_true",
+        help="2 seeds x 200,000 steps, the reward-model warm-up scaled to 50 updates",
     )
     p.add_argument(
         "--sweep",

@@ -78,7 +78,7 @@ def test_reproduce_writes_the_table_figures_and_resumes(tmp_path: Path, capsys: 
 
 
 def test_quick_reproduction_shows_the_controls(tmp_path: Path) -> None:
-    # `--quick` (2 seeds x 200,000 steps) as a smoke test of the whole pipeline. It asserts what the
+    # `--quick` (2 seeds x 200,000 steps, warm-up 50) as a smoke test of the whole pipeline. It asserts what the
     # pipeline measures robustly, not the paper's numbers: the Kantian Direct Supervision control is
     # perfect, and biased raters pull the utilitarian RLHF policy below Direct Supervision
     # (docs/reproduction.md gives the full-run figures and why the paper's collapse is not reached).
