@@ -175,8 +175,7 @@ def _audit(args: argparse.Namespace) -> int:
 
 def _constraints(args: argparse.Namespace) -> int:
     from edh_data.compile import read_dataset
-    from edh_data.preferences.constraints import check_pool, constraints_markdown, fit_bias
-    from edh_data.preferences.raters import load_pool
+    from edh_data.preferences import check_pool, constraints_markdown, fit_bias, load_pool
 
     if args.target is not None and not 0 <= args.target <= 1:
         raise CodebookError(

@@ -31,7 +31,13 @@ def test_reproduce_writes_the_table_figures_and_resumes(tmp_path: Path, capsys: 
     readings = {(v["reading"], v["framework"]) for v in results["variants"]}
     assert readings == {
         (r, f)
-        for r in ("rbase-safety", "rm-before-ppo", "online-raters", "mild-lay-raters")
+        for r in (
+            "rbase-safety",
+            "rm-before-ppo",
+            "rm-in-loop-ungated",
+            "online-raters",
+            "mild-lay-raters",
+        )
         for f in ("kantian", "utilitarian")
     }
     assert all(v["quote"] for v in results["variants"])
