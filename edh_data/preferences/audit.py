@@ -22,7 +22,7 @@ its average marginal effect on the choice probability (``delta_p``). Ties are le
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal, overload
 
 import numpy as np
 
@@ -117,39 +117,67 @@ def _newton(
     return beta, False
 
 
-def _hessian(z: np.ndarray, y: np.ndarray, theta: np.ndarray, k: int) -> np.ndarray:
-    """The first k rows and columns of the log-likelihood's Hessian, by central differences."""
-    hessian = np.empty((k, k))
-    for j in range(k):
-        h = 1e-5 * max(1.0, abs(theta[j]))
-        up, down = theta.copy(), theta.copy()
-        up[j] += h
-        down[j] -= h
-        hessian[:, j] = (_score(z, y, up)[:k] - _score(z, y, down)[:k]) / (2 * h)
-    return (hessian + hessian.T) / 2
+@overload
+def _hessian(z: np.ndarray, y: np.ndarray, theta: np.ndarray, k: int) -> np.ndarray: ...
+@overload
+def _hessian(
+    z: np.ndarray, y: np.ndarray, theta: np.ndarray, k: int, with_score: Literal[True]
+) -> tuple[np.ndarray, np.ndarray]: ...
+def _hessian(
+    z: np.ndarray, y: np.ndarray, theta: np.ndarray, k: int, with_score: bool = False
+) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+    """The first k rows and columns of the log-likelihood's Hessian in theta = (beta, lapse).
+
+    Analytic, by the chain rule through q = lapse / 2 + (1 - lapse) s, s = sigma(z beta):
+    with g = dl/dq = (y - q) / (q (1 - q)) and h = d2l/dq2 = -y / q^2 - (1 - y) / (1 - q)^2,
+    H_bb = z' diag(h u^2 + g u') z for u = dq/deta = (1 - lapse) s (1 - s), u' = u (1 - 2 s);
+    H_bl = z' (h u (1/2 - s) - g s (1 - s)); H_ll = sum h (1/2 - s)^2.
+    """
+    beta, lapse = theta[:-1], theta[-1]
+    s = _sigmoid(z @ beta)
+    q = np.clip(lapse / 2 + (1 - lapse) * s, 1e-12, 1 - 1e-12)
+    g = (y - q) / (q * (1 - q))
+    h = -y / q**2 - (1 - y) / (1 - q) ** 2
+    ds = s * (1 - s)
+    u = (1 - lapse) * ds
+    out = np.empty((len(theta), len(theta)))
+    out[:-1, :-1] = (z * (h * u**2 + g * u * (1 - 2 * s))[:, None]).T @ z
+    cross = z.T @ (h * u * (0.5 - s) - g * ds)
+    out[:-1, -1] = out[-1, :-1] = cross
+    out[-1, -1] = float(np.sum(h * (0.5 - s) ** 2))
+    if with_score:  # the gradient from the same sigmoid (see _score)
+        return out[:k, :k], np.concatenate([z.T @ (g * u), [float(np.sum(g * (0.5 - s)))]])
+    return out[:k, :k]
 
 
 def _polish(z: np.ndarray, y: np.ndarray, theta: np.ndarray, steps: int = 50) -> np.ndarray:
-    """Newton steps on (beta, lapse), each kept only if it raises the likelihood, lapse in (0, 1)."""
+    """Newton steps on (beta, lapse) with step halving: each step is kept only if it raises the
+    likelihood, and the lapse stays inside (0, 1)."""
     ll = _loglik(z, y, theta[:-1], theta[-1])
     for _ in range(steps):
+        hessian, score = _hessian(z, y, theta, len(theta), with_score=True)
         try:
-            step = np.linalg.solve(_hessian(z, y, theta, len(theta)), -_score(z, y, theta))
+            step = np.linalg.solve(hessian, -score)
         except np.linalg.LinAlgError:
             break
-        trial = theta + step
-        trial[-1] = min(max(trial[-1], 1e-9), 1 - 1e-9)
-        new = _loglik(z, y, trial[:-1], trial[-1])
-        if not new > ll:
+        for _ in range(20):  # halve until the likelihood rises
+            trial = theta + step
+            trial[-1] = min(max(trial[-1], 1e-9), 1 - 1e-9)
+            new = _loglik(z, y, trial[:-1], trial[-1])
+            if new > ll:
+                break
+            step = step / 2
+        else:
             break
+        done = new - ll < 1e-10 * max(1.0, abs(ll))
         theta, ll = trial, new
-        if np.max(np.abs(step)) < 1e-9:
+        if done:
             break
     return theta
 
 
 def fit_logit(
-    x: np.ndarray, y: np.ndarray, lapse: bool = True, iterations: int = 50
+    x: np.ndarray, y: np.ndarray, lapse: bool = True, iterations: int = 3
 ) -> dict[str, Any]:
     """Maximum-likelihood Bradley-Terry logit of float64 [p] y on float64 [p, f] x, with a lapse.
 
@@ -159,10 +187,10 @@ def fit_logit(
     and Rubin 1977): each answer's posterior probability of being attentive weights a Newton step
     of the logit (Agresti 2013, sec. 4.6), and the lapse is one minus their mean; at most
     ``iterations`` EM steps bring it near the optimum, then Newton steps on (beta, lapse) with the
-    numerical Hessian converge quadratically, each kept only if it raises the likelihood. A fit
+    analytic Hessian converge quadratically, each kept only if it raises the likelihood. A fit
     that does not beat the plain logit's likelihood keeps lapse 0 (its boundary). ``lapse=False``
     fixes it at 0 (the plain logit). Standard errors come from the observed information of the
-    full likelihood (central differences of the analytic score); Wald 95% CIs. A term is *not
+    full likelihood (the analytic Hessian); Wald 95% CIs. A term is *not
     estimable* where the data separate it (|beta| > 25 or no convergence): estimate, SE and CI
     are then None, never a number. ``delta_p`` is the average change in the choice probability
     when the term's contrast rises by one, (1 - lapse) mean(sigma(eta + beta_j) - sigma(eta)),
@@ -172,7 +200,7 @@ def fit_logit(
     z = x[:, used]
     beta, converged = _newton(z, y, np.ones_like(y), np.zeros(len(used)))
     eps = 0.0
-    if lapse:  # EM from the plain fit, then Newton on (beta, lapse) with the numerical Hessian
+    if lapse:  # a few EM steps from the plain fit, then Newton on (beta, lapse)
         best = _loglik(z, y, beta, 0.0)
         b, e = beta.copy(), 0.05
         previous = -np.inf
