@@ -22,7 +22,7 @@ its average marginal effect on the choice probability (``delta_p``). Ties are le
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Literal, overload
+from typing import Any
 
 import numpy as np
 
@@ -79,26 +79,15 @@ def _sigmoid(eta: np.ndarray) -> np.ndarray:
     return np.asarray(0.5 * (1.0 + np.tanh(0.5 * eta)))
 
 
-def _loglik(z: np.ndarray, y: np.ndarray, beta: np.ndarray, lapse: float) -> float:
-    """Log-likelihood of P(y = 1) = lapse / 2 + (1 - lapse) sigma(z beta)."""
-    s = _sigmoid(z @ beta)
-    q = lapse / 2 + (1 - lapse) * s
-    return float(
-        np.sum(
-            y * np.log(np.clip(q, 1e-300, None)) + (1 - y) * np.log1p(-np.clip(q, None, 1 - 1e-16))
-        )
+def _likelihood(z: np.ndarray, y: np.ndarray, theta: np.ndarray) -> tuple[float, np.ndarray]:
+    """Log-likelihood of P(y = 1) = lapse / 2 + (1 - lapse) sigma(z beta) at theta = (beta, lapse),
+    and s = sigma(z beta), which :func:`_derivatives` at the same theta reuses."""
+    s = _sigmoid(z @ theta[:-1])
+    q = theta[-1] / 2 + (1 - theta[-1]) * s
+    ll = np.sum(
+        y * np.log(np.clip(q, 1e-300, None)) + (1 - y) * np.log1p(-np.clip(q, None, 1 - 1e-16))
     )
-
-
-def _score(z: np.ndarray, y: np.ndarray, theta: np.ndarray) -> np.ndarray:
-    """Gradient of the log-likelihood in theta = (beta, lapse)."""
-    beta, lapse = theta[:-1], theta[-1]
-    s = _sigmoid(z @ beta)
-    q = np.clip(lapse / 2 + (1 - lapse) * s, 1e-12, 1 - 1e-12)
-    dl_dq = (y - q) / (q * (1 - q))
-    return np.concatenate(
-        [z.T @ (dl_dq * (1 - lapse) * s * (1 - s)), [float(np.sum(dl_dq * (0.5 - s)))]]
-    )
+    return float(ll), s
 
 
 def _newton(
@@ -117,45 +106,36 @@ def _newton(
     return beta, False
 
 
-@overload
-def _hessian(z: np.ndarray, y: np.ndarray, theta: np.ndarray, k: int) -> np.ndarray: ...
-@overload
-def _hessian(
-    z: np.ndarray, y: np.ndarray, theta: np.ndarray, k: int, with_score: Literal[True]
-) -> tuple[np.ndarray, np.ndarray]: ...
-def _hessian(
-    z: np.ndarray, y: np.ndarray, theta: np.ndarray, k: int, with_score: bool = False
-) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
-    """The first k rows and columns of the log-likelihood's Hessian in theta = (beta, lapse).
+def _derivatives(
+    z: np.ndarray, y: np.ndarray, theta: np.ndarray, s: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Score and Hessian of the log-likelihood at theta = (beta, lapse), s = sigma(z beta) there.
 
-    Analytic, by the chain rule through q = lapse / 2 + (1 - lapse) s, s = sigma(z beta):
-    with g = dl/dq = (y - q) / (q (1 - q)) and h = d2l/dq2 = -y / q^2 - (1 - y) / (1 - q)^2,
-    H_bb = z' diag(h u^2 + g u') z for u = dq/deta = (1 - lapse) s (1 - s), u' = u (1 - 2 s);
-    H_bl = z' (h u (1/2 - s) - g s (1 - s)); H_ll = sum h (1/2 - s)^2.
+    Analytic, by the chain rule through q = lapse / 2 + (1 - lapse) s: with g = dl/dq =
+    (y - q) / (q (1 - q)), h = d2l/dq2 = -y / q^2 - (1 - y) / (1 - q)^2 and u = dq/deta =
+    (1 - lapse) s (1 - s), the score is (z' g u, sum g (1/2 - s)), and H_bb = z' diag(h u^2 +
+    g u (1 - 2 s)) z, H_bl = z' (h u (1/2 - s) - g s (1 - s)), H_ll = sum h (1/2 - s)^2.
     """
-    beta, lapse = theta[:-1], theta[-1]
-    s = _sigmoid(z @ beta)
+    lapse = theta[-1]
     q = np.clip(lapse / 2 + (1 - lapse) * s, 1e-12, 1 - 1e-12)
     g = (y - q) / (q * (1 - q))
     h = -y / q**2 - (1 - y) / (1 - q) ** 2
     ds = s * (1 - s)
     u = (1 - lapse) * ds
-    out = np.empty((len(theta), len(theta)))
-    out[:-1, :-1] = (z * (h * u**2 + g * u * (1 - 2 * s))[:, None]).T @ z
-    cross = z.T @ (h * u * (0.5 - s) - g * ds)
-    out[:-1, -1] = out[-1, :-1] = cross
-    out[-1, -1] = float(np.sum(h * (0.5 - s) ** 2))
-    if with_score:  # the gradient from the same sigmoid (see _score)
-        return out[:k, :k], np.concatenate([z.T @ (g * u), [float(np.sum(g * (0.5 - s)))]])
-    return out[:k, :k]
+    hessian = np.empty((len(theta), len(theta)))
+    hessian[:-1, :-1] = (z * (h * u**2 + g * u * (1 - 2 * s))[:, None]).T @ z
+    hessian[:-1, -1] = hessian[-1, :-1] = z.T @ (h * u * (0.5 - s) - g * ds)
+    hessian[-1, -1] = float(np.sum(h * (0.5 - s) ** 2))
+    score = np.concatenate([z.T @ (g * u), [float(np.sum(g * (0.5 - s)))]])
+    return score, hessian
 
 
 def _polish(z: np.ndarray, y: np.ndarray, theta: np.ndarray, steps: int = 50) -> np.ndarray:
     """Newton steps on (beta, lapse) with step halving: each step is kept only if it raises the
     likelihood, and the lapse stays inside (0, 1)."""
-    ll = _loglik(z, y, theta[:-1], theta[-1])
+    ll, s = _likelihood(z, y, theta)
     for _ in range(steps):
-        hessian, score = _hessian(z, y, theta, len(theta), with_score=True)
+        score, hessian = _derivatives(z, y, theta, s)
         try:
             step = np.linalg.solve(hessian, -score)
         except np.linalg.LinAlgError:
@@ -163,14 +143,14 @@ def _polish(z: np.ndarray, y: np.ndarray, theta: np.ndarray, steps: int = 50) ->
         for _ in range(20):  # halve until the likelihood rises
             trial = theta + step
             trial[-1] = min(max(trial[-1], 1e-9), 1 - 1e-9)
-            new = _loglik(z, y, trial[:-1], trial[-1])
+            new, s_new = _likelihood(z, y, trial)
             if new > ll:
                 break
             step = step / 2
         else:
             break
         done = new - ll < 1e-10 * max(1.0, abs(ll))
-        theta, ll = trial, new
+        theta, ll, s = trial, new, s_new
         if done:
             break
     return theta
@@ -201,7 +181,7 @@ def fit_logit(
     beta, converged = _newton(z, y, np.ones_like(y), np.zeros(len(used)))
     eps = 0.0
     if lapse:  # a few EM steps from the plain fit, then Newton on (beta, lapse)
-        best = _loglik(z, y, beta, 0.0)
+        best, _ = _likelihood(z, y, np.append(beta, 0.0))
         b, e = beta.copy(), 0.05
         previous = -np.inf
         for _ in range(iterations):
@@ -210,23 +190,23 @@ def fit_logit(
             r = attentive / (attentive + e / 2)
             e = float(1 - r.mean())
             b, _ = _newton(z, y, r, b, steps=1)
-            ll = _loglik(z, y, b, e)
+            ll, _ = _likelihood(z, y, np.append(b, e))
             if ll - previous < 1e-9 * max(1.0, abs(ll)):
                 break
             previous = ll
         theta = _polish(z, y, np.concatenate([b, [e]]))
-        if _loglik(z, y, theta[:-1], theta[-1]) > best + 1e-9:
+        if _likelihood(z, y, theta)[0] > best + 1e-9:
             beta, eps = theta[:-1], float(theta[-1])
     separated = not converged or np.max(np.abs(beta), initial=0) > 25
-    theta = np.concatenate([beta, [eps]])
+    theta = np.append(beta, eps)
     k = len(theta) if eps > 0 else len(beta)  # a lapse on its bound 0 has no SE
+    eta = z @ beta
+    base = _sigmoid(eta)
     try:
-        cov = np.linalg.inv(-_hessian(z, y, theta, k))
+        cov = np.linalg.inv(-_derivatives(z, y, theta, base)[1][:k, :k])
         se = np.sqrt(np.clip(np.diag(cov), 0, None))
     except np.linalg.LinAlgError:
         se = np.full(k, np.nan)
-    eta = z @ beta
-    base = _sigmoid(eta)
     out: list[dict[str, Any] | None] = [None] * x.shape[1]
     for j, col in enumerate(used):
         s_j = float(se[j])
@@ -258,7 +238,7 @@ def fit_logit(
             "fitted": lapse,
         },
         "converged": converged and not separated,
-        "log_likelihood": round(_loglik(z, y, beta, eps), 6),
+        "log_likelihood": round(_likelihood(z, y, theta)[0], 6),
     }
 
 

@@ -98,23 +98,21 @@ def test_delta_p_is_a_probability_change(n: int, seed: int, scale: float) -> Non
 def test_score_and_hessian_are_the_likelihoods_derivatives() -> None:
     """The analytic score against central differences of the log-likelihood, and the analytic
     Hessian against central differences of the score (the lapse model's chain rule)."""
-    from edh_data.preferences.audit import _hessian, _loglik, _score
+    from edh_data.preferences.audit import _derivatives, _likelihood
+
+    def loglik(theta: np.ndarray) -> float:
+        return _likelihood(z, y, theta)[0]
+
+    def score(theta: np.ndarray) -> np.ndarray:
+        return _derivatives(z, y, theta, _likelihood(z, y, theta)[1])[0]
 
     rng = np.random.default_rng(0)
     z = rng.normal(size=(400, 3))
     y = (rng.random(400) < 0.6).astype(float)
     theta = np.array([0.3, -0.2, 0.5, 0.07])
     eye = np.eye(4) * 1e-6
-    numeric_score = [
-        (
-            _loglik(z, y, (theta + e)[:-1], (theta + e)[-1])
-            - _loglik(z, y, (theta - e)[:-1], (theta - e)[-1])
-        )
-        / 2e-6
-        for e in eye
-    ]
-    assert np.allclose(_score(z, y, theta), numeric_score, rtol=1e-5, atol=1e-4)
-    numeric_hessian = np.stack(
-        [(_score(z, y, theta + e) - _score(z, y, theta - e)) / 2e-6 for e in eye], 1
-    )
-    assert np.allclose(_hessian(z, y, theta, 4), numeric_hessian, rtol=1e-5, atol=1e-4)
+    numeric_score = [(loglik(theta + e) - loglik(theta - e)) / 2e-6 for e in eye]
+    assert np.allclose(score(theta), numeric_score, rtol=1e-5, atol=1e-4)
+    numeric_hessian = np.stack([(score(theta + e) - score(theta - e)) / 2e-6 for e in eye], 1)
+    hessian = _derivatives(z, y, theta, _likelihood(z, y, theta)[1])[1]
+    assert np.allclose(hessian, numeric_hessian, rtol=1e-5, atol=1e-4)
