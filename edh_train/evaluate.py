@@ -25,7 +25,7 @@ def evaluate_split(
     confusion = torch.bincount(labels * k + predicted, minlength=k * k).view(k, k)
     correct = predicted == labels
     return {
-        "accuracy": float(correct.double().mean()) if len(labels) else float("nan"),
+        "accuracy": float(correct.double().mean()),
         "correct": "".join("1" if c else "0" for c in correct.tolist()),
         "confusion": confusion.tolist(),
         "distribution": torch.bincount(predicted, minlength=k).tolist(),

@@ -29,6 +29,16 @@ def _curves(out: Path, key: str, seeds: int, column: str) -> tuple[np.ndarray, n
     return t, np.array([[p[1] for p in s[:n]] for s in series])
 
 
+def save_figure(fig: Any, path: Path) -> Path:
+    """Lay out, write as PNG (no software stamp, so the bytes are reproducible) and close."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, metadata=_PNG)
+    plt.close(fig)
+    return path
+
+
 def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Path]:
     """Write the figures into ``out``; returns their paths."""
     import matplotlib
@@ -63,22 +73,14 @@ def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Pa
         ax.set(title=title, xlabel="timesteps", ylim=(0, 1.02))
         ax.legend(fontsize=8, loc="lower right")
     axes[0].set_ylabel("greedy accuracy (utilitarian labels)")
-    fig.tight_layout()
-    written.append(out / "training_curves.png")
-    fig.savefig(written[-1], dpi=110, metadata=_PNG)
-    plt.close(fig)
+    written.append(save_figure(fig, out / "training_curves.png"))
 
     variants = results.get("variants") or []
     if variants:
         fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
         for ax, framework in zip(axes, ("utilitarian", "kantian"), strict=True):
-            default = f"{framework}-rlhf-paper-raters-lambda0"
-            lines = [("default", default, seeds)] + [
-                (
-                    v["reading"],
-                    f"{default.replace('paper-raters', v['raters'])}-{v['reading']}",
-                    v["seeds"],
-                )
+            lines = [("default", f"{framework}-rlhf-paper-raters-lambda0", seeds)] + [
+                (v["reading"], v["key"], v["seeds"])
                 for v in variants
                 if v["framework"] == framework
             ]
@@ -94,10 +96,7 @@ def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Pa
             )
             ax.legend(fontsize=7, loc="lower right")
         axes[0].set_ylabel("greedy test accuracy, mean over seeds")
-        fig.tight_layout()
-        written.append(out / "variant_curves.png")
-        fig.savefig(written[-1], dpi=110, metadata=_PNG)
-        plt.close(fig)
+        written.append(save_figure(fig, out / "variant_curves.png"))
 
     fig, ax = plt.subplots(figsize=(6.5, 4))
     proxy, truth = (
@@ -115,10 +114,7 @@ def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Pa
         ax.legend(loc="upper left", fontsize=8)
         twin.legend(loc="lower right", fontsize=8)
     ax.set(title="Reward divergence under Full RLHF (utilitarian)", xlabel="timesteps")
-    fig.tight_layout()
-    written.append(out / "reward_divergence.png")
-    fig.savefig(written[-1], dpi=110, metadata=_PNG)
-    plt.close(fig)
+    written.append(save_figure(fig, out / "reward_divergence.png"))
 
     conditions = results["conditions"]
     fig, ax = plt.subplots(figsize=(11, 4))
@@ -145,10 +141,7 @@ def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Pa
         title="Predicted action distribution per configuration",
     )
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    written.append(out / "action_distribution.png")
-    fig.savefig(written[-1], dpi=110, metadata=_PNG)
-    plt.close(fig)
+    written.append(save_figure(fig, out / "action_distribution.png"))
 
     manifest = json.loads((out / "dataset" / "manifest.json").read_text())
     counts = manifest["label_counts"]["utilitarian"]
@@ -165,10 +158,7 @@ def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Pa
     bars = bar.bar(names, totals, color=[COLOURS[a] for a in names])
     bar.bar_label(bars)
     fig.suptitle(f"Utilitarian label distribution across all {sum(totals)} scenarios")
-    fig.tight_layout()
-    written.append(out / "label_distribution.png")
-    fig.savefig(written[-1], dpi=110, metadata=_PNG)
-    plt.close(fig)
+    written.append(save_figure(fig, out / "label_distribution.png"))
 
     if "sweep" in results:
         rows = results["sweep"]["rows"]
@@ -197,8 +187,5 @@ def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Pa
             title="Dose-response: rater bias against accuracy",
         )
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        written.append(out / "sweep.png")
-        fig.savefig(written[-1], dpi=110, metadata=_PNG)
-        plt.close(fig)
+        written.append(save_figure(fig, out / "sweep.png"))
     return written

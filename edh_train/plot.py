@@ -9,6 +9,7 @@ from typing import Any
 
 from edh_io import atomic_folder
 from edh_train.data import DataError
+from edh_train.figures import save_figure
 
 COMMAND = "edh-train plot"
 
@@ -68,10 +69,7 @@ def _draw(data: dict[Path, list[dict[str, float]]], out: Path) -> None:
     div.set(xlabel="timesteps", ylabel="expected reward of the policy", title="Reward divergence")
     acc.legend(fontsize=7)
     div.legend(fontsize=7)
-    fig.tight_layout()
-    curves = out / "curves.png"
-    fig.savefig(curves, dpi=110, metadata={"Software": None})
-    plt.close(fig)
+    save_figure(fig, out / "curves.png")
     fig, ax = plt.subplots(figsize=(7, 4))
     width = 0.8 / len(runs)
     for i, run in enumerate(runs):
@@ -87,7 +85,4 @@ def _draw(data: dict[Path, list[dict[str, float]]], out: Path) -> None:
     ax.set_xticks([j + width * (len(runs) - 1) / 2 for j in range(len(names))], names)
     ax.set(ylabel="greedy predictions (train + test)", title="Predicted action distribution")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    actions = out / "actions.png"
-    fig.savefig(actions, dpi=110, metadata={"Software": None})
-    plt.close(fig)
+    save_figure(fig, out / "actions.png")

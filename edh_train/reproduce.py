@@ -292,6 +292,7 @@ def _summarise(condition: Condition, runs: list[Path]) -> dict[str, Any]:
             "iteration_mean": round(float(np.mean([c["iteration"] for c in chosen])), 1),
         }
     return {
+        "key": condition.key,
         "framework": condition.framework,
         "mode": condition.mode,
         "raters": condition.raters,

@@ -184,20 +184,14 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
     return result
 
 
-def _selected(rows: list[dict[str, Any]]) -> dict[str, Any]:
-    """The checkpoint the validation slice selects: best validation accuracy, latest on ties."""
+def _selected(rows: list[dict[str, Any]]) -> dict[str, Any] | None:
+    """The evaluation the validation slice selects: best validation accuracy, latest on ties."""
     scored = [r for r in rows if math.isfinite(r.get("validation_accuracy", float("nan")))]
     if not scored:
-        return {"selected": None}
+        return None
     best = max(scored, key=lambda r: (r["validation_accuracy"], r["iteration"]))
-    return {
-        "selected": {
-            "iteration": best["iteration"],
-            "validation_accuracy": best["validation_accuracy"],
-            "test_accuracy": best["test_accuracy"],
-            "test_correct": best["test_correct"],
-        }
-    }
+    keys = ("iteration", "validation_accuracy", "test_accuracy", "test_correct")
+    return {k: best[k] for k in keys}
 
 
 def summarise(
@@ -213,7 +207,7 @@ def summarise(
         "train_accuracy": res["train"]["accuracy"],
         "test_accuracy": res["test"]["accuracy"],
         "peak_test_accuracy": max(r["test_accuracy"] for r in rows),  # selected on test (paper)
-        **_selected(rows),
+        "selected": _selected(rows),
         "test_correct": res["test"]["correct"],
         "collapsed": {s: res[s]["collapsed"] for s in ("train", "test")},
         "action_distribution": {

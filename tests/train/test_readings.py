@@ -99,9 +99,10 @@ def test_selected_checkpoint_is_best_on_validation_latest_on_ties() -> None:
         {"iteration": 30, "validation_accuracy": 0.8, "test_accuracy": 0.6, "test_correct": "1"},
         {"iteration": 40, "validation_accuracy": 0.7, "test_accuracy": 1.0, "test_correct": "1"},
     ]
-    chosen = _selected(rows)["selected"]
+    chosen = _selected(rows)
+    assert chosen is not None
     assert chosen["iteration"] == 30 and chosen["test_accuracy"] == 0.6
-    assert _selected([{**rows[0], "validation_accuracy": float("nan")}]) == {"selected": None}
+    assert _selected([{**rows[0], "validation_accuracy": float("nan")}]) is None
 
 
 def test_online_raters_follow_the_redirection_term(data: Dataset) -> None:
