@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Any
 
 import yaml
 
-from edh_io import InputError, OutputError, claim_folder, prepare_folder
+from edh_io import InputError, OutputError, atomic_file, claim_folder, prepare_folder
 from edh_train.config import ConfigError, TrainConfig, load_config
 from edh_train.data import DataError
 
@@ -236,8 +236,9 @@ def _table(args: argparse.Namespace) -> int:
             )
             return 1
         return 0
-    if new != text:
-        args.into.write_text(new, "utf-8")
+    if new != text:  # in one rename; never through a symbolic link, never into the results file
+        with atomic_file(args.into, [args.results], force=True) as tmp:
+            tmp.write_text(new, "utf-8")
         print(f"wrote the results block of {args.into}")
     return 0
 

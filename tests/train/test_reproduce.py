@@ -116,3 +116,10 @@ def test_table_command_writes_and_checks_a_results_block(tmp_path: Path, capsys:
     assert main(["table", str(results), "--into", str(tmp_path / "plain.md")]) == 2
     assert (tmp_path / "plain.md").read_text() == "no markers\n"
     assert main(["table", str(doc)]) == 2  # not a results.json
+    link = tmp_path / "link.md"
+    link.symlink_to(doc)
+    before = doc.read_bytes()
+    doc.write_text(before.decode().replace("### Reproduction", "### Stale"))
+    stale = doc.read_bytes()
+    assert main(["table", str(results), "--into", str(link), "--level", "3"]) == 2
+    assert doc.read_bytes() == stale and link.is_symlink(), "never written through a link"
