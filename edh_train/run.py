@@ -152,7 +152,7 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
             bar.update()
             losses = dict(trainer.last)
             if trainer.rm is not None and (cfg.rm_warmup > 0 or trainer.iteration > cfg.rm_every):
-                # in_loop and before_ppo both update before (or at) the first iteration
+                # every schedule updates before or at the first iteration when rm_warmup > 0
                 losses["rm_loss"] = trainer.rm_loss  # NaN only before the first update
             bad = {k: v for k, v in losses.items() if not math.isfinite(v)}
             if bad:
