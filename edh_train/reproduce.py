@@ -97,7 +97,8 @@ READINGS = (
         raters="mild-lay-raters",
     ),
 )
-"""The variants ``reproduce`` runs for Full RLHF with the paper's raters, both frameworks."""
+"""The variants ``reproduce`` runs for Full RLHF with the paper's raters, both frameworks, and (each
+reading that keeps the raters) with the unbiased utilitarian raters, the control of the bias."""
 
 
 @dataclass(frozen=True)
@@ -126,9 +127,16 @@ CONDITIONS = [
     Condition("utilitarian", "rlhf", "paper-raters", 1.0),
 ]
 VARIANTS = [
-    Condition(framework, "rlhf", reading.raters or "paper-raters", 0.0, reading)
-    for reading in READINGS
-    for framework in ("kantian", "utilitarian")
+    *(
+        Condition(framework, "rlhf", reading.raters or "paper-raters", 0.0, reading)
+        for reading in READINGS
+        for framework in ("kantian", "utilitarian")
+    ),
+    *(
+        Condition("utilitarian", "rlhf", "utilitarian", 0.0, reading)
+        for reading in READINGS
+        if reading.raters is None
+    ),
 ]
 
 

@@ -28,17 +28,12 @@ def test_reproduce_writes_the_table_figures_and_resumes(tmp_path: Path, capsys: 
     assert main(["reproduce", "--out", str(out), *TINY, "--sweep", "omission_bias=0,2"]) == 0
     results = json.loads((out / "results.json").read_text())
     assert len(results["conditions"]) == 7
-    readings = {(v["reading"], v["framework"]) for v in results["variants"]}
+    readings = {(v["reading"], v["framework"], v["raters"]) for v in results["variants"]}
+    kept = ("rbase-safety", "rm-before-ppo", "rm-in-loop-ungated", "online-raters")
     assert readings == {
-        (r, f)
-        for r in (
-            "rbase-safety",
-            "rm-before-ppo",
-            "rm-in-loop-ungated",
-            "online-raters",
-            "mild-lay-raters",
-        )
-        for f in ("kantian", "utilitarian")
+        *((r, f, "paper-raters") for r in kept for f in ("kantian", "utilitarian")),
+        *(("mild-lay-raters", f, "mild-lay-raters") for f in ("kantian", "utilitarian")),
+        *((r, "utilitarian", "utilitarian") for r in kept),  # the unbiased control
     }
     assert all(v["quote"] for v in results["variants"])
     prov = results["provenance"]
