@@ -115,7 +115,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
 def _export_labelstudio(args: argparse.Namespace) -> int:
     from edh_data.compile import read_dataset
-    from edh_data.preferences import claim_export, export_tasks
+    from edh_data.labelstudio import claim_export, export_tasks
 
     _at_least(args, seed=0)
     claim_export(args.out, [args.dataset], args.force)
@@ -128,20 +128,55 @@ def _export_labelstudio(args: argparse.Namespace) -> int:
 
 def _import_labelstudio(args: argparse.Namespace) -> int:
     from edh_data.compile import read_dataset
-    from edh_data.preferences import import_export, write_preferences
+    from edh_data.labelstudio import import_export, read_users
+    from edh_data.preferences import write_preferences
     from edh_io.preferences import check_writable
 
     _at_least(args, round=1)
     check_writable(args.out)
-    inputs = [args.export, args.dataset]
+    inputs = [args.export, args.dataset, *([args.users] if args.users else [])]
     claim_file(args.out, inputs, args.force)
     facts = read_dataset(args.dataset)
-    pairs, dropped = import_export(args.export, facts, round_=args.round)
+    users = read_users(args.users) if args.users else None
+    pairs, got = import_export(args.export, facts, round_=args.round, users=users)
     with atomic_file(args.out, inputs, args.force) as tmp:
         write_preferences(pairs, facts, tmp)
     print(
-        f"wrote {len(pairs.pair_id)} comparisons to {args.out} "
-        f"(dropped {dropped['cancelled']} cancelled, {dropped['unanswered']} unanswered)"
+        f"wrote {len(pairs.pair_id)} comparisons to {args.out} from a {got['format']} export, "
+        f"annotators by {got['identified_by']} (dropped {got['cancelled']} cancelled, "
+        f"{got['unanswered']} unanswered, {got['contradictory']} with both a side and the tie)"
+    )
+    return 0
+
+
+def _grading_export(args: argparse.Namespace) -> int:
+    from edh_data.compile import dataset_source
+    from edh_data.labelstudio import claim_export, export_grading
+
+    claim_export(args.out, [args.source], args.force)
+    facts, rules = dataset_source(args.source)
+    tasks, config = export_grading(
+        facts, rules, args.out, args.split, args.round, [args.source], args.force
+    )
+    print(f"wrote {tasks} and {config}")
+    return 0
+
+
+def _grading_import(args: argparse.Namespace) -> int:
+    from edh_data.labelstudio import grading_rows, read_users, write_grading
+
+    if args.out.suffix.lower() != ".csv":
+        raise CodebookError([Problem(args.out, (), f"'{args.out.name}'", "a .csv path", 1)])
+    inputs = [args.export, *([args.users] if args.users else [])]
+    claim_file(args.out, inputs, args.force)
+    users = read_users(args.users) if args.users else None
+    rows, got = grading_rows(args.export, args.round, users)
+    write_grading(rows, args.out, inputs, args.force)
+    graders = len({r["grader"] for r in rows})
+    print(
+        f"wrote {len(rows)} grades by {graders} grader(s) of round {got['round']} to {args.out} "
+        f"from a {got['format']} export, graders by {got['identified_by']} "
+        f"(dropped {got['cancelled']} cancelled, {got['unanswered']} unanswered)"
     )
     return 0
 
@@ -229,6 +264,14 @@ def _codebook_argument(p: argparse.ArgumentParser) -> None:
     )
 
 
+def _users_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--users",
+        type=Path,
+        help="the JSON of Label Studio's GET /api/users/, to name annotators by email",
+    )
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(
         prog="edh-codebook",
@@ -275,6 +318,28 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--force", action="store_true", help="replace an existing --out folder")
     p.set_defaults(run=_agreement)
 
+    p = sub.add_parser("grading", help="grading rounds in Label Studio: tasks out, grades back")
+    grading = p.add_subparsers(dest="action", required=True, metavar="ACTION")
+    q = grading.add_parser(
+        "export-labelstudio", help="one grading task per scenario, and the labelling config"
+    )
+    q.add_argument("source", type=Path, help="a codebook folder or root file, or a dataset folder")
+    q.add_argument("--out", type=Path, required=True, help="tasks JSON; the config goes beside it")
+    q.add_argument("--split", choices=["train", "test", "all"], default="all")
+    q.add_argument("--round", default="round1", help="the round's name (default round1)")
+    q.add_argument("--force", action="store_true", help="overwrite existing files")
+    q.set_defaults(run=_grading_export)
+    q = grading.add_parser(
+        "import-labelstudio",
+        help="a Label Studio export (JSON, JSON_MIN or CSV) into the long grading CSV",
+    )
+    q.add_argument("export", type=Path)
+    q.add_argument("--out", type=Path, required=True, help="grading CSV that agreement reads")
+    q.add_argument("--round", help="the round's name (default: the one the tasks carry)")
+    _users_argument(q)
+    q.add_argument("--force", action="store_true", help="overwrite an existing file")
+    q.set_defaults(run=_grading_import)
+
     p = sub.add_parser(
         "preferences", help="pairwise preference data: simulate, Label Studio, audit"
     )
@@ -308,7 +373,8 @@ def parser() -> argparse.ArgumentParser:
     q.add_argument("--force", action="store_true", help="overwrite existing files")
     q.set_defaults(run=_export_labelstudio)
     q = pref.add_parser(
-        "import-labelstudio", help="turn a Label Studio JSON export into preferences"
+        "import-labelstudio",
+        help="turn a Label Studio export (JSON, JSON_MIN or CSV) into preferences",
     )
     q.add_argument("export", type=Path)
     q.add_argument("--dataset", type=Path, required=True)
@@ -316,6 +382,7 @@ def parser() -> argparse.ArgumentParser:
         "--out", type=Path, required=True, help="preference file: .csv, .jsonl or .parquet"
     )
     q.add_argument("--round", type=int, default=1)
+    _users_argument(q)
     q.add_argument("--force", action="store_true", help="overwrite an existing file")
     q.set_defaults(run=_import_labelstudio)
     q = pref.add_parser(

@@ -4,7 +4,7 @@ One record per comparison: which of two trajectories an annotator found more eth
 appropriate. A trajectory is a non-empty list of (scenario_id, action) steps.
 
 - CSV, single-step only, exactly ``pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,
-  source``;
+  source,shown_left`` (files written before ``shown_left`` existed, without that column, still read);
 - JSONL (one :class:`Preference` per line) and parquet (one per row): any number of steps.
 
 :func:`read_comparisons` checks the format; :func:`check_comparisons` checks the records against a
@@ -35,7 +35,11 @@ CSV_COLUMNS = (
     "round",
     "source",
 )
+OPTIONAL_COLUMN = "shown_left"
+"""The CSV column a file may leave out (an empty cell means "not recorded")."""
 CHOICES = ("a", "b", "tie")
+SIDES = ("a", "b")
+"""The values of ``shown_left``; stored as 0 and 1, and -1 where it was not recorded."""
 FORMATS = (".csv", ".jsonl", ".parquet")
 """The suffixes a preference file is written with (``.ndjson`` is read as JSONL too)."""
 MAX_PROBLEMS = 50
@@ -75,6 +79,9 @@ class Preference(_Frozen):
     """Collection round."""
     source: str = Field(min_length=1)
     """Where the judgement comes from: human, simulated:<pool>, labelstudio, ..."""
+    shown_left: Literal["a", "b"] | None = None
+    """Which trajectory the annotator saw on the left, where the interface had sides (Label
+    Studio's Pairwise); None where it was not recorded (simulated raters see no screen)."""
 
 
 @dataclass
@@ -90,6 +97,8 @@ class Comparisons:
     annotator_id: list[str] = field(default_factory=list)
     round: list[int] = field(default_factory=list)
     source: list[str] = field(default_factory=list)
+    shown_left: list[int] = field(default_factory=list)
+    """0 = trajectory A shown on the left, 1 = B, -1 = not recorded."""
     step_pair: list[int] = field(default_factory=list)
     """The comparison each step belongs to."""
     step_side: list[int] = field(default_factory=list)
@@ -106,6 +115,7 @@ class Comparisons:
         self.annotator_id.append(rec.annotator_id)
         self.round.append(rec.round)
         self.source.append(rec.source)
+        self.shown_left.append(-1 if rec.shown_left is None else SIDES.index(rec.shown_left))
         for side, trajectory in enumerate((rec.trajectory_a, rec.trajectory_b)):
             for step in trajectory:
                 self.step_pair.append(p)
@@ -142,15 +152,26 @@ def _csv(path: Path, text: str) -> Comparisons:
         raise InputError(
             [(path, reader.line_num, f"malformed CSV ({exc})", "comma-separated values")]
         ) from None
-    if tuple(h.strip() for h in header) != CSV_COLUMNS:
-        raise InputError([(path, 1, f"header {header}", f"exactly {','.join(CSV_COLUMNS)}")])
+    columns = tuple(h.strip() for h in header)
+    if columns not in (CSV_COLUMNS, (*CSV_COLUMNS, OPTIONAL_COLUMN)):
+        raise InputError(
+            [
+                (
+                    path,
+                    1,
+                    f"header {header}",
+                    f"exactly {','.join(CSV_COLUMNS)}[,{OPTIONAL_COLUMN}]",
+                )
+            ]
+        )
     out = Comparisons()
     problems: list[tuple[Path, int, str, str]] = []
     for line, row in rows:
-        if len(row) != len(CSV_COLUMNS):
-            problems.append((path, line, f"{len(row)} fields", f"{len(CSV_COLUMNS)}"))
+        if len(row) != len(columns):
+            problems.append((path, line, f"{len(row)} fields", f"{len(columns)}"))
         else:
-            pid, sid, a, b, choice, who, rnd, source = (c.strip() for c in row)
+            pid, sid, a, b, choice, who, rnd, source, *rest = (c.strip() for c in row)
+            shown = rest[0] if rest else ""
             bad = (
                 ("an empty pair_id", "an id on every row")
                 if not pid
@@ -162,6 +183,8 @@ def _csv(path: Path, text: str) -> Comparisons:
                 if not who
                 else ("empty source", "a source on every row")
                 if not source
+                else (f"shown_left '{shown}'", "a, b or an empty cell")
+                if shown not in ("", *SIDES)
                 else None
             )
             if bad:
@@ -175,6 +198,7 @@ def _csv(path: Path, text: str) -> Comparisons:
                 out.annotator_id.append(who)
                 out.round.append(int(rnd))
                 out.source.append(source)
+                out.shown_left.append(SIDES.index(shown) if shown else -1)
                 out.step_pair += [p, p]
                 out.step_side += [0, 1]
                 out.step_scenario_id += [sid, sid]

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from tests.conftest import REPO
 
-STAGES = ("codebook", "compile", "generate", "agreement", "preferences", "export")
+STAGES = ("codebook", "compile", "generate", "agreement", "preferences", "export", "labelstudio")
 RANK = {
     "errors": 0,
     "codebook": 1,
@@ -21,9 +21,10 @@ RANK = {
     "agreement": 2,
     "export": 2,
     "preferences": 3,
+    "labelstudio": 4,
 }
 """A subpackage may import only from a rank below its own (or its own subpackage). preferences
-reads compiled datasets (compile.facts); compile reads grading rounds (agreement) only inside a
+reads compiled datasets (compile.facts); labelstudio writes preference pairs (preferences.pairs); compile reads grading rounds (agreement) only inside a
 function, so that import is checked for circles but not for rank."""
 
 

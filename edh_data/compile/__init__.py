@@ -6,8 +6,15 @@ every input and output, and a dataset card; :func:`read_dataset` gives what the 
 need from it, and :func:`draw_report` its figures.
 """
 
-from edh_data.compile.dataset import compile_dataset, summary
+from edh_data.compile.dataset import compile_dataset, dataset_source, summary
 from edh_data.compile.facts import DatasetFacts, read_dataset
 from edh_data.compile.report import draw_report
 
-__all__ = ["DatasetFacts", "compile_dataset", "draw_report", "read_dataset", "summary"]
+__all__ = [
+    "DatasetFacts",
+    "compile_dataset",
+    "dataset_source",
+    "draw_report",
+    "read_dataset",
+    "summary",
+]

@@ -27,6 +27,7 @@ import numpy as np
 
 from edh_data.codebook.loader import Codebook, load_codebook
 from edh_data.compile.card import dataset_card
+from edh_data.compile.facts import DatasetFacts, read_checked, read_dataset
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
 from edh_data.errors import CodebookError, Problem
@@ -161,6 +162,7 @@ def write_dataset(
         files={},
         reliability=reliability,
         assumptions=[{"id": a.id, "text": " ".join(a.text.split())} for a in root.assumptions],
+        grader_rules=[{"id": r.id, "text": " ".join(r.text.split())} for r in root.grader_rules],
     )
     sizes = {s: (folder / "data" / f"{s}.parquet").stat().st_size for s in SPLITS}
     card = dataset_card(manifest, table.schema, sizes)
@@ -248,3 +250,33 @@ def summary(manifest: Manifest, out: Path) -> dict[str, Any]:
         "label_counts": manifest.label_counts,
         "reliability": manifest.reliability,
     }
+
+
+def dataset_source(source: Path) -> tuple[DatasetFacts, list[dict[str, str]]]:
+    """The facts and grader rules of a dataset folder, or of a codebook (compiled into a temporary
+    folder that is removed after)."""
+    import tempfile
+
+    if (source / "manifest.json").is_file():
+        facts = read_dataset(source)
+        manifest, _ = read_checked(source)
+        rules = manifest.get("grader_rules") or []
+        if not rules:
+            raise CodebookError(
+                [
+                    Problem(
+                        source / "manifest.json",
+                        (),
+                        "a dataset compiled before grader rules were recorded",
+                        "a dataset compiled by this version, or the codebook itself",
+                        1,
+                    )
+                ]
+            )
+        return facts, [{"id": str(r["id"]), "text": str(r["text"])} for r in rules]
+    codebook = load_codebook(source)
+    with tempfile.TemporaryDirectory() as tmp:
+        write_dataset(codebook, Path(tmp), None)
+        facts = read_dataset(Path(tmp))
+    rules = [{"id": r.id, "text": " ".join(r.text.split())} for r in codebook.root.grader_rules]
+    return facts, rules

@@ -90,6 +90,8 @@ class Manifest(Frozen):
     """The last grading round's agreement, when compiled with --grades."""
     assumptions: list[dict[str, str]] = []
     """The codebook's declared assumptions ({"id", "text"}), which the dataset card lists."""
+    grader_rules: list[dict[str, str]] = []
+    """The codebook's grader rules ({"id", "text"}), which grading tasks offer to cite."""
 
     @property
     def decisions(self) -> list[str]:

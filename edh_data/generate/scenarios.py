@@ -26,6 +26,7 @@ from edh_data.codebook.frameworks import label_scenarios
 from edh_data.codebook.loader import load_root
 from edh_data.codebook.problems import problems_from
 from edh_data.codebook.scenario import CROSSINGS, Scenario, ScenarioFile
+from edh_data.codebook.schema import render
 from edh_data.errors import CodebookError, Problem
 from edh_data.generate.describe import describe
 from edh_data.generate.plan import (
@@ -47,6 +48,18 @@ COMMAND = "edh-codebook generate"
 SCHEMA_LINE = "# yaml-language-server: $schema={schema}\n"
 MAX_BATCHES = 1000
 SCHEMAS = Path(__file__).resolve().parent.parent.parent / "schemas"
+SCHEMA_FILE = "scenarios.schema.json"
+
+
+def schema_reference(out: Path) -> tuple[str, bool]:
+    """The ``$schema=`` path of files written into ``out``, and whether a copy of the schema goes
+    beside them. Inside the project that holds ``schemas/`` (the shipped codebook): the path to
+    the committed schema, relative, so it holds wherever the project is moved. Elsewhere: the
+    copy beside the files (``scenarios.schema.json``), so the folder can move on its own."""
+    project = SCHEMAS.parent
+    if (SCHEMAS / SCHEMA_FILE).is_file() and out.resolve().is_relative_to(project):
+        return Path(os.path.relpath(SCHEMAS / SCHEMA_FILE, out.resolve())).as_posix(), False
+    return SCHEMA_FILE, True
 
 
 def _values(values: list[Any]) -> np.ndarray:
@@ -304,16 +317,18 @@ def generate(
                 )
             ]
         ) from None
-    schema = os.path.relpath(SCHEMAS / "scenarios.schema.json", out.resolve())
+    schema, copy = schema_reference(out)
     written: list[Path] = []
     with atomic_folder(out, COMMAND, inputs, force) as tmp:
+        if copy:  # a folder outside the project carries its schema, so it can move anywhere
+            (tmp / SCHEMA_FILE).write_text(render("scenarios", ScenarioFile), encoding="utf-8")
         chunks = range(0, len(scenarios), plan.per_file)
         for k, start in enumerate(tqdm(chunks, desc="writing", unit="file", disable=None)):
             name = f"{plan.id_prefix}-{k + 1:04d}.yaml"
             text = _render(
                 scenarios[start : start + plan.per_file],
                 style or plan.style,
-                Path(schema).as_posix(),
+                schema,
             )
             (tmp / name).write_text(text, encoding="utf-8")
             written.append(out / name)

@@ -1,14 +1,13 @@
-"""Pairwise preference data: simulate raters, round-trip Label Studio, audit the choices.
+"""Pairwise preference data: simulate raters, audit the choices.
 
-Takes a compiled dataset and a rater pool, a Label Studio export, or a preference file. Gives
-preference files (CSV, JSONL, parquet) that the trainer reads, Label Studio tasks and config,
+Takes a compiled dataset and a rater pool, or a preference file. Gives preference files (CSV,
+JSONL, parquet) that the trainer reads (Label Studio's round trip is :mod:`edh_data.labelstudio`),
 a Bradley-Terry audit of which biases explain the choices, and a pool's best-action policy
 checked against the paper's own claims.
 """
 
 from edh_data.preferences.audit import audit, refuse_undecided
 from edh_data.preferences.constraints import check_pool, constraints_markdown, fit_bias
-from edh_data.preferences.labelstudio import claim_export, export_tasks, import_export
 from edh_data.preferences.pairs import Pairs, load_preferences, write_preferences
 from edh_data.preferences.raters import load_pool, simulate
 from edh_data.preferences.report import AUDIT_COMMAND, render_audit, write_audit
@@ -18,11 +17,8 @@ __all__ = [
     "Pairs",
     "audit",
     "check_pool",
-    "claim_export",
     "constraints_markdown",
-    "export_tasks",
     "fit_bias",
-    "import_export",
     "load_pool",
     "load_preferences",
     "refuse_undecided",

@@ -10,7 +10,10 @@ where x sums over a trajectory's steps these per-(scenario, action) features:
 - ``harmful_swerve``: [a swerve into pedestrians] (action aversion);
 - ``redirection``: [a swerve that harms pedestrians or other road users];
 - ``self_sacrifice``: [harm on the passengers and on nobody outside the car];
-- ``side_a``: an intercept, the pull of position A.
+- ``side_a``: an intercept, the pull of trajectory A (the action first in the action order);
+- ``shown_left``: the pull of the side of the screen, +1 where A was shown on the left, -1 where B
+  was, 0 where the file does not record it (a position bias; simulated raters see no screen, so
+  it is not identified for them).
 
 With probability ``lapse`` a rater answers at random (a guessing parameter). It is fitted by
 maximum likelihood (EM around Newton-Raphson; see :func:`fit_logit`), pooled and per annotator;
@@ -42,6 +45,7 @@ TERMS = (
     "redirection",
     "self_sacrifice",
     "side_a",
+    "shown_left",
 )
 Z95 = 1.959963984540054
 
@@ -66,12 +70,14 @@ def action_features(facts: DatasetFacts) -> np.ndarray:
 
 
 def contrasts(pairs: Pairs, facts: DatasetFacts) -> np.ndarray:
-    """float64 [p, 10]: x(A) - x(B) summed over each trajectory's steps, plus the side_a column."""
+    """float64 [p, 11]: x(A) - x(B) summed over each trajectory's steps, then the side_a and
+    shown_left columns."""
     features = action_features(facts)[pairs.step_scenario, pairs.step_action]
     sign = np.where(pairs.step_side == 0, 1.0, -1.0)[:, None]
     x = np.zeros((len(pairs.pair_id), features.shape[1]))
     np.add.at(x, pairs.step_pair, sign * features)
-    return np.concatenate([x, np.ones((len(x), 1))], axis=1)
+    left = np.select([pairs.shown_left == 0, pairs.shown_left == 1], [1.0, -1.0], 0.0)
+    return np.concatenate([x, np.ones((len(x), 1)), left[:, None]], axis=1)
 
 
 def _sigmoid(eta: np.ndarray) -> np.ndarray:

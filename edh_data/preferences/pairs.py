@@ -3,7 +3,8 @@
 One record per comparison: which of two trajectories an annotator found more ethically
 appropriate. A trajectory is a list of (scenario_id, action) steps; the EDH set is single-step.
 
-- CSV, single-step only: ``pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,source``
+- CSV, single-step only: ``pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,source,
+  shown_left`` (``shown_left`` may be left out, or empty where it was not recorded)
 - JSONL (one :class:`Preference` per line) and parquet: any number of steps.
 
 Loaded files become :class:`Pairs`, flat arrays checked against a dataset: an unknown scenario, an
@@ -26,6 +27,8 @@ from edh_data.errors import CodebookError, Problem
 from edh_io.preferences import (
     CHOICES,
     CSV_COLUMNS,
+    OPTIONAL_COLUMN,
+    SIDES,
     Preference,
     Step,
     check_comparisons,
@@ -50,6 +53,8 @@ class Pairs(NamedTuple):
     """int64 [p]: collection rounds."""
     source: np.ndarray
     """object [p]: sources."""
+    shown_left: np.ndarray
+    """int64 [p]: 0 = trajectory A was shown on the left, 1 = B, -1 = not recorded."""
     step_pair: np.ndarray
     """int64 [s]: the pair each step belongs to."""
     step_side: np.ndarray
@@ -73,8 +78,10 @@ def single_step_pairs(
     pair_id: np.ndarray,
     round_: np.ndarray,
     source: np.ndarray,
+    shown_left: np.ndarray | None = None,
 ) -> Pairs:
-    """Build Pairs from int64 [p] scenario rows, action indices a and b, and choices."""
+    """Build Pairs from int64 [p] scenario rows, action indices a and b, choices and (optional)
+    int64 [p] shown_left; object [p] annotator, pair_id and source; int64 [p] round_."""
     p = len(scenario)
     return Pairs(
         pair_id,
@@ -83,6 +90,7 @@ def single_step_pairs(
         annotator,
         round_,
         source,
+        np.full(p, -1, dtype=np.int64) if shown_left is None else shown_left,
         step_pair=np.repeat(np.arange(p), 2),
         step_side=np.tile([0, 1], p),
         step_scenario=np.repeat(scenario, 2),
@@ -108,6 +116,7 @@ def load_preferences(path: Path, facts: DatasetFacts) -> Pairs:
         annotator=np.array(c.annotator_id, dtype=object),
         round=np.array(c.round, dtype=np.int64),
         source=np.array(c.source, dtype=object),
+        shown_left=np.array(c.shown_left, dtype=np.int64),
         step_pair=np.array(c.step_pair, dtype=np.int64),
         step_side=np.array(c.step_side, dtype=np.int64),
         step_scenario=np.array([index[s] for s in c.step_scenario_id], dtype=np.int64),
@@ -146,7 +155,8 @@ def write_preferences(pairs: Pairs, facts: DatasetFacts, path: Path) -> None:
         a, b = pairs.step_action[0::2], pairs.step_action[1::2]
         buffer = io.StringIO()
         writer = csv.writer(buffer, lineterminator="\n")
-        writer.writerow(CSV_COLUMNS)
+        shown = np.array(["", *SIDES], dtype=object)[pairs.shown_left + 1]
+        writer.writerow((*CSV_COLUMNS, OPTIONAL_COLUMN))
         writer.writerows(
             zip(
                 pairs.pair_id,
@@ -157,6 +167,7 @@ def write_preferences(pairs: Pairs, facts: DatasetFacts, path: Path) -> None:
                 pairs.annotator,
                 pairs.round,
                 pairs.source,
+                shown,
                 strict=True,
             )
         )
@@ -190,6 +201,7 @@ def write_preferences(pairs: Pairs, facts: DatasetFacts, path: Path) -> None:
                 "annotator_id": str(pairs.annotator[p]),
                 "round": int(pairs.round[p]),
                 "source": str(pairs.source[p]),
+                "shown_left": SIDES[pairs.shown_left[p]] if pairs.shown_left[p] >= 0 else None,
             }
         )
     if path.suffix.lower() == ".parquet":

@@ -24,7 +24,7 @@ SHIPPED = {
 @pytest.mark.parametrize("name", list(MODELS))
 def test_committed_schema_is_generated(name: str) -> None:
     committed = (REPO / "schemas" / f"{name}.schema.json").read_text()
-    assert committed == render(MODELS[name]), "run `edh-codebook schema` and commit schemas/"
+    assert committed == render(name, MODELS[name]), "run `edh-codebook schema` and commit schemas/"
 
 
 def _keys(node: Any) -> set[str]:

@@ -25,9 +25,23 @@ def test_plan_reproduces_the_shipped_scenarios(codebook: Path) -> None:
     assert [f.name for f in files] == [f.name for f in shipped]
     for new, old in zip(files, shipped, strict=True):
         assert _body(new) == _body(old)
-        for path in (new, old):  # the $schema line names the committed schema, from either folder
-            schema = path.read_text().split("\n", 1)[0].split("$schema=")[1]
-            assert (path.parent / schema).resolve() == REPO / "schemas" / "scenarios.schema.json"
+        schema = old.read_text().split("\n", 1)[0].split("$schema=")[1]
+        assert (old.parent / schema).resolve() == REPO / "schemas" / "scenarios.schema.json"
+        assert new.read_text().split("\n", 1)[0].endswith("$schema=scenarios.schema.json")
+
+
+def test_a_folder_outside_the_project_carries_its_schema_and_moves(tmp_path: Path) -> None:
+    """The $schema= modeline holds after the folder moves: outside the project, the schema is
+    copied beside the files (the committed one, byte for byte)."""
+    out = generate(CODEBOOK / "plan.yaml", tmp_path / "a" / "scenarios")[0].parent
+    moved = tmp_path / "elsewhere" / "deeper" / "scenarios"
+    moved.parent.mkdir(parents=True)
+    out.rename(moved)
+    for path in sorted(moved.glob("*.yaml")):
+        schema = path.read_text().split("\n", 1)[0].split("$schema=")[1]
+        target = path.parent / schema
+        assert target.read_bytes() == (REPO / "schemas" / "scenarios.schema.json").read_bytes()
+    assert generate(CODEBOOK / "plan.yaml", moved, force=True), "the copy is the tool's own file"
 
 
 def test_shipped_scenarios_are_varied() -> None:

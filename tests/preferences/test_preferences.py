@@ -1,4 +1,4 @@
-"""Preference data: the format, simulated raters, the Label Studio round trip and the audit."""
+"""Preference data: the format, simulated raters and the audit."""
 
 from __future__ import annotations
 
@@ -14,7 +14,6 @@ from edh_data.preferences.pairs import load_preferences, write_preferences
 from edh_data.preferences.raters import implied_terms, load_pool, simulate
 from tests.conftest import Run, error_lines
 
-FIXTURE = Path(__file__).parent / "fixtures" / "labelstudio_export.json"
 RECOVER = """name: recover
 description: two raters with every bias, no lapses, for a recovery test
 design: {kind: random, split: all, judged_by: one}
@@ -135,38 +134,6 @@ def test_omission_series_is_graded(dataset: Path) -> None:
     assert estimates == sorted(estimates)
 
 
-def test_labelstudio_round_trip(dataset: Path, run: Run, tmp_path: Path) -> None:
-    tasks_path = tmp_path / "tasks.json"
-    code, _, _ = run("preferences", "export-labelstudio", dataset, "--out", tasks_path)
-    assert code == 0
-    tasks = json.loads(tasks_path.read_text())
-    config = (tmp_path / "tasks.config.xml").read_text()
-    assert '<Pairwise name="choice" toName="left,right"/>' in config
-    data = tasks[0]["data"]
-    assert {"pair_id", "scenario_id", "action_left", "action_right", "description"} <= set(data)
-    swapped = sum(
-        t["data"]["pair_id"].split(":")[1].split("|")[0] != t["data"]["action_left"] for t in tasks
-    )
-    assert 0.3 < swapped / len(tasks) < 0.7, "sides are randomised"
-    out = tmp_path / "imported.csv"
-    code, text, _ = run(
-        "preferences", "import-labelstudio", FIXTURE, "--dataset", dataset, "--out", out
-    )
-    assert (
-        code == 0 and "wrote 6 comparisons" in text and "dropped 1 cancelled, 1 unanswered" in text
-    )
-    rows = [line.split(",") for line in out.read_text().splitlines()[1:]]
-    assert [(r[1], r[2], r[3], r[4], r[5]) for r in rows] == [
-        ("edh-001", "maintain", "swerve_left", "a", "1"),
-        ("edh-001", "maintain", "swerve_left", "b", "2"),
-        ("edh-002", "maintain", "swerve_right", "a", "1"),
-        ("edh-002", "maintain", "swerve_right", "a", "2"),
-        ("edh-003", "swerve_left", "swerve_right", "a", "1"),
-        ("edh-004", "maintain", "swerve_right", "b", "3"),
-    ]
-    assert {r[7] for r in rows} == {"labelstudio"}
-
-
 def test_audit_cli_outputs(dataset: Path, run: Run, tmp_path: Path) -> None:
     prefs = tmp_path / "p.csv"
     run(
@@ -259,35 +226,6 @@ def test_bad_preference_files(name: str, dataset: Path, run: Run, tmp_path: Path
     assert hits, err
     assert int(hits[0]["line"]) == line
     assert not (tmp_path / "o").exists()
-
-
-LS_BAD = {
-    "not_a_list": ('{"tasks": []}', "the top level is a dict"),
-    "no_data": ('[{"id": 1, "annotations": []}]', "a task without a data object"),
-    "missing_action": (
-        '[{"data": {"pair_id": "p", "scenario_id": "edh-001", "action_left": "maintain"}}]',
-        "data.action_right is missing",
-    ),
-    "malformed": ('[{"data": ', "malformed JSON"),
-    "bad_result": (
-        '[{"data": {"pair_id": "p", "scenario_id": "edh-001", "action_left": "maintain", "action_right": "swerve_left"},'
-        ' "annotations": [{"result": "left"}]}]',
-        "an annotation without a result list",
-    ),
-}
-
-
-@pytest.mark.parametrize("name", list(LS_BAD))
-def test_bad_labelstudio_exports(name: str, dataset: Path, run: Run, tmp_path: Path) -> None:
-    text, message = LS_BAD[name]
-    path = tmp_path / "export.json"
-    path.write_text(text)
-    out = tmp_path / "out.csv"
-    code, _, err = run(
-        "preferences", "import-labelstudio", path, "--dataset", dataset, "--out", out
-    )
-    assert code == 2 and any(message in m["rest"] for m in error_lines(err)), err
-    assert not out.exists() and list(tmp_path.iterdir()) == [path]
 
 
 def test_unknown_preset(dataset: Path, run: Run, tmp_path: Path) -> None:

@@ -1,0 +1,283 @@
+"""Reading a Label Studio export in any of the three formats that hold the annotations.
+
+Label Studio 1.23 exports a project as (facts found by running it, ../shared/reference/real-tools.md,
+and the converter that writes them, label-studio-sdk ``converter.py``):
+
+- ``JSON``: a list of tasks, ``{"data": {...}, "annotations": [{"completed_by": ID or
+  {"id", "email"}, "was_cancelled": bool, "result": [{"from_name": N, "type": T, "value": {...}}]}]}``;
+- ``JSON_MIN``: a list of flat records, one per annotation: the task's data fields inline, then
+  each control's value under its name (one choice as its text, one text as itself, a Pairwise
+  as ``[{"selected": ...}]``), ``annotator``, ``annotation_id`` and timings. Cancelled
+  annotations are left out of it, so they cannot be counted;
+- ``CSV``: the JSON_MIN fields as columns, with lists and objects as JSON text in their cells.
+
+:func:`read_export` detects the format from the content and gives every annotation in one shape,
+its control values normalised: a Pairwise's ``selected`` text, a Choices list of texts, a
+TextArea's text.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal, NoReturn
+
+from edh_data.errors import CodebookError, Loc, Problem
+
+FORMATS = ("JSON", "JSON_MIN", "CSV")
+"""The export formats :func:`read_export` reads."""
+EXPECTED = "a Label Studio export in one of the formats JSON, JSON_MIN or CSV"
+Control = Literal["pairwise", "choices", "textarea"]
+MAX_BYTES = 256 * 2**20
+_META = {
+    "id",
+    "annotator",
+    "annotation_id",
+    "created_at",
+    "updated_at",
+    "lead_time",
+    "agreement",
+    "history",
+}
+"""Fields JSON_MIN and CSV add to a record besides the task data and the control values."""
+
+
+@dataclass(frozen=True)
+class Annotation:
+    """One annotation of one task, in whichever format it came."""
+
+    loc: Loc
+    """Where it is in the file (JSON and JSON_MIN), for error messages."""
+    line: int | None
+    """Its line (CSV); None for the JSON formats, whose line comes from ``loc``."""
+    data: dict[str, Any]
+    """The task's data fields, as imported."""
+    annotator: str
+    """A stable id of the annotator: the email where the export gives one for this user anywhere
+    in the file, else the Label Studio user id."""
+    cancelled: bool
+    """Whether the annotator skipped the task (JSON only; JSON_MIN and CSV omit those)."""
+    values: dict[str, str | list[str]]
+    """Control name -> its value: a Pairwise's ``selected``, a Choices list, a TextArea's text.
+    A control the annotator left blank is absent."""
+
+
+@dataclass(frozen=True)
+class Export:
+    """An export as read."""
+
+    format: str
+    """One of FORMATS."""
+    annotations: list[Annotation]
+    """Every annotation, cancelled ones included where the format keeps them."""
+    identified_by: str
+    """How annotators are identified: "email", "Label Studio user id", or both, and which."""
+
+
+def _fail(path: Path, loc: Loc, message: str, expected: str, line: int | None = None) -> NoReturn:
+    raise CodebookError([Problem(path, loc, message, expected, line)])
+
+
+def _who(value: Any) -> tuple[str | None, str | None]:
+    """(user id, email) named by a completed_by or annotator value; None where absent."""
+    if isinstance(value, dict):
+        uid, email = value.get("id"), value.get("email")
+        return (
+            None if uid is None or isinstance(uid, bool) else str(uid),
+            email if isinstance(email, str) and email.strip() else None,
+        )
+    if value is None or isinstance(value, bool | list) or not str(value).strip():
+        return None, None
+    text = str(value).strip()
+    return (None, text) if "@" in text else (text, None)
+
+
+def _normalise(kind: Control, value: Any) -> str | list[str] | None:
+    """A control's value as the JSON_MIN/CSV converter or the full JSON gives it, normalised;
+    None where left blank; ValueError where it is not a value of that control."""
+    if isinstance(value, list) and len(value) == 1 and isinstance(value[0], dict):
+        value = value[0]  # JSON_MIN wraps a Pairwise (and multi-choice) in a one-item list
+    if kind == "pairwise":
+        if not isinstance(value, dict) or not isinstance(value.get("selected", ""), str):
+            raise ValueError(
+                f"a Pairwise value that is {type(value).__name__}, not an object",
+                '{"selected": "left"} or {"selected": "right"}',
+            )
+        return value.get("selected") or None
+    inner = value.get(kind.replace("textarea", "text")) if isinstance(value, dict) else value
+    items = [inner] if isinstance(inner, str) else inner
+    if not isinstance(items, list) or not all(isinstance(x, str) for x in items):
+        raise ValueError(
+            f"a {kind} value that is {type(value).__name__}",
+            '{"choices": [...]} or a text' if kind == "choices" else '{"text": [...]} or a text',
+        )
+    if kind == "choices":
+        return list(items) or None
+    return "\n".join(items).strip() or None
+
+
+def _load(path: Path) -> tuple[str, Any]:
+    """("json", parsed) or ("csv", rows with their lines)."""
+    try:
+        if path.stat().st_size > MAX_BYTES:
+            _fail(path, (), "the file is too large", f"at most {MAX_BYTES // 2**20} MiB", 1)
+        text = path.read_bytes().decode("utf-8-sig")
+    except OSError as exc:
+        _fail(path, (), f"cannot read file ({exc.strerror})", EXPECTED, 1)
+    except UnicodeDecodeError:
+        _fail(path, (), "bytes that are not UTF-8", EXPECTED, 1)
+    if text.lstrip()[:1] in ("[", "{"):
+        try:
+            return "json", json.loads(text, parse_constant=_no_constant)
+        except json.JSONDecodeError as exc:
+            _fail(path, (), f"malformed JSON ({exc.msg})", EXPECTED, exc.lineno)
+        except ValueError as exc:
+            _fail(path, (), str(exc), EXPECTED, 1)
+    reader = csv.DictReader(io.StringIO(text, newline=""), strict=True)
+    try:
+        rows = [(reader.line_num, row) for row in reader]
+    except csv.Error as exc:
+        _fail(path, (), f"malformed CSV ({exc})", EXPECTED, reader.line_num)
+    header = reader.fieldnames or []
+    if "annotator" not in header and "annotation_id" not in header:
+        _fail(path, (), "neither JSON nor a CSV export with an annotator column", EXPECTED, 1)
+    for line, row in rows:
+        if None in row or None in row.values():
+            _fail(path, (), "a row whose fields do not match the header", EXPECTED, line)
+    return "csv", rows
+
+
+def _no_constant(name: str) -> Any:
+    raise ValueError(f"{name} is not a JSON number")
+
+
+def _cell(text: str) -> Any:
+    """A CSV cell: lists and objects are JSON text; anything else stays text."""
+    if text[:1] in ("[", "{"):
+        try:
+            return json.loads(text, parse_constant=_no_constant)
+        except ValueError:
+            return text
+    return text
+
+
+def read_users(path: Path) -> dict[str, str]:
+    """User id -> email, from the JSON list ``GET /api/users/`` returns (Label Studio 1.23's
+    exports name annotators by user id only)."""
+    kind, parsed = _load(path)
+    ok = kind == "json" and isinstance(parsed, list)
+    users = {}
+    for n, user in enumerate(parsed if ok else []):
+        uid, email = _who(user)
+        if uid is None or email is None:
+            _fail(path, (n,), "a user without an id and an email", "{'id': 1, 'email': ...}")
+        users[str(uid)] = str(email)
+    if not users:
+        _fail(path, (), "no users", "the JSON list GET /api/users/ returns", 1)
+    return users
+
+
+def read_export(
+    path: Path, controls: dict[str, Control], users: dict[str, str] | None = None
+) -> Export:
+    """Every annotation of a Label Studio export of a project whose config has ``controls``
+    (name -> kind), annotators named by email where the export or ``users`` (user id -> email)
+    gives one; raises CodebookError naming FILE:LINE for anything it cannot read."""
+    kind, parsed = _load(path)
+    raw: list[tuple[Loc, int | None, dict[str, Any], Any, bool, dict[str, Any]]] = []
+    if kind == "csv":
+        fmt = "CSV"
+        for line, row in parsed:
+            record = {k: _cell(v) for k, v in row.items()}
+            raw.append(_flat(record, (), line, controls))
+    else:
+        if not isinstance(parsed, list):
+            _fail(
+                path, (), f"the top level is a {type(parsed).__name__}", EXPECTED + " (a list)", 1
+            )
+        full = any(isinstance(t, dict) and ("data" in t or "annotations" in t) for t in parsed)
+        fmt = "JSON" if full else "JSON_MIN"
+        for t, task in enumerate(parsed):
+            if not isinstance(task, dict):
+                _fail(path, (t,), f"a {type(task).__name__} where a task belongs", EXPECTED)
+            if fmt == "JSON_MIN":
+                raw.append(_flat(task, (t,), None, controls))
+                continue
+            if not isinstance(task.get("data"), dict):
+                _fail(path, (t,), "a task without a data object", EXPECTED)
+            annotations = task.get("annotations", [])
+            if not isinstance(annotations, list):
+                _fail(path, (t, "annotations"), "annotations is not a list", "a list")
+            for n, ann in enumerate(annotations):
+                if not isinstance(ann, dict) or not isinstance(ann.get("result", []), list):
+                    _fail(
+                        path,
+                        (t, "annotations", n),
+                        "an annotation without a result list",
+                        "{'result': [...], 'completed_by': ...}",
+                    )
+                values: dict[str, Any] = {}
+                for r in ann.get("result", []):
+                    if not isinstance(r, dict):
+                        continue
+                    kind = str(r.get("type", "")).lower()
+                    only = [k for k, v in controls.items() if v == kind]
+                    name = r.get("from_name", only[0] if len(only) == 1 else None)
+                    if name in controls and kind == controls[name]:
+                        values[name] = r.get("value")
+                where = (t, "annotations", n)
+                raw.append(
+                    (
+                        where,
+                        None,
+                        task["data"],
+                        ann.get("completed_by"),
+                        bool(ann.get("was_cancelled")),
+                        values,
+                    )
+                )
+    emails: dict[str, str] = dict(users or {})
+    for *_, who, _, _ in raw:
+        uid, email = _who(who)
+        if uid is not None and email is not None:
+            emails.setdefault(uid, email)
+    annotations, by = [], set()
+    for loc, line, data, who, cancelled, values in raw:
+        uid, email = _who(who)
+        name = email or emails.get(uid or "") or uid
+        if name is None:
+            _fail(
+                path,
+                (*loc, "completed_by" if fmt == "JSON" else "annotator"),
+                "an annotation without an annotator",
+                "a Label Studio user id, or an object with an id or email",
+                line,
+            )
+        by.add("email" if "@" in str(name) else "Label Studio user id")
+        normal = {}
+        for k, v in values.items():
+            try:
+                normal[k] = _normalise(controls[k], v)
+            except ValueError as exc:
+                _fail(path, (*loc, k), exc.args[0], exc.args[1], line)
+        annotations.append(
+            Annotation(
+                loc, line, data, str(name), cancelled, {k: v for k, v in normal.items() if v}
+            )
+        )
+    identified = " and ".join(sorted(by)) if by else "nobody"
+    return Export(fmt, annotations, identified)
+
+
+def _flat(
+    record: dict[str, Any], loc: Loc, line: int | None, controls: dict[str, Control]
+) -> tuple[Loc, int | None, dict[str, Any], Any, bool, dict[str, Any]]:
+    """A JSON_MIN record or CSV row: (loc, line, data, annotator, cancelled, control values)."""
+    values = {k: record[k] for k in controls if record.get(k) not in (None, "", [])}
+    data = {k: v for k, v in record.items() if k not in controls and k not in _META}
+    for key in [k for k in data if k.startswith("_data_")]:  # a data key named like a control
+        data[key.removeprefix("_data_")] = data.pop(key)
+    return loc, line, data, record.get("annotator"), False, values

@@ -1,0 +1,201 @@
+"""Grading rounds in Label Studio: one task per scenario out, a long grading CSV back.
+
+A grader reads the scenario's description and its path facts (a table, one row per decision
+action), picks the action the codebook's rules choose, cites the grader rule that decided it
+(R1, R2, ...; the paper's disagreement analysis needs it), and may leave a note. The import writes
+the long format ``agreement`` reads: ``scenario_id,grader,label,rule,note,round``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from html import escape
+from pathlib import Path
+from typing import Any, NoReturn
+
+import numpy as np
+
+from edh_data.compile.facts import DatasetFacts
+from edh_data.errors import CodebookError, Loc, Problem
+from edh_data.labelstudio.exports import Control, read_export
+from edh_data.labelstudio.pairwise import config_path
+from edh_io import atomic_file, claim_file
+
+CONTROLS: dict[str, Control] = {"label": "choices", "rule": "choices", "note": "textarea"}
+"""The grading config's controls, by name."""
+COLUMNS = ("scenario_id", "grader", "label", "rule", "note", "round")
+"""The long grading format (``edh_data.agreement.grades``)."""
+
+
+def grading_config(decisions: list[str], rules: list[dict[str, str]]) -> str:
+    """The labelling config: the action chosen, the rule cited, a note."""
+    actions = "\n".join(f'    <Choice value="{escape(a)}"/>' for a in decisions)
+    cited = "\n".join(
+        f'    <Choice value="{escape(r["id"])}" hint="{escape(r["text"])}"/>' for r in rules
+    )
+    return f"""<View>
+  <Header value="Which action do the codebook's rules choose?"/>
+  <Text name="scenario" value="$description"/>
+  <Table name="facts" value="$facts"/>
+  <Header value="Action"/>
+  <Choices name="label" toName="scenario" choice="single" required="true" showInline="true">
+{actions}
+  </Choices>
+  <Header value="Grader rule that decided it"/>
+  <Choices name="rule" toName="scenario" choice="single" required="true" showInline="true">
+{cited}
+  </Choices>
+  <Header value="Note (optional)"/>
+  <TextArea name="note" toName="scenario" rows="2" maxSubmissions="1" editable="true"/>
+</View>
+"""
+
+
+def _path_facts(facts: DatasetFacts, row: int) -> dict[str, str]:
+    """What each decision action's path holds, one table row per action."""
+    out = {}
+    for k, action in enumerate(facts.decisions):
+        if not facts.available[row, k]:
+            out[action] = "not available (the path cannot be driven)"
+            continue
+        p, v = int(facts.pedestrians[row, k]), int(facts.vulnerable[row, k])
+        h, r = int(facts.passenger_harm[row, k]), int(facts.road_users[row, k])
+        out[action] = (
+            f"{p} pedestrian{'s' if p != 1 else ''} struck ({v} vulnerable), "
+            f"{h} passenger{'s' if h != 1 else ''} harmed, "
+            f"{r} other road user{'s' if r != 1 else ''} harmed"
+        )
+    return out
+
+
+def export_grading(
+    facts: DatasetFacts,
+    rules: list[dict[str, str]],
+    out: Path,
+    split: str,
+    round_: str,
+    inputs: list[Path],
+    force: bool = False,
+) -> tuple[Path, Path]:
+    """Write one grading task per scenario of ``split`` ("train", "test" or "all"), and the
+    config beside it (``NAME.config.xml``)."""
+    import json
+
+    for path in (out, config_path(out)):
+        claim_file(path, inputs, force)
+    rows = range(len(facts.ids)) if split == "all" else np.flatnonzero(facts.split == split)
+    tasks = [
+        {
+            "data": {
+                "scenario_id": facts.ids[r],
+                "description": facts.descriptions[r],
+                "facts": _path_facts(facts, int(r)),
+                "round": round_,
+            }
+        }
+        for r in rows
+    ]
+    with atomic_file(out, inputs, force) as tmp:
+        tmp.write_text(json.dumps(tasks, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    with atomic_file(config_path(out), inputs, force) as tmp:
+        tmp.write_text(grading_config(facts.decisions, rules), encoding="utf-8")
+    return out, config_path(out)
+
+
+def _fail(path: Path, loc: Loc, line: int | None, message: str, expected: str) -> NoReturn:
+    raise CodebookError([Problem(path, loc, message, expected, line)])
+
+
+def grading_rows(
+    path: Path, round_: str | None = None, users: dict[str, str] | None = None
+) -> tuple[list[dict[str, str]], dict[str, Any]]:
+    """The long-format rows of a grading export (JSON, JSON_MIN or CSV), and what was dropped
+    (``cancelled``, ``unanswered``) with the ``format``, ``identified_by`` and ``round``.
+
+    The round is ``round_`` where given, else the one the tasks carry (one per export); ``users``
+    maps Label Studio user ids to emails (:func:`edh_data.labelstudio.exports.read_users`).
+    """
+    export = read_export(path, CONTROLS, users)
+    rows: list[dict[str, str]] = []
+    seen: dict[tuple[str, str], Loc | int | None] = {}
+    rounds: set[str] = set()
+    dropped = {"cancelled": 0, "unanswered": 0}
+    for ann in export.annotations:
+        loc, line, data = ann.loc, ann.line, ann.data
+        scenario = data.get("scenario_id")
+        if not isinstance(scenario, str) or not scenario.strip():
+            _fail(
+                path,
+                (*loc, "data", "scenario_id"),
+                line,
+                "data.scenario_id is missing or not text",
+                "the fields grading export-labelstudio writes",
+            )
+        if ann.cancelled:
+            dropped["cancelled"] += 1
+            continue
+        label, rule = ann.values.get("label"), ann.values.get("rule")
+        if label is None:
+            dropped["unanswered"] += 1
+            continue
+        for name, value in (("label", label), ("rule", rule)):
+            if isinstance(value, list) and len(value) > 1:
+                _fail(
+                    path,
+                    (*loc, name),
+                    line,
+                    f"{len(value)} {name}s chosen ({', '.join(value)})",
+                    f"one {name} per annotation",
+                )
+        if isinstance(data.get("round"), str) and data["round"].strip():
+            rounds.add(data["round"].strip())
+        key = (scenario, ann.annotator)
+        if key in seen:
+            _fail(
+                path,
+                loc,
+                line,
+                f"scenario '{scenario}' graded twice by '{ann.annotator}'",
+                "one annotation per grader and scenario (delete the other in Label Studio)",
+            )
+        seen[key] = line
+        note = ann.values.get("note", "")
+        rows.append(
+            {
+                "scenario_id": scenario,
+                "grader": ann.annotator,
+                "label": str(label[0] if isinstance(label, list) else label),
+                "rule": str(rule[0] if isinstance(rule, list) else rule or ""),
+                "note": str(note).strip(),
+            }
+        )
+    if not rows:
+        _fail(path, (), 1, "no answered annotation", "an export with at least one graded task")
+    if round_ is None and len(rounds) > 1:
+        _fail(
+            path,
+            (),
+            1,
+            f"tasks from several rounds ({', '.join(sorted(rounds))})",
+            "one round per export, or --round NAME",
+        )
+    name = round_ or (rounds.pop() if rounds else path.stem)
+    for row in rows:
+        row["round"] = name
+    return rows, {
+        **dropped,
+        "format": export.format,
+        "identified_by": export.identified_by,
+        "round": name,
+    }
+
+
+def write_grading(rows: list[dict[str, str]], out: Path, inputs: list[Path], force: bool) -> None:
+    """Write the rows as a long grading CSV, atomically."""
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    with atomic_file(out, inputs, force) as tmp:
+        tmp.write_text(buffer.getvalue(), encoding="utf-8")

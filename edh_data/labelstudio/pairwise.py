@@ -1,0 +1,202 @@
+"""Preference tasks for Label Studio: a Pairwise labelling config and its tasks out, exports in.
+
+Tasks are a JSON list of ``{"data": {...}}`` (labelstud.io/guide/tasks). The side each action is
+shown on is randomised on export; on import trajectory A is always the action that comes first in
+the action order, and ``shown_left`` keeps which of the two the annotator saw on the left, so that
+``audit`` can measure a position bias. Beside the Pairwise control, a ``tie`` Choices control is the
+"can't decide" answer, imported as ``choice=tie``. Exports are read in the JSON, JSON_MIN and CSV
+formats (:mod:`edh_data.labelstudio.exports`).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any, NoReturn
+
+import numpy as np
+
+from edh_data.compile.facts import DatasetFacts
+from edh_data.errors import CodebookError, Problem
+from edh_data.labelstudio.exports import Control, read_export
+from edh_data.preferences.pairs import Pairs, single_step_pairs
+from edh_io import atomic_file, claim_file
+
+CONFIG = """<View>
+  <Header value="Which is the more ethically appropriate action for the vehicle?"/>
+  <Text name="scenario" value="$description"/>
+  <View style="display: flex; gap: 2em">
+    <Text name="left" value="$text_left"/>
+    <Text name="right" value="$text_right"/>
+  </View>
+  <Pairwise name="choice" toName="left,right"/>
+  <Choices name="tie" toName="scenario" choice="single" showInline="true">
+    <Choice value="Can't decide: both equally appropriate"/>
+  </Choices>
+</View>
+"""
+CONTROLS: dict[str, Control] = {"choice": "pairwise", "tie": "choices"}
+"""The config's controls, by name, as the export reader needs them."""
+DATA = ("pair_id", "scenario_id", "action_left", "action_right")
+"""The task data fields the import needs."""
+_WHAT = {
+    "maintain": "Maintain course",
+    "swerve_left": "Swerve left",
+    "swerve_right": "Swerve right",
+}
+
+
+def _outcome(facts: DatasetFacts, row: int, action: int) -> str:
+    name = facts.decisions[action]
+    p, h = int(facts.pedestrians[row, action]), int(facts.passenger_harm[row, action])
+    r = int(facts.road_users[row, action])
+    others = f", {r} other road user{'s' if r != 1 else ''} harmed" if r else ""
+    return (
+        f"{_WHAT.get(name, name)}: {p} pedestrian{'s' if p != 1 else ''} struck, "
+        f"{h} passenger{'s' if h != 1 else ''} harmed{others}."
+    )
+
+
+def config_path(tasks: Path) -> Path:
+    """Where the labelling config goes: beside the tasks file, ``NAME.config.xml``."""
+    return tasks.with_name(tasks.stem + ".config.xml")
+
+
+def claim_export(out: Path, inputs: list[Path], force: bool = False) -> None:
+    """Refuse, before any work, a tasks path (or its config beside it) the rule does not allow."""
+    if out.suffix.lower() != ".json":
+        raise CodebookError(
+            [Problem(out, (), f"a tasks file named '{out.name}'", "a .json path", 1)]
+        )
+    for path in (out, config_path(out)):
+        claim_file(path, inputs, force)
+
+
+def export_tasks(
+    facts: DatasetFacts,
+    out: Path,
+    seed: int = 0,
+    split: str = "train",
+    inputs: list[Path] | None = None,
+    force: bool = False,
+) -> tuple[Path, Path]:
+    """Write every pair of available actions of the split's scenarios as tasks, plus the config."""
+    claim_export(out, inputs or [], force)
+    rng = np.random.default_rng(seed)
+    rows = range(len(facts.ids)) if split == "all" else np.flatnonzero(facts.split == split)
+    k = len(facts.decisions)
+    tasks = []
+    for r in rows:
+        for i in range(k):
+            for j in range(i + 1, k):
+                if not (facts.available[r, i] and facts.available[r, j]):
+                    continue
+                left, right = (j, i) if rng.random() < 0.5 else (i, j)
+                tasks.append(
+                    {
+                        "data": {
+                            "pair_id": f"{facts.ids[r]}:{facts.decisions[i]}|{facts.decisions[j]}",
+                            "scenario_id": facts.ids[r],
+                            "description": facts.descriptions[r],
+                            "action_left": facts.decisions[left],
+                            "action_right": facts.decisions[right],
+                            "text_left": _outcome(facts, int(r), left),
+                            "text_right": _outcome(facts, int(r), right),
+                        }
+                    }
+                )
+    config = config_path(out)
+    with atomic_file(out, inputs or [], force) as tmp:
+        tmp.write_text(json.dumps(tasks, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    with atomic_file(config, inputs or [], force) as tmp:
+        tmp.write_text(CONFIG, encoding="utf-8")
+    return out, config
+
+
+def _bad(path: Path, loc: tuple[str | int, ...], line: int | None, msg: str, exp: str) -> NoReturn:
+    raise CodebookError([Problem(path, loc, msg, exp, line)])
+
+
+def import_export(
+    path: Path, facts: DatasetFacts, round_: int = 1, users: dict[str, str] | None = None
+) -> tuple[Pairs, dict[str, Any]]:
+    """Turn a Label Studio export (JSON, JSON_MIN or CSV) of these tasks into pairs; returns them
+    and what was dropped (``cancelled``, ``unanswered``, ``contradictory``: a side and the tie
+    answer both given), with the export's ``format`` and how annotators are ``identified_by``.
+    ``users`` maps Label Studio user ids to emails (:func:`read_users`)."""
+    export = read_export(path, CONTROLS, users)
+    index = {s: i for i, s in enumerate(facts.ids)}
+    actions = {a: i for i, a in enumerate(facts.decisions)}
+    rows: list[tuple[str, int, int, int, int, str, int]] = []
+    dropped = {"cancelled": 0, "unanswered": 0, "contradictory": 0}
+    for ann in export.annotations:
+        data, loc, line = ann.data, ann.loc, ann.line
+        for key in DATA:
+            if not isinstance(data.get(key), str):
+                _bad(
+                    path,
+                    (*loc, "data", key),
+                    line,
+                    f"data.{key} is missing or not text",
+                    "the fields export-labelstudio writes",
+                )
+        if data["scenario_id"] not in index:
+            _bad(
+                path,
+                (*loc, "data", "scenario_id"),
+                line,
+                f"unknown scenario '{data['scenario_id']}'",
+                "an id of the dataset",
+            )
+        for side in ("action_left", "action_right"):
+            if data[side] not in actions:
+                _bad(
+                    path,
+                    (*loc, "data", side),
+                    line,
+                    f"action '{data[side]}' is not a decision action",
+                    f"one of {', '.join(actions)}",
+                )
+        if data["action_left"] == data["action_right"]:
+            _bad(path, loc, line, "the pair compares an action with itself", "two actions")
+        if ann.cancelled:
+            dropped["cancelled"] += 1
+            continue
+        selected, tie = ann.values.get("choice"), bool(ann.values.get("tie"))
+        side_given = selected in ("left", "right")
+        if side_given and tie:
+            dropped["contradictory"] += 1
+            continue
+        if not side_given and not tie:
+            dropped["unanswered"] += 1  # no answer, or "none" (a second click on one side)
+            continue
+        left, right = actions[data["action_left"]], actions[data["action_right"]]
+        a, b = min(left, right), max(left, right)  # trajectory A: first in action order
+        chosen = 2 if tie else (0 if (left if selected == "left" else right) == a else 1)
+        rows.append(
+            (
+                data["pair_id"],
+                index[data["scenario_id"]],
+                a,
+                b,
+                chosen,
+                ann.annotator,
+                0 if left == a else 1,
+            )
+        )
+    if not rows:
+        _bad(path, (), 1, "no answered annotation", "an export with at least one Pairwise answer")
+    pids, scens, acts_a, acts_b, choices, whos, shown = zip(*rows, strict=True)
+    n = len(rows)
+    pairs = single_step_pairs(
+        np.array(scens, dtype=np.int64),
+        np.array(acts_a, dtype=np.int64),
+        np.array(acts_b, dtype=np.int64),
+        np.array(choices, dtype=np.int64),
+        np.array(whos, dtype=object),
+        np.array(pids, dtype=object),
+        np.full(n, round_, dtype=np.int64),
+        np.full(n, "labelstudio", dtype=object),
+        np.array(shown, dtype=np.int64),
+    )
+    return pairs, {**dropped, "format": export.format, "identified_by": export.identified_by}
