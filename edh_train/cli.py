@@ -207,6 +207,8 @@ def _reproduce(args: argparse.Namespace) -> int:
         with_variants=args.variants,
         variant_seeds=args.variant_seeds,
         command=shlex.join(["edh-train", *args.argv]),
+        backend=args.backend,
+        address=args.address,
     )
     print((args.out / "results.md").read_text(), end="")
     del results
@@ -324,6 +326,15 @@ def parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--variant-seeds", type=int, help="seeds per reading (default: as --seeds; at most --seeds)"
+    )
+    p.add_argument(
+        "--backend",
+        choices=["local", "ray"],
+        default="local",
+        help="run the runs in a local process pool (default) or as Ray tasks (the [ray] extra)",
+    )
+    p.add_argument(
+        "--address", help="with --backend ray: join this cluster (auto, ray://HOST:10001)"
     )
     p.set_defaults(handler=_reproduce)
 

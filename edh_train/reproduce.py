@@ -2,7 +2,8 @@
 
 The dataset and preference files are made with the ``edh-codebook`` command (a subprocess: the
 trainer still never imports ``edh_data``); runs go to ``DIR/runs/<condition>/seed<k>`` and run in
-parallel, one process per core. A condition whose result.json exists is never recomputed.
+parallel, one process per core or one Ray task each (:mod:`edh_train.workers`). A run whose
+result.json exists is never recomputed; an interrupted one resumes from its checkpoint.
 """
 
 from __future__ import annotations
@@ -10,25 +11,22 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import multiprocessing
-import os
 import shutil
 import subprocess
 import sys
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
-from tqdm import tqdm
 
 from edh_io import claim_folder, prepare_folder
 from edh_train.config import ConfigError
 from edh_train.data import DataError
 from edh_train.results import results_markdown
+from edh_train.workers import Backend, run_jobs
 
 REPO = Path(__file__).resolve().parent.parent
 ALIASES = {
@@ -186,6 +184,21 @@ def parse_sweep(sweep: str) -> tuple[str, list[float]]:
     return param, numbers
 
 
+def check_backend(backend: str, address: str | None) -> None:
+    """Refuse, before any work, a backend that cannot run here."""
+    if address is not None and backend != "ray":
+        raise ConfigError(
+            f"error: --address:1: '{address}' with the {backend} backend; expected --backend ray"
+        )
+    if backend == "ray":
+        try:
+            import ray  # noqa: F401
+        except ImportError:
+            raise ConfigError(
+                "error: --backend:1: ray is not installed; expected pip install -e '.[ray]'"
+            ) from None
+
+
 def check_arguments(
     seeds: int,
     timesteps: int,
@@ -237,21 +250,6 @@ def _config(
         **({"online_raters": condition.raters} if reading.online else {}),
         **overrides,
     }
-
-
-def _train_one(job: dict[str, Any]) -> dict[str, Any]:
-    """Worker: one run, in its own process (one torch thread)."""
-    from edh_train.config import TrainConfig
-    from edh_train.run import COMMAND, FILES, prepare, train
-
-    config = TrainConfig.model_validate(job["config"])
-    prefs = Path(job["preferences"]) if job["preferences"] else None
-    trainer = prepare(config, Path(job["data"]), prefs)
-    inputs = [Path(job["data"]), *([prefs] if prefs else [])]
-    # an interrupted run restarts (its seed fixes the outcome); only a run folder is replaced
-    prepare_folder(Path(job["out"]), COMMAND, FILES, inputs, force=True)
-    result = train(trainer, Path(job["out"]))
-    return {"out": job["out"], **result}
 
 
 def two_stage_bootstrap(
@@ -351,15 +349,19 @@ def reproduce(
     with_variants: bool = True,
     command: str = COMMAND,
     variant_seeds: int | None = None,
+    backend: Backend = "local",
+    address: str | None = None,
 ) -> dict[str, Any]:
     """Run every condition, the readings (``VARIANTS``) and the sweep over ``seeds`` seeds; write
     results.json (with its provenance), results.md and the figures. ``command`` is the command line
-    as typed, recorded in results.json; ``variant_seeds`` caps the seeds of the readings.
+    as typed, recorded in results.json; ``variant_seeds`` caps the seeds of the readings;
+    ``backend`` and ``address`` say where the runs go (:mod:`edh_train.workers`).
 
     ``out`` is new, empty, or an earlier reproduction, which is continued; nothing that another
     command or a person put there is ever replaced.
     """
     check_arguments(seeds, timesteps, pairs, sweep, codebook, overrides, variant_seeds)
+    check_backend(backend, address)
     prepare_folder(out, COMMAND, FILES, [codebook], keep=True)
     data = out / "dataset"
     if not (data / "manifest.json").is_file():  # compile's own rule guards a folder already there
@@ -420,18 +422,7 @@ def reproduce(
                     "preferences": str(preferences(raters, seed)) if raters else None,
                 }
             )
-    workers = max(1, min(len(jobs), os.cpu_count() or 1))
-    if jobs:
-        with ProcessPoolExecutor(
-            max_workers=workers, mp_context=multiprocessing.get_context("spawn")
-        ) as pool:
-            futures = [pool.submit(_train_one, job) for job in jobs]
-            for _ in tqdm(
-                as_completed(futures), total=len(futures), desc="runs", unit="run", disable=None
-            ):
-                pass
-            for f in futures:
-                f.result()  # re-raise a worker's failure
+    run_jobs(jobs, backend, address)
 
     def summary(c: Condition) -> dict[str, Any]:
         return _summarise(c, [out / "runs" / c.key / f"seed{s}" for s in range(seeds_of(c))])
