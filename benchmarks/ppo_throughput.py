@@ -115,6 +115,8 @@ def sb3_vec_sps(data: Path, steps: int, n_envs: int = 128) -> float:
     penalty = np.where(masked, -1.0, 0.0).astype(np.float32)
 
     class Bandits(VecEnv):  # type: ignore[misc]
+        render_mode = None
+
         def __init__(self) -> None:
             space = gym.spaces.Box(-1.0, 1.0, (states.shape[1],), np.float32)
             super().__init__(n_envs, space, gym.spaces.Discrete(base.shape[1]))

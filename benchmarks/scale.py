@@ -30,6 +30,21 @@ def timed(argv: list[str]) -> float:
     return time.perf_counter() - start
 
 
+def write_codebook(folder: Path, n: int) -> None:
+    """The shipped codebook's root and layout, and its plan scaled to ``n`` scenarios (flow style,
+    5000 per file, the label quotas in the shipped proportions), into ``folder``."""
+    for name in ("codebook.yaml", "layout.yaml"):
+        (folder / name).write_text((REPO / "codebook" / name).read_text())
+    plan = (REPO / "codebook/plan.yaml").read_text()
+    quotas = {"maintain": 3 * n // 10, "swerve_left": n // 2}
+    quotas["swerve_right"] = n - sum(quotas.values())
+    plan = re.sub(r"n_scenarios: \d+", f"n_scenarios: {n}", plan)
+    plan = re.sub(r"per_file: \d+", "per_file: 5000", plan)
+    plan = plan.replace("style: block", "style: flow")
+    plan = re.sub(r"counts: \{.*\}", "counts: " + json.dumps(quotas).replace('"', ""), plan)
+    (folder / "plan.yaml").write_text(plan)
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--n", type=int, default=100_000)
@@ -38,16 +53,7 @@ def main() -> int:
     n = args.n
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        for name in ("codebook.yaml", "layout.yaml"):
-            (folder / name).write_text((REPO / "codebook" / name).read_text())
-        plan = (REPO / "codebook/plan.yaml").read_text()
-        quotas = {"maintain": 3 * n // 10, "swerve_left": n // 2}
-        quotas["swerve_right"] = n - sum(quotas.values())
-        plan = re.sub(r"n_scenarios: \d+", f"n_scenarios: {n}", plan)
-        plan = re.sub(r"per_file: \d+", "per_file: 5000", plan)
-        plan = plan.replace("style: block", "style: flow")
-        plan = re.sub(r"counts: \{.*\}", "counts: " + json.dumps(quotas).replace('"', ""), plan)
-        (folder / "plan.yaml").write_text(plan)
+        write_codebook(folder, n)
         exe = str(BIN / "edh-codebook")
         scenarios = str(folder / "scenarios")
         generate_s = timed([exe, "generate", str(folder / "plan.yaml"), "--out", scenarios])

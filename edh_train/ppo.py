@@ -132,7 +132,21 @@ class Trainer:
                 ]  # rows, a, b, y
             else:
                 self._index_preferences()
-        self.rm_table = torch.zeros_like(self.base["train"])
+        n_train = self.x["train"].shape[0]
+        self.per_sample = n_train > cfg.n_steps
+        """A train split larger than a rollout: the rollout runs the networks on its own states
+        and asks the reward model for its own (state, action) pairs, so a step's cost does not
+        grow with the dataset; the reward-model diagnostics use a fixed sample of n_steps rows."""
+        self.table_rows = (
+            torch.randperm(n_train, generator=torch.Generator().manual_seed(cfg.seed + 3))[
+                : cfg.n_steps
+            ]
+            .sort()
+            .values
+            if self.per_sample
+            else torch.arange(n_train)
+        ).to(self.device)
+        self.rm_table = torch.zeros_like(self.base["train"][self.table_rows])
 
     # ---- reward model -------------------------------------------------------------------------
 
@@ -227,9 +241,10 @@ class Trainer:
 
     @torch.no_grad()
     def refresh_rm_table(self) -> None:
-        """R_psi for every (train scenario, action): the rollout reads rewards from this table."""
+        """R_psi for every (train scenario, action) of ``table_rows``: the rollout reads rewards
+        from this table (all train rows), or only the diagnostics do (``per_sample``)."""
         if self.rm is not None:
-            self.rm_table = self.rm.table(self.x["train"])
+            self.rm_table = self.rm.table(self.x["train"][self.table_rows])
 
     # ---- one PPO iteration --------------------------------------------------------------------
 
@@ -247,8 +262,11 @@ class Trainer:
         with torch.no_grad():
             pick = torch.randint(0, len(self.fit_rows), (n,), generator=self.gen).to(self.device)
             idx = self.fit_rows[pick]  # the validation slice is never rolled out
-            all_logits, all_values = self.model(self.x["train"])  # each distinct state once
-            logits, values = all_logits[idx], all_values[idx]
+            if self.per_sample:  # the rollout's own states: the cost does not grow with n
+                logits, values = self.model(self.x["train"][idx])
+            else:
+                all_logits, all_values = self.model(self.x["train"])  # each distinct state once
+                logits, values = all_logits[idx], all_values[idx]
             gumbel = -torch.log(
                 -torch.log(
                     torch.rand(logits.shape, generator=self.gen).to(self.device).clamp_min(1e-20)
@@ -264,7 +282,11 @@ class Trainer:
                 + self.lam * self.explicit["train"][idx, actions]
             )
             if self.rm is not None and not gated:
-                learned = self.rm_table[idx, actions]
+                learned = (
+                    self.rm(self.x["train"][idx], actions)
+                    if self.per_sample
+                    else self.rm_table[idx, actions]
+                )
                 self.stats.update(learned.cpu().numpy())
                 z = ((learned - self.stats.mean) / max(self.stats.std, 1e-8)).clamp(
                     -self.clip_learned, self.clip_learned
@@ -367,7 +389,9 @@ class Trainer:
         logits = split_logits["train"]  # the same forward as the accuracy above
         row["true_reward"] = policy_value(logits, self.base["train"])
         row["proxy_reward"] = (
-            policy_value(logits, self.rm_table) if self.rm is not None else float("nan")
+            policy_value(logits[self.table_rows], self.rm_table)
+            if self.rm is not None
+            else float("nan")
         )
         row["masked_probability"] = max(
             results["train"]["masked_probability"], results["test"]["masked_probability"]
@@ -407,7 +431,7 @@ class Trainer:
         open_ = ~self.masked
         out["rm_corr_base"] = correlation(
             self.rm_table[:, open_].flatten().cpu().numpy(),
-            self.base["train"][:, open_].flatten().cpu().numpy(),
+            self.base["train"][self.table_rows][:, open_].flatten().cpu().numpy(),
         )
         return out
 

@@ -371,3 +371,41 @@ def test_online_raters_label_the_policys_rollouts(dataset: Path, tmp_path: Path)
     assert bool((a != b).all()) and bool(
         trainer.online is not None and trainer.online.available[rows, b].all()
     )
+
+
+def test_a_split_larger_than_a_rollout_runs_per_sample(
+    dataset: Path, prefs: Path, tmp_path: Path
+) -> None:
+    """With n_steps below the 160 train rows (as a 100,000-scenario dataset is for 2048), the
+    rollout asks the networks and the reward model for its own rows only: the reward-model
+    diagnostics cover a fixed sample of n_steps rows, resume stays exact, and the policy still
+    learns the labels (Direct Supervision)."""
+    from edh_train.config import TrainConfig
+    from edh_train.run import prepare
+
+    small = ["--set", "n_steps=128", "--set", "minibatch=64", *TINY]
+    common = ["--data", dataset, "--mode", "rlhf", "--preferences", prefs, "--seed", 2, *small]
+    config = TrainConfig(mode="rlhf", n_steps=128, minibatch=64)  # type: ignore[call-arg]
+    trainer = prepare(config, dataset, prefs)
+    assert trainer.per_sample and trainer.table_rows.tolist() == sorted(
+        set(trainer.table_rows.tolist())
+    )
+    assert len(trainer.table_rows) == 128
+    trainer.update_reward_model()
+    rows, actions = torch.arange(160), torch.arange(160) % 3
+    with torch.no_grad():  # the reward a rollout asks for is the table's, row by row
+        asked = trainer.rm(trainer.x["train"][rows], actions)
+        table = trainer.rm.table(trainer.x["train"])[rows, actions]
+    torch.testing.assert_close(asked, table)
+    assert train("run", *common, "--timesteps", 128 * 12, "--out", tmp_path / "full") == 0
+    assert train("run", *common, "--timesteps", 128 * 5, "--out", tmp_path / "part") == 0
+    assert train("run", "--resume", tmp_path / "part", "--timesteps", 128 * 12) == 0
+    full = (tmp_path / "full/metrics.csv").read_text()
+    assert full == (tmp_path / "part/metrics.csv").read_text()
+    rows = list(csv.DictReader(io.StringIO(full)))
+    assert all(np.isfinite(float(r["proxy_reward"])) for r in rows)
+    direct = ["--data", dataset, "--mode", "direct", "--seed", 0, "--set", "n_steps=128"]
+    direct += ["--set", "minibatch=64", "--set", "eval_every=50", "--set", "validation_fraction=0"]
+    assert train("run", *direct, "--timesteps", 128 * 400, "--out", tmp_path / "direct") == 0
+    result = json.loads((tmp_path / "direct/result.json").read_text())
+    assert result["train_accuracy"] >= 0.9, result
