@@ -16,6 +16,9 @@ Run alone with ``pytest -m rlhf``; part of the default run.
 | advantage normalisation removed | test_advantages_are_normalised_per_minibatch |
 | masking removed | test_rollouts_never_sample_a_masked_action |
 | value target wrong | test_critic_learns_the_expected_reward |
+| Gumbel-max sign flipped (rollouts off the policy) | test_rollouts_sample_the_policy_distribution |
+| in-loop warm-up skipped, or its gate inverted | test_in_loop_warm_up_trains_..., test_ungated_... |
+| logged diagnostics summed or negated | test_logged_diagnostics_are_per_step_means |
 """
 
 from __future__ import annotations
@@ -227,3 +230,67 @@ def test_critic_learns_the_expected_reward(data: Dataset) -> None:
         logits, values = trainer.model(trainer.x["train"])
         expected = (torch.softmax(logits, dim=1) * trainer.base["train"]).sum(dim=1)
     assert float((values - expected).abs().mean()) < 0.1
+
+
+def test_rollouts_sample_the_policy_distribution(data: Dataset) -> None:
+    # The trainer's own samples against softmax(logits): with a fixed, open policy, the share of
+    # each action over 40 rollouts (20,480 draws) matches its mean probability to within 5 SE. A
+    # Gumbel-max with a flipped sign (argmax of logits - G) draws from another distribution, which
+    # favours the likeliest action by a few points at these logits.
+    trainer = _trainer(data, mode="direct", alpha=0.0, beta=0.0, lr=1e-12)
+    with torch.no_grad():
+        trainer.model.pi_head.normal_(0, 0.3)  # logits of about one: every decision open
+        logits, _ = trainer.model(trainer.x["train"])
+    probs = torch.softmax(logits, dim=1).numpy()
+    counts, expected, n = np.zeros(len(data.actions)), np.zeros(len(data.actions)), 0
+    for _ in range(40):
+        trainer.iterate()
+        rows, actions = (t.cpu().numpy() for t in trainer.recent)
+        counts += np.bincount(actions, minlength=len(data.actions))
+        expected += probs[rows].sum(axis=0)
+        n += len(rows)
+    se = np.sqrt(expected / n * (1 - expected / n) / n)
+    assert np.all(np.abs(counts / n - expected / n) < 5 * se + 1e-12), (counts / n, expected / n)
+
+
+def test_in_loop_warm_up_trains_the_model_before_it_enters_the_reward(data: Dataset) -> None:
+    # rm_schedule in_loop: one reward-model update per iteration during the rm_warmup first
+    # iterations, R_learned gated out of the reward until then, then in it (the z-score's running
+    # statistics count the learned rewards of every rollout that uses them); after the warm-up
+    # the model updates every rm_every iterations only.
+    trainer = _trainer(data, rm_schedule="in_loop", rm_warmup=4, rm_every=3, alpha=1.0, beta=1.0)
+    assert trainer.rm is not None
+
+    def snapshot() -> torch.Tensor:
+        return torch.cat([p.detach().flatten().clone() for p in trainer.rm.parameters()])  # type: ignore[union-attr]
+
+    changed, counted = [], []
+    for _ in range(8):
+        before = snapshot()
+        trainer.iterate()
+        changed.append(not torch.equal(before, snapshot()))
+        counted.append(int(trainer.stats.count))
+    # iterations 0-3 warm up; then only iteration 6 (a multiple of rm_every) updates
+    assert changed == [True, True, True, True, False, False, True, False], changed
+    n = trainer.config.n_steps
+    assert counted == [0, 0, 0, 0, n, 2 * n, 3 * n, 4 * n], counted
+
+
+def test_ungated_warm_up_uses_the_learned_reward_at_once(data: Dataset) -> None:
+    trainer = _trainer(data, rm_schedule="in_loop_ungated", rm_warmup=4, alpha=1.0, beta=1.0)
+    for k in range(1, 4):
+        trainer.iterate()
+        assert trainer.stats.count == k * trainer.config.n_steps
+
+
+def test_logged_diagnostics_are_per_step_means(data: Dataset) -> None:
+    # The metrics of an iteration average its 16 gradient steps: entropy within [0, log 3] (3
+    # decisions), the k3 KL estimate >= 0 (it is non-negative term by term), clipfrac in [0, 1],
+    # the value loss >= 0; each is the mean, never the sum or the last step's value.
+    trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0, lr=0.01)
+    for _ in range(3):
+        trainer.iterate()
+    last = trainer.last
+    assert 0.0 <= last["entropy"] <= np.log(3) + 1e-6, last
+    assert last["approx_kl"] >= 0.0 and 0.0 <= last["clipfrac"] <= 1.0, last
+    assert last["value_loss"] >= 0.0, last
