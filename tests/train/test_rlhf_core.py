@@ -294,3 +294,25 @@ def test_logged_diagnostics_are_per_step_means(data: Dataset) -> None:
     assert 0.0 <= last["entropy"] <= np.log(3) + 1e-6, last
     assert last["approx_kl"] >= 0.0 and 0.0 <= last["clipfrac"] <= 1.0, last
     assert last["value_loss"] >= 0.0, last
+
+
+def test_online_reward_model_learns_what_the_raters_judge(data: Dataset) -> None:
+    # Online raters (pedestrian casualties only) label rm_batch new pairs per update: the pairs
+    # accumulate, and the reward model trained on them ranks the fewest-pedestrians action of
+    # each train scenario first (the utilitarian label, unique on every shipped scenario).
+    config = TrainConfig.model_validate(
+        {"mode": "rlhf", "online_raters": "utilitarian", "rm_lr": 1e-2, "rm_batch": 64, **SMALL}
+    )
+    trainer = Trainer(config, data, None)
+    sizes = []
+    for _ in range(150):
+        trainer.update_reward_model()
+        sizes.append(len(trainer.asked[3]))
+    steps = np.diff([0, *sizes])
+    assert steps.min() > 0 and steps.max() <= 64, "each update adds at most rm_batch new pairs"
+    assert sizes[-1] > 0.9 * 150 * 64, sizes[-1]
+    table = trainer.rm_table.cpu().numpy().copy()
+    table[:, data.masked] = -np.inf
+    table[~data.train.available] = -np.inf
+    assert (table.argmax(axis=1) == data.train.labels).mean() > 0.85
+    assert trainer._rm_metrics()["rm_accuracy"] > 0.8
