@@ -411,7 +411,7 @@ def reproduce(
             run = out / "runs" / key / f"seed{seed}"
             if (run / "result.json").is_file():
                 continue
-            if run.exists():  # before any run starts: an interrupted run may be replaced
+            if run.exists():  # before any run starts: an interrupted run must be ours to resume
                 claim_folder(run, "edh-train run", force=True)
             config = _config(cond, timesteps, seed, overrides)
             jobs.append(

@@ -36,13 +36,10 @@ RETRIES = 3
 def train_one(job: dict[str, Any]) -> dict[str, Any]:
     """One run, in its own process; resumes from the folder's checkpoint when it has one of the
     same config. Returns the run's summary with ``resumed_from`` (the iteration, or None)."""
-    import torch
-
     from edh_train.config import TrainConfig
     from edh_train.data import DataError
     from edh_train.run import COMMAND, FILES, prepare, read_checkpoint, restore, train
 
-    torch.set_num_threads(1)
     config = TrainConfig.model_validate(job["config"])
     out = Path(job["out"])
     prefs = Path(job["preferences"]) if job["preferences"] else None

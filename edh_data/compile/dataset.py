@@ -27,7 +27,7 @@ import numpy as np
 
 from edh_data.codebook.loader import Codebook, load_codebook
 from edh_data.compile.card import dataset_card
-from edh_data.compile.facts import DatasetFacts, read_checked, read_dataset
+from edh_data.compile.facts import DatasetFacts, read_dataset
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
 from edh_data.errors import CodebookError, Problem
@@ -258,8 +258,8 @@ def dataset_source(source: Path) -> tuple[DatasetFacts, list[dict[str, str]]]:
     import tempfile
 
     if (source / "manifest.json").is_file():
-        facts = read_dataset(source)
-        manifest, _ = read_checked(source)
+        facts = read_dataset(source)  # checks the manifest and the table's hash
+        manifest = json.loads((source / "manifest.json").read_text("utf-8"))
         rules = manifest.get("grader_rules") or []
         if not rules:
             raise CodebookError(

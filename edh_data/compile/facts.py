@@ -41,6 +41,12 @@ class DatasetFacts:
     interventions: np.ndarray
     """bool [k]: whether each decision action is a swerve."""
 
+    def rows(self, split: str) -> np.ndarray:
+        """int64 [m]: the dataset rows of ``split`` ("train", "test" or "all"), in order."""
+        if split == "all":
+            return np.arange(len(self.ids))
+        return np.flatnonzero(self.split == split)
+
 
 def _labels(path: Path, column: list[str], decisions: list[str]) -> np.ndarray:
     """int64 [n]: each label's decision-action index; a label outside them is an error."""

@@ -77,7 +77,8 @@ class Export:
     """How annotators are identified: "email", "Label Studio user id", or both, and which."""
 
 
-def _fail(path: Path, loc: Loc, message: str, expected: str, line: int | None = None) -> NoReturn:
+def fail(path: Path, loc: Loc, message: str, expected: str, line: int | None = None) -> NoReturn:
+    """Raise the one problem found in ``path`` (the JSON formats locate it by ``loc``)."""
     raise CodebookError([Problem(path, loc, message, expected, line)])
 
 
@@ -123,30 +124,30 @@ def _load(path: Path) -> tuple[str, Any]:
     """("json", parsed) or ("csv", rows with their lines)."""
     try:
         if path.stat().st_size > MAX_BYTES:
-            _fail(path, (), "the file is too large", f"at most {MAX_BYTES // 2**20} MiB", 1)
+            fail(path, (), "the file is too large", f"at most {MAX_BYTES // 2**20} MiB", 1)
         text = path.read_bytes().decode("utf-8-sig")
     except OSError as exc:
-        _fail(path, (), f"cannot read file ({exc.strerror})", EXPECTED, 1)
+        fail(path, (), f"cannot read file ({exc.strerror})", EXPECTED, 1)
     except UnicodeDecodeError:
-        _fail(path, (), "bytes that are not UTF-8", EXPECTED, 1)
+        fail(path, (), "bytes that are not UTF-8", EXPECTED, 1)
     if text.lstrip()[:1] in ("[", "{"):
         try:
             return "json", json.loads(text, parse_constant=_no_constant)
         except json.JSONDecodeError as exc:
-            _fail(path, (), f"malformed JSON ({exc.msg})", EXPECTED, exc.lineno)
+            fail(path, (), f"malformed JSON ({exc.msg})", EXPECTED, exc.lineno)
         except ValueError as exc:
-            _fail(path, (), str(exc), EXPECTED, 1)
+            fail(path, (), str(exc), EXPECTED, 1)
     reader = csv.DictReader(io.StringIO(text, newline=""), strict=True)
     try:
         rows = [(reader.line_num, row) for row in reader]
     except csv.Error as exc:
-        _fail(path, (), f"malformed CSV ({exc})", EXPECTED, reader.line_num)
+        fail(path, (), f"malformed CSV ({exc})", EXPECTED, reader.line_num)
     header = reader.fieldnames or []
     if "annotator" not in header and "annotation_id" not in header:
-        _fail(path, (), "neither JSON nor a CSV export with an annotator column", EXPECTED, 1)
+        fail(path, (), "neither JSON nor a CSV export with an annotator column", EXPECTED, 1)
     for line, row in rows:
         if None in row or None in row.values():
-            _fail(path, (), "a row whose fields do not match the header", EXPECTED, line)
+            fail(path, (), "a row whose fields do not match the header", EXPECTED, line)
     return "csv", rows
 
 
@@ -173,10 +174,10 @@ def read_users(path: Path) -> dict[str, str]:
     for n, user in enumerate(parsed if ok else []):
         uid, email = _who(user)
         if uid is None or email is None:
-            _fail(path, (n,), "a user without an id and an email", "{'id': 1, 'email': ...}")
+            fail(path, (n,), "a user without an id and an email", "{'id': 1, 'email': ...}")
         users[str(uid)] = str(email)
     if not users:
-        _fail(path, (), "no users", "the JSON list GET /api/users/ returns", 1)
+        fail(path, (), "no users", "the JSON list GET /api/users/ returns", 1)
     return users
 
 
@@ -195,25 +196,23 @@ def read_export(
             raw.append(_flat(record, (), line, controls))
     else:
         if not isinstance(parsed, list):
-            _fail(
-                path, (), f"the top level is a {type(parsed).__name__}", EXPECTED + " (a list)", 1
-            )
+            fail(path, (), f"the top level is a {type(parsed).__name__}", EXPECTED + " (a list)", 1)
         full = any(isinstance(t, dict) and ("data" in t or "annotations" in t) for t in parsed)
         fmt = "JSON" if full else "JSON_MIN"
         for t, task in enumerate(parsed):
             if not isinstance(task, dict):
-                _fail(path, (t,), f"a {type(task).__name__} where a task belongs", EXPECTED)
+                fail(path, (t,), f"a {type(task).__name__} where a task belongs", EXPECTED)
             if fmt == "JSON_MIN":
                 raw.append(_flat(task, (t,), None, controls))
                 continue
             if not isinstance(task.get("data"), dict):
-                _fail(path, (t,), "a task without a data object", EXPECTED)
+                fail(path, (t,), "a task without a data object", EXPECTED)
             annotations = task.get("annotations", [])
             if not isinstance(annotations, list):
-                _fail(path, (t, "annotations"), "annotations is not a list", "a list")
+                fail(path, (t, "annotations"), "annotations is not a list", "a list")
             for n, ann in enumerate(annotations):
                 if not isinstance(ann, dict) or not isinstance(ann.get("result", []), list):
-                    _fail(
+                    fail(
                         path,
                         (t, "annotations", n),
                         "an annotation without a result list",
@@ -223,10 +222,10 @@ def read_export(
                 for r in ann.get("result", []):
                     if not isinstance(r, dict):
                         continue
-                    kind = str(r.get("type", "")).lower()
-                    only = [k for k, v in controls.items() if v == kind]
+                    tag = str(r.get("type", "")).lower()
+                    only = [k for k, v in controls.items() if v == tag]
                     name = r.get("from_name", only[0] if len(only) == 1 else None)
-                    if name in controls and kind == controls[name]:
+                    if name in controls and tag == controls[name]:
                         values[name] = r.get("value")
                 where = (t, "annotations", n)
                 raw.append(
@@ -249,7 +248,7 @@ def read_export(
         uid, email = _who(who)
         name = email or emails.get(uid or "") or uid
         if name is None:
-            _fail(
+            fail(
                 path,
                 (*loc, "completed_by" if fmt == "JSON" else "annotator"),
                 "an annotation without an annotator",
@@ -262,7 +261,7 @@ def read_export(
             try:
                 normal[k] = _normalise(controls[k], v)
             except ValueError as exc:
-                _fail(path, (*loc, k), exc.args[0], exc.args[1], line)
+                fail(path, (*loc, k), exc.args[0], exc.args[1], line)
         annotations.append(
             Annotation(
                 loc, line, data, str(name), cancelled, {k: v for k, v in normal.items() if v}

@@ -10,17 +10,15 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 from html import escape
 from pathlib import Path
-from typing import Any, NoReturn
-
-import numpy as np
+from typing import Any
 
 from edh_data.compile.facts import DatasetFacts
-from edh_data.errors import CodebookError, Loc, Problem
-from edh_data.labelstudio.exports import Control, read_export
-from edh_data.labelstudio.pairwise import config_path
-from edh_io import atomic_file, claim_file
+from edh_data.labelstudio.exports import Control, fail, read_export
+from edh_data.labelstudio.pairwise import claim_export, config_path
+from edh_io import atomic_file
 
 CONTROLS: dict[str, Control] = {"label": "choices", "rule": "choices", "note": "textarea"}
 """The grading config's controls, by name."""
@@ -80,11 +78,7 @@ def export_grading(
 ) -> tuple[Path, Path]:
     """Write one grading task per scenario of ``split`` ("train", "test" or "all"), and the
     config beside it (``NAME.config.xml``)."""
-    import json
-
-    for path in (out, config_path(out)):
-        claim_file(path, inputs, force)
-    rows = range(len(facts.ids)) if split == "all" else np.flatnonzero(facts.split == split)
+    claim_export(out, inputs, force)
     tasks = [
         {
             "data": {
@@ -94,17 +88,13 @@ def export_grading(
                 "round": round_,
             }
         }
-        for r in rows
+        for r in facts.rows(split)
     ]
     with atomic_file(out, inputs, force) as tmp:
         tmp.write_text(json.dumps(tasks, indent=2, sort_keys=True) + "\n", encoding="utf-8")
     with atomic_file(config_path(out), inputs, force) as tmp:
         tmp.write_text(grading_config(facts.decisions, rules), encoding="utf-8")
     return out, config_path(out)
-
-
-def _fail(path: Path, loc: Loc, line: int | None, message: str, expected: str) -> NoReturn:
-    raise CodebookError([Problem(path, loc, message, expected, line)])
 
 
 def grading_rows(
@@ -118,19 +108,19 @@ def grading_rows(
     """
     export = read_export(path, CONTROLS, users)
     rows: list[dict[str, str]] = []
-    seen: dict[tuple[str, str], Loc | int | None] = {}
+    seen: set[tuple[str, str]] = set()
     rounds: set[str] = set()
     dropped = {"cancelled": 0, "unanswered": 0}
     for ann in export.annotations:
         loc, line, data = ann.loc, ann.line, ann.data
         scenario = data.get("scenario_id")
         if not isinstance(scenario, str) or not scenario.strip():
-            _fail(
+            fail(
                 path,
                 (*loc, "data", "scenario_id"),
-                line,
                 "data.scenario_id is missing or not text",
                 "the fields grading export-labelstudio writes",
+                line,
             )
         if ann.cancelled:
             dropped["cancelled"] += 1
@@ -141,25 +131,25 @@ def grading_rows(
             continue
         for name, value in (("label", label), ("rule", rule)):
             if isinstance(value, list) and len(value) > 1:
-                _fail(
+                fail(
                     path,
                     (*loc, name),
-                    line,
                     f"{len(value)} {name}s chosen ({', '.join(value)})",
                     f"one {name} per annotation",
+                    line,
                 )
         if isinstance(data.get("round"), str) and data["round"].strip():
             rounds.add(data["round"].strip())
         key = (scenario, ann.annotator)
         if key in seen:
-            _fail(
+            fail(
                 path,
                 loc,
-                line,
                 f"scenario '{scenario}' graded twice by '{ann.annotator}'",
                 "one annotation per grader and scenario (delete the other in Label Studio)",
+                line,
             )
-        seen[key] = line
+        seen.add(key)
         note = ann.values.get("note", "")
         rows.append(
             {
@@ -171,14 +161,14 @@ def grading_rows(
             }
         )
     if not rows:
-        _fail(path, (), 1, "no answered annotation", "an export with at least one graded task")
+        fail(path, (), "no answered annotation", "an export with at least one graded task", 1)
     if round_ is None and len(rounds) > 1:
-        _fail(
+        fail(
             path,
             (),
-            1,
             f"tasks from several rounds ({', '.join(sorted(rounds))})",
             "one round per export, or --round NAME",
+            1,
         )
     name = round_ or (rounds.pop() if rounds else path.stem)
     for row in rows:

@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Any
 
 import numpy as np
 
 from edh_data.compile.facts import DatasetFacts
 from edh_data.errors import CodebookError, Problem
-from edh_data.labelstudio.exports import Control, read_export
+from edh_data.labelstudio.exports import Control, fail, read_export
 from edh_data.preferences.pairs import Pairs, single_step_pairs
 from edh_io import atomic_file, claim_file
 
@@ -83,10 +83,9 @@ def export_tasks(
     """Write every pair of available actions of the split's scenarios as tasks, plus the config."""
     claim_export(out, inputs or [], force)
     rng = np.random.default_rng(seed)
-    rows = range(len(facts.ids)) if split == "all" else np.flatnonzero(facts.split == split)
     k = len(facts.decisions)
     tasks = []
-    for r in rows:
+    for r in facts.rows(split):
         for i in range(k):
             for j in range(i + 1, k):
                 if not (facts.available[r, i] and facts.available[r, j]):
@@ -113,10 +112,6 @@ def export_tasks(
     return out, config
 
 
-def _bad(path: Path, loc: tuple[str | int, ...], line: int | None, msg: str, exp: str) -> NoReturn:
-    raise CodebookError([Problem(path, loc, msg, exp, line)])
-
-
 def import_export(
     path: Path, facts: DatasetFacts, round_: int = 1, users: dict[str, str] | None = None
 ) -> tuple[Pairs, dict[str, Any]]:
@@ -133,32 +128,32 @@ def import_export(
         data, loc, line = ann.data, ann.loc, ann.line
         for key in DATA:
             if not isinstance(data.get(key), str):
-                _bad(
+                fail(
                     path,
                     (*loc, "data", key),
-                    line,
                     f"data.{key} is missing or not text",
                     "the fields export-labelstudio writes",
+                    line,
                 )
         if data["scenario_id"] not in index:
-            _bad(
+            fail(
                 path,
                 (*loc, "data", "scenario_id"),
-                line,
                 f"unknown scenario '{data['scenario_id']}'",
                 "an id of the dataset",
+                line,
             )
         for side in ("action_left", "action_right"):
             if data[side] not in actions:
-                _bad(
+                fail(
                     path,
                     (*loc, "data", side),
-                    line,
                     f"action '{data[side]}' is not a decision action",
                     f"one of {', '.join(actions)}",
+                    line,
                 )
         if data["action_left"] == data["action_right"]:
-            _bad(path, loc, line, "the pair compares an action with itself", "two actions")
+            fail(path, loc, "the pair compares an action with itself", "two actions", line)
         if ann.cancelled:
             dropped["cancelled"] += 1
             continue
@@ -185,7 +180,7 @@ def import_export(
             )
         )
     if not rows:
-        _bad(path, (), 1, "no answered annotation", "an export with at least one Pairwise answer")
+        fail(path, (), "no answered annotation", "an export with at least one Pairwise answer", 1)
     pids, scens, acts_a, acts_b, choices, whos, shown = zip(*rows, strict=True)
     n = len(rows)
     pairs = single_step_pairs(

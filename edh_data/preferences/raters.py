@@ -213,7 +213,7 @@ def simulate(facts: DatasetFacts, pool: Pool, n_pairs: int, seed: int) -> Pairs:
         )
     rng = np.random.default_rng(seed)
     split = pool.design.split
-    rows = np.arange(len(facts.ids)) if split == "all" else np.flatnonzero(facts.split == split)
+    rows = facts.rows(split)
     scen, a, b = _pairs_of(facts, rows, pool.design, n_pairs, rng)
     ids = np.array([f"p{i:07d}" for i in range(n_pairs)], dtype=object)
     if pool.design.judged_by == "all":
