@@ -26,7 +26,7 @@ from typing import Any, Literal
 
 from tqdm import tqdm
 
-from edh_io import prepare_folder
+from edh_io import claim_folder, prepare_folder
 
 Backend = Literal["local", "ray"]
 RETRIES = 3
@@ -54,6 +54,8 @@ def train_one(job: dict[str, Any]) -> dict[str, Any]:
             state = None
     if state is None:  # only a run folder is replaced (prepare_folder's rule)
         prepare_folder(out, COMMAND, FILES, inputs, force=True)
+    else:  # a resumed folder must carry this command's marker too
+        claim_folder(out, COMMAND, inputs, force=True, keep=True)
     trainer = prepare(config, Path(job["data"]), prefs)
     if state is not None:
         restore(trainer, state)

@@ -302,6 +302,12 @@ def main() -> int:
     parser.add_argument("--venv", type=Path, default=REPO / ".labelstudio-venv")
     parser.add_argument("--keep", type=Path, help="keep tasks, exports and imports in this folder")
     args = parser.parse_args()
+    if args.keep is not None and args.keep.exists() and any(args.keep.iterdir()):
+        print(
+            f"error: {args.keep}: the folder is not empty; expected a new or empty --keep folder",
+            file=sys.stderr,
+        )
+        return 2
     started = time.monotonic()
     exe = install(args.venv)
     step(f"label-studio ready ({time.monotonic() - started:.0f} s)")
