@@ -25,8 +25,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from ppo_throughput import EPOCHS, MINIBATCH, N_STEPS, REPO, sgemm_gflops, step_flops
 
 GROUPS = {
-    "matmul (forward and backward)": ("addmm", "baddbmm", "bmm", "mm", "matmul"),
-    "activations and their gradients": ("tanh",),
+    "matmul (forward and backward)": (
+        "addmm",
+        "baddbmm",
+        "bmm",
+        "mm",
+        "matmul",
+        "aten::mv",
+        "outer",
+    ),
+    "activations and their gradients": ("tanh", "sigmoid"),
     "optimiser (Adam)": ("adam", "_foreach_", "lerp", "addcdiv", "addcmul", "sqrt"),
     "gradient clipping": ("norm", "clip"),
     "softmax, gather, losses": ("softmax", "gather", "exp", "clamp", "min", "mean", "std", "sum"),

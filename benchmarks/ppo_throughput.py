@@ -12,7 +12,9 @@ minibatch 512, lr 3e-4, clip 0.2, entropy 0.03, grad clip 0.5, one torch thread:
   (:func:`plain_torch`, a dozen lines of loop);
 - ``limit_ms_per_step``: the compute floor of one gradient step, the FLOPs of actor and critic
   over the 160 distinct train states (forward, weight gradients, input gradients past the first
-  layer) divided by the large-sgemm rate measured in this run on one thread;
+  layer) divided by the large-sgemm rate measured in this run on one thread (the issue's
+  definition); ``limit_rollout_ms_per_step`` is the same over the 144 states a rollout draws
+  (the train split less its validation slice), which is all a step of edh computes;
 - ``ms_per_step``: edh's wall time per gradient step (16 per iteration), rollouts included.
 
 It also times a real ``edh-train run`` of Full RLHF over 2,000,000 steps end to end (set-up,
@@ -227,6 +229,14 @@ def step_flops(n_states: int, n_features: int, n_actions: int) -> float:
     return total
 
 
+def rollout_rows(data: Path) -> int:
+    """How many distinct states a rollout draws: the train split less its validation slice."""
+    from edh_train.config import TrainConfig
+    from edh_train.run import prepare
+
+    return len(prepare(TrainConfig(), data, None).fit_rows)
+
+
 def edh_sps(data: Path, minibatch: int, steps: int, mode: str, prefs: Path | None) -> float:
     from edh_train.config import TrainConfig
     from edh_train.run import prepare, train
@@ -276,6 +286,8 @@ def main() -> int:
         states, base, _ = bandit(data)
         gflops = sgemm_gflops()
         limit_ms = step_flops(len(states), states.shape[1], base.shape[1]) / (gflops * 1e9) * 1e3
+        rollout_states = rollout_rows(data)
+        limit_rollout_ms = limit_ms * rollout_states / len(states)
         sb3 = sb3_sps(data, args.sb3_steps)
         vec = sb3_vec_sps(data, args.vec_steps)
         plain = plain_torch(data, args.edh_steps)
@@ -291,11 +303,13 @@ def main() -> int:
         "torch_plain_sps": round(plain, 1),
         "sgemm_gflops": round(gflops, 1),
         "limit_ms_per_step": round(limit_ms, 3),
+        "limit_rollout_ms_per_step": round(limit_rollout_ms, 3),
         "ms_per_step": round(per_step, 3),
         "ratio": round(rlhf / sb3, 2),
         "ratio_sb3_vec": round(rlhf / vec, 2),
         "ratio_torch_plain": round(rlhf / plain, 2),
         "ratio_to_limit": round(per_step / limit_ms, 2),
+        "ratio_to_rollout_limit": round(per_step / limit_rollout_ms, 2),
         "full_rlhf_2m_wall_seconds": None if full is None else round(full, 1),
     }
     for key, value in figures.items():

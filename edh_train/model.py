@@ -43,7 +43,7 @@ class ActorCritic(nn.Module):
     ) -> None:
         """``low`` and ``high`` are float32 [f] feature ranges; ``masked`` is bool [actions]."""
         super().__init__()
-        self.act = torch.tanh if activation == "tanh" else torch.relu
+        self.activation = activation
         self.scale: torch.Tensor
         self.shift: torch.Tensor
         self.mask: torch.Tensor
@@ -67,13 +67,31 @@ class ActorCritic(nn.Module):
         """float32 [b, f] raw states to [-1, 1] by the manifest's feature ranges."""
         return states * self.scale + self.shift
 
-    def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Masked logits float32 [b, actions] and values float32 [b] for normalised states [b, f]."""
+    def forward(
+        self, x: torch.Tensor, keep: list[torch.Tensor] | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Masked logits float32 [b, actions] and values float32 [b] for normalised states [b, f].
+
+        ``keep``, when given, receives the input expanded to [2, b, f] and each hidden layer's
+        activations [2, b, h]: what :class:`edh_train.gradient.Update` differentiates through.
+        """
         h = x.unsqueeze(0).expand(2, -1, -1)
+        if keep is not None:
+            keep.append(h)
         for w, b in zip(self.weights, self.biases, strict=True):
-            h = self.act(torch.baddbmm(b, h, w))
-        logits = torch.addmm(self.pi_bias, h[0], self.pi_head) + self.mask
-        values = torch.addmm(self.v_bias, h[1], self.v_head).squeeze(-1)
+            if self.activation == "tanh":  # tanh(u) = 2 sigmoid(2u) - 1: half torch.tanh's time
+                h = torch.sigmoid(torch.baddbmm(b, h, w, beta=2.0, alpha=2.0)).mul(2.0).sub_(1.0)
+            else:
+                h = torch.baddbmm(b, h, w).clamp_min_(0.0)
+            if keep is not None:
+                keep.append(h)
+        return self.head(h)
+
+    def head(self, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Logits [b, actions] and values [b] from the last activations float32 [2, b, h]."""
+        # (W^T h^T)^T: MKL takes this skinny product at twice the speed of h W on this layout
+        logits = torch.mm(self.pi_head.T, h[0].T).T + (self.pi_bias + self.mask)
+        values = torch.mv(h[1], self.v_head[:, 0]) + self.v_bias
         return logits, values
 
 
@@ -102,10 +120,23 @@ class RewardModel(nn.Module):
         onehot = torch.nn.functional.one_hot(actions, self.n_actions).to(x.dtype)
         return self.net(torch.cat([x, onehot], dim=1)).squeeze(-1)
 
-    def table(self, x: torch.Tensor) -> torch.Tensor:
-        """float32 [n, actions]: R_psi for every action of every normalised state [n, f]."""
-        n = x.shape[0]
-        actions = torch.arange(self.n_actions, device=x.device).repeat(n)
-        return self.forward(x.repeat_interleave(self.n_actions, dim=0), actions).view(
-            n, self.n_actions
-        )
+    @torch.no_grad()
+    def table(self, x: torch.Tensor, columns: torch.Tensor | None = None) -> torch.Tensor:
+        """float32 [n, actions]: R_psi of every action in ``columns`` (int64 [c], all when None)
+        for every normalised state [n, f]; 0 in the other columns.
+
+        The state's share of the first layer is computed once per state, not once per action,
+        and tanh is 2 sigmoid(2u) - 1, as in :meth:`ActorCritic.forward`.
+        """
+        first, *rest = (m for m in self.net if isinstance(m, nn.Linear))
+        n, f = x.shape
+        if columns is None:
+            columns = torch.arange(self.n_actions, device=x.device)
+        state = torch.addmm(first.bias, x, first.weight[:, :f].T)  # [n, h]
+        h = (state[:, None, :] + first.weight[:, f + columns].T[None]).flatten(0, 1)
+        for linear in rest:
+            h = torch.sigmoid(h.mul_(2.0)).mul_(2.0).sub_(1.0)
+            h = torch.addmm(linear.bias, h, linear.weight.T)
+        table = x.new_zeros(n, self.n_actions)
+        table[:, columns] = h.view(n, len(columns))
+        return table

@@ -19,6 +19,7 @@ import torch
 from edh_train.config import TrainConfig
 from edh_train.data import Dataset, Preferences
 from edh_train.evaluate import correlation, evaluate_split, pair_metrics, policy_value
+from edh_train.gradient import STATS, Cells, Update, diagnostics
 from edh_train.model import ActorCritic, RewardModel
 from edh_train.online import OnlineRaters
 from edh_train.rewards import RunningStats, reward_tables
@@ -86,16 +87,11 @@ class Trainer:
         low, high = (torch.from_numpy(data.ranges[:, i].copy()) for i in (0, 1))
         masked = torch.from_numpy(data.masked)
         self.masked = masked.to(self.device)
+        self.open_actions = torch.nonzero(~self.masked).squeeze(1)  # the reward model's columns
         self.model = ActorCritic(low, high, masked, cfg.hidden, init, cfg.activation).to(
             self.device
         )
-        self.optimizer = torch.optim.AdamW(
-            self.model.parameters(),
-            lr=cfg.lr,
-            eps=cfg.adam_eps,
-            weight_decay=cfg.weight_decay,
-            fused=True,
-        )  # fused: one kernel for the whole update, 2x faster than the loop on CPU
+        self.update = Update(self.model, cfg)
         rewards = data.manifest["rewards"]
         self.alpha = rewards["alpha"] if cfg.alpha is None else cfg.alpha
         self.beta = rewards["beta"] if cfg.beta is None else cfg.beta
@@ -110,6 +106,7 @@ class Trainer:
         }
         held = validation_rows(data.train.ids, data.train.labels, cfg.validation_fraction)
         self.fit_rows = torch.from_numpy(np.flatnonzero(~held)).to(self.device)
+        self.x_fit = self.x["train"][self.fit_rows]  # the states a rollout can draw
         self.validation = torch.from_numpy(np.flatnonzero(held)).to(self.device)
         self.base, self.explicit = {}, {}
         label = cfg.mode == "direct" or cfg.base_reward == "safety+label"
@@ -169,8 +166,14 @@ class Trainer:
             [torch.zeros(1, dtype=torch.int64, device=self.device), counts.cumsum(0)]
         )
 
-    def _margins(self, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """R-hat(A) - R-hat(B), R-hat(A) and R-hat(B) for int64 [p] pair indices (paper eq. bt)."""
+    def _margins(
+        self, pairs: torch.Tensor, table: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """R-hat(A) - R-hat(B), R-hat(A) and R-hat(B) for int64 [p] pair indices (paper eq. bt).
+
+        ``table``, float32 [states, actions] of R_psi over ``pref_x``, is read instead of running
+        the reward model on each step (the metrics' way: one row per state, not per step).
+        """
         assert self.rm is not None
         starts, ends = self.pair_offsets[pairs], self.pair_offsets[pairs + 1]
         lengths = ends - starts
@@ -180,7 +183,8 @@ class Trainer:
             + torch.arange(int(lengths.sum()), device=self.device)
             - torch.repeat_interleave(lengths.cumsum(0) - lengths, lengths)
         )
-        r = self.rm(self.pref_x[self.step_state[steps]], self.step_action[steps])
+        state, action = self.step_state[steps], self.step_action[steps]
+        r = self.rm(self.pref_x[state], action) if table is None else table[state, action]
         sign = self.step_sign[steps]
         ret_a = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign > 0))
         ret_b = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign < 0))
@@ -241,115 +245,161 @@ class Trainer:
 
     @torch.no_grad()
     def refresh_rm_table(self) -> None:
-        """R_psi for every (train scenario, action) of ``table_rows``: the rollout reads rewards
+        """R_psi for every (train scenario, unmasked action) of ``table_rows`` (0 for the masked
+        actions, which no policy takes): the rollout reads rewards
         from this table (all train rows), or only the diagnostics do (``per_sample``)."""
         if self.rm is not None:
-            self.rm_table = self.rm.table(self.x["train"][self.table_rows])
+            self.rm_table = self.rm.table(self.x["train"][self.table_rows], self.open_actions)
 
     # ---- one PPO iteration --------------------------------------------------------------------
 
     def iterate(self) -> None:
         """Rollout, GAE, then the clipped-surrogate epochs (paper eqs. actor_loss, critic_loss)."""
+        gated = self.reward_model_turn()
+        hidden: list[torch.Tensor] = []
+        fit_logits = fit_values = None
+        if not self.per_sample:  # each distinct state once, kept for the first gradient step
+            with torch.no_grad():
+                fit_logits, fit_values = self.model(self.x_fit, keep=hidden)
+        steps = []
+        for i, cells in enumerate(self.plan(gated, fit_logits, fit_values)):
+            kept = hidden if i == 0 and cells.x is self.x_fit else None
+            steps.append((*self.update.step(cells, kept), cells))
+        self.finish(diagnostics(steps, self.config.clip))
+
+    def reward_model_turn(self) -> bool:
+        """The reward model's updates due before this iteration's rollout; whether R_learned is
+        still gated out of the reward (the in-loop warm-up)."""
         cfg = self.config
         warming = cfg.rm_schedule != "before_ppo" and self.iteration < cfg.rm_warmup
-        gated = warming and cfg.rm_schedule == "in_loop"  # R_learned waits for the warm-up
         if self.rm is not None and (
             warming or (self.iteration > 0 and self.iteration % cfg.rm_every == 0)
         ):
             self.update_reward_model()
+        return warming and cfg.rm_schedule == "in_loop"  # R_learned waits for the warm-up
+
+    @torch.no_grad()
+    def plan(
+        self, gated: bool, fit_logits: torch.Tensor | None, fit_values: torch.Tensor | None
+    ) -> list[Cells]:
+        """The rollout, its rewards and advantages, and the cells of every minibatch of the
+        iteration's epochs, in order.
+
+        ``fit_logits`` float32 [R, A] and ``fit_values`` [R] are the networks on ``x_fit``, the
+        distinct states a rollout draws (None when ``per_sample``).
+        """
+        cfg = self.config
         n = cfg.n_steps
-        n_states = self.x["train"].shape[0]
-        with torch.no_grad():
-            pick = torch.randint(0, len(self.fit_rows), (n,), generator=self.gen).to(self.device)
-            idx = self.fit_rows[pick]  # the validation slice is never rolled out
-            if self.per_sample:  # the rollout's own states: the cost does not grow with n
-                logits, values = self.model(self.x["train"][idx])
-            else:
-                all_logits, all_values = self.model(self.x["train"])  # each distinct state once
-                logits, values = all_logits[idx], all_values[idx]
-            gumbel = -torch.log(
-                -torch.log(
-                    torch.rand(logits.shape, generator=self.gen).to(self.device).clamp_min(1e-20)
-                )
+        pick = torch.randint(0, len(self.fit_rows), (n,), generator=self.gen).to(self.device)
+        idx = self.fit_rows[pick]  # the validation slice is never rolled out
+        if fit_logits is None or fit_values is None:  # per_sample: the rollout's own states
+            logits, values = self.model(self.x["train"][idx])
+        else:
+            logits, values = fit_logits[pick], fit_values[pick]
+        gumbel = -torch.log(
+            -torch.log(
+                torch.rand(logits.shape, generator=self.gen).to(self.device).clamp_min(1e-20)
             )
-            actions = (logits + gumbel).argmax(
-                dim=1
-            )  # Gumbel-max: an exact sample of softmax(logits)
-            old_logp = torch.log_softmax(logits, dim=1).gather(1, actions[:, None]).squeeze(1)
-            self.recent = (idx, actions)
-            reward = (
-                self.alpha * self.base["train"][idx, actions]
-                + self.lam * self.explicit["train"][idx, actions]
+        )
+        actions = (logits + gumbel).argmax(dim=1)  # Gumbel-max: an exact sample of softmax(logits)
+        self.recent = (idx, actions)
+        reward = (
+            self.alpha * self.base["train"][idx, actions]
+            + self.lam * self.explicit["train"][idx, actions]
+        )
+        if self.rm is not None and not gated:
+            learned = (
+                self.rm(self.x["train"][idx], actions)
+                if self.per_sample
+                else self.rm_table[idx, actions]
             )
-            if self.rm is not None and not gated:
-                learned = (
-                    self.rm(self.x["train"][idx], actions)
-                    if self.per_sample
-                    else self.rm_table[idx, actions]
-                )
-                self.stats.update(learned.cpu().numpy())
-                z = ((learned - self.stats.mean) / max(self.stats.std, 1e-8)).clamp(
-                    -self.clip_learned, self.clip_learned
-                )
-                reward = reward + self.beta * z
-            ones = torch.ones(1, n, device=self.device)
-            advantages, returns = gae(
-                reward[None],
-                values[None],
-                ones,
-                torch.zeros(1, n, device=self.device),
-                cfg.gamma,
-                cfg.gae_lambda,
+            self.stats.update(learned.cpu().numpy())
+            z = ((learned - self.stats.mean) / max(self.stats.std, 1e-8)).clamp(
+                -self.clip_learned, self.clip_learned
             )
-            advantages, returns = advantages[0], returns[0]
-        self.last = {
-            "value_loss": 0.0,
-            "policy_loss": 0.0,
-            "entropy": 0.0,
-            "approx_kl": 0.0,
-            "clipfrac": 0.0,
-        }
-        steps = 0
-        for _ in range(cfg.epochs):
-            order = torch.randperm(n, generator=self.gen).to(self.device)
-            for start in range(0, n, cfg.minibatch):
-                mb = order[start : start + cfg.minibatch]
-                if len(mb) >= n_states:  # cheaper to run every distinct state once, then gather
-                    all_logits, all_values = self.model(self.x["train"])
-                    logits, v = all_logits[idx[mb]], all_values[idx[mb]]
-                else:
-                    logits, v = self.model(self.x["train"][idx[mb]])
-                logp_all = torch.log_softmax(logits, dim=1)
-                logp = logp_all.gather(1, actions[mb, None]).squeeze(1)
-                log_ratio = logp - old_logp[mb]
-                ratio = log_ratio.exp()
+            reward = reward + self.beta * z
+        self.reward_mean = reward.mean()
+        ones = torch.ones(1, n, device=self.device)
+        advantages, returns = gae(
+            reward[None],
+            values[None],
+            ones,
+            torch.zeros(1, n, device=self.device),
+            cfg.gamma,
+            cfg.gae_lambda,
+        )
+        advantages, returns = advantages[0], returns[0]
+        orders = torch.stack([torch.randperm(n, generator=self.gen) for _ in range(cfg.epochs)]).to(
+            self.device
+        )
+        m, rows = cfg.minibatch, len(self.fit_rows)
+        if fit_logits is not None and m >= rows and n % m == 0:  # the distinct states, weighted
+            return self._cell_table(
+                orders.view(-1, m), pick, actions, advantages, returns, fit_logits
+            )
+        cells = []  # one row per sample
+        n_actions = logits.shape[1]
+        old_logp = torch.log_softmax(logits, dim=1).gather(1, actions[:, None]).squeeze(1)
+        for order in orders:
+            for start in range(0, n, m):
+                mb = order[start : start + m]
                 adv = advantages[mb]
                 adv = (adv - adv.mean()) / (adv.std() + 1e-8) if len(mb) > 1 else adv
-                policy_loss = -torch.min(
-                    ratio * adv, ratio.clamp(1 - cfg.clip, 1 + cfg.clip) * adv
-                ).mean()
-                entropy = -(logp_all.exp() * logp_all).sum(dim=1).mean()
-                value_loss = 0.5 * ((v - returns[mb]) ** 2).mean()
-                loss = policy_loss - cfg.ent_coef * entropy + cfg.vf_coef * value_loss
-                if cfg.input_l1 > 0:
-                    loss = loss + cfg.input_l1 * self.model.weights[0].abs().sum()
-                self.optimizer.zero_grad(set_to_none=True)
-                loss.backward()
-                torch.nn.utils.clip_grad_norm_(self.model.parameters(), cfg.max_grad_norm)
-                self.optimizer.step()
-                steps += 1
-                with torch.no_grad():
-                    self.last["value_loss"] += float(value_loss.detach())
-                    self.last["policy_loss"] += float(policy_loss.detach())
-                    self.last["entropy"] += float(entropy.detach())
-                    self.last["approx_kl"] += float(
-                        ((ratio - 1) - log_ratio).mean().detach()
-                    )  # k3 estimator
-                    self.last["clipfrac"] += float(
-                        ((ratio.detach() - 1).abs() > cfg.clip).float().mean()
+                cells.append(
+                    Cells.of(
+                        cfg,
+                        self.x["train"][idx[mb]],
+                        torch.nn.functional.one_hot(actions[mb], n_actions).to(adv.dtype),
+                        adv[:, None].expand(-1, n_actions),
+                        old_logp[mb, None].expand(-1, n_actions),
+                        returns[mb, None].expand(-1, n_actions),
+                        len(mb),
                     )
-        self.last = {k: v / steps for k, v in self.last.items()}
-        self.last["reward_mean"] = float(reward.mean())
+                )
+        return cells
+
+    def _cell_table(
+        self,
+        minibatches: torch.Tensor,
+        pick: torch.Tensor,
+        actions: torch.Tensor,
+        advantages: torch.Tensor,
+        returns: torch.Tensor,
+        fit_logits: torch.Tensor,
+    ) -> list[Cells]:
+        """Every minibatch (int64 [S, m] sample indices) as cells over the distinct states: each
+        (state, action) cell has one advantage, G and pi_old, since reward and value depend on
+        nothing else; a minibatch only counts how many of its samples each cell holds."""
+        steps, m = minibatches.shape
+        rows, n_actions = fit_logits.shape
+        cell = (pick, actions)
+        cell_adv = advantages.new_zeros(rows, n_actions).index_put_(cell, advantages)
+        cell_ret = returns.new_zeros(rows, n_actions).index_put_(cell, returns)
+        adv = advantages[minibatches]
+        if m > 1:  # normalised per minibatch, as the samples' advantages are
+            mean, std = adv.mean(dim=1), adv.std(dim=1) + 1e-8
+            normalised = (cell_adv - mean[:, None, None]) / std[:, None, None]
+        else:
+            normalised = cell_adv.expand(steps, -1, -1)
+        key = (torch.arange(steps, device=self.device)[:, None] * rows + pick[minibatches]) * (
+            n_actions
+        ) + actions[minibatches]
+        count = torch.bincount(key.flatten(), minlength=steps * rows * n_actions)
+        table = Cells.of(
+            self.config,
+            self.x_fit,
+            count.view(steps, rows, n_actions).to(adv.dtype),
+            normalised,
+            torch.log_softmax(fit_logits, dim=1).expand(steps, -1, -1),
+            cell_ret.expand(steps, -1, -1),
+            m,
+        )
+        return table.split()
+
+    def finish(self, stats: torch.Tensor) -> None:
+        """Log the iteration's STATS float32 [S, 5] (one row per gradient step) as their means."""
+        self.last = dict(zip(STATS, stats.mean(dim=0).tolist(), strict=True))
+        self.last["reward_mean"] = float(self.reward_mean)
         self.iteration += 1
 
     # ---- evaluation ---------------------------------------------------------------------------
@@ -410,6 +460,7 @@ class Trainer:
             sets: tuple[tuple[str, torch.Tensor], ...] = (("rm", torch.arange(len(self.asked[3]))),)
         else:
             sets = (("rm", self.train_pairs), ("rm_heldout", self.heldout_pairs))
+            table = self.rm.table(self.pref_x)
         for name, pairs in sets:
             if len(pairs) == 0:
                 continue
@@ -417,7 +468,7 @@ class Trainer:
                 margin, a, b = self._online_margins(pairs)
                 y = self.asked[3][pairs].to(self.device)
             else:
-                margin, a, b = self._margins(pairs)
+                margin, a, b = self._margins(pairs, table)
                 y = self.pref_y[pairs]
             decided = y != 0.5
             sign = torch.where(y > 0.5, 1.0, -1.0)

@@ -24,6 +24,8 @@ from edh_train.data import DataError, Dataset, load_dataset, load_preferences
 from edh_train.ppo import Trainer
 
 CHECKPOINT = "checkpoint.pt"
+FORMAT = "edh-run/2"
+"""edh-run/2: one flat Adam state (edh_train/gradient.py); edh-run/1 held torch.optim's."""
 COMMAND = "edh-train run"
 FILES = ("checkpoint.pt", "config.yaml", "metrics.csv", "preferences.txt", "result.json")
 """Everything a run folder may hold (with the marker): ``--force`` replaces nothing else."""
@@ -35,7 +37,7 @@ class NonFiniteLoss(Exception):
 
 def save_checkpoint(trainer: Trainer, out: Path) -> None:
     state: dict[str, Any] = {
-        "format": "edh-run/1",
+        "format": FORMAT,
         "config": trainer.config.model_dump(mode="json", by_alias=True),
         "data": str(trainer.dataset.folder.resolve()),
         "data_sha256": trainer.dataset.sha256,
@@ -44,7 +46,7 @@ def save_checkpoint(trainer: Trainer, out: Path) -> None:
         "rm_loss": trainer.rm_loss,
         "last": getattr(trainer, "last", {}),
         "model": trainer.model.state_dict(),
-        "optimizer": trainer.optimizer.state_dict(),
+        "optimizer": trainer.update.state_dict(),
         "stats": trainer.stats.state(),
         "gen": trainer.gen.get_state(),
         "rm_gen": trainer.rm_gen.get_state(),
@@ -74,6 +76,14 @@ def read_checkpoint(run: Path) -> dict[str, Any]:
             f"unreadable checkpoint ({type(exc).__name__})",
             "a checkpoint written by edh-train",
         ) from None
+    if not isinstance(state, dict) or state.get("format") != FORMAT:
+        found = state.get("format") if isinstance(state, dict) else None
+        raise DataError(
+            path,
+            1,
+            f"checkpoint format {found!r}",
+            f"{FORMAT!r}, this version's (train the run again without --resume)",
+        )
     return state
 
 
@@ -83,7 +93,7 @@ def restore(trainer: Trainer, state: dict[str, Any]) -> None:
     trainer.rm_loss = state["rm_loss"]
     trainer.last = dict(state["last"])
     trainer.model.load_state_dict(state["model"])
-    trainer.optimizer.load_state_dict(state["optimizer"])
+    trainer.update.load_state_dict(state["optimizer"])
     trainer.stats.load(state["stats"])
     trainer.gen.set_state(state["gen"])
     trainer.rm_gen.set_state(state["rm_gen"])

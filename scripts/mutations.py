@@ -1,4 +1,4 @@
-"""Apply each mutation of issue 11 to a copy of the trainer and run ``pytest -m rlhf`` on it.
+"""Apply each mutation to a copy of the trainer and run ``pytest -m rlhf`` on it.
 
 Prints one line per mutation: killed (some rlhf test failed) or SURVIVED. The working tree is
 never touched: each mutant lives in a temporary copy of the repository.
@@ -37,24 +37,49 @@ MUTATIONS = {
         "loss = bt_loss(margin, 1 - self.pref_y[pairs])",
     ),
     "PPO clip removed": (
-        "edh_train/ppo.py",
-        "ratio.clamp(1 - cfg.clip, 1 + cfg.clip) * adv",
-        "ratio * adv",
+        "edh_train/gradient.py",
+        "<= ratio.clamp(1 - clip, 1 + clip) * cells.advantage",
+        "<= ratio * cells.advantage",
     ),
     "entropy sign flipped": (
-        "edh_train/ppo.py",
-        "loss = policy_loss - cfg.ent_coef * entropy",
-        "loss = policy_loss + cfg.ent_coef * entropy",
+        "edh_train/gradient.py",
+        "d_logp += (logp + 1).mul_(p).mul_(cells.entropy_weight)",
+        "d_logp -= (logp + 1).mul_(p).mul_(cells.entropy_weight)",
     ),
     "advantage normalisation removed": (
         "edh_train/ppo.py",
-        "adv = (adv - adv.mean()) / (adv.std() + 1e-8) if len(mb) > 1 else adv",
-        "adv = adv",
+        "normalised = (cell_adv - mean[:, None, None]) / std[:, None, None]",
+        "normalised = cell_adv.expand(steps, -1, -1)",
     ),
     "masking removed": (
         "edh_train/model.py",
-        "logits = torch.addmm(self.pi_bias, h[0], self.pi_head) + self.mask",
-        "logits = torch.addmm(self.pi_bias, h[0], self.pi_head)",
+        "+ (self.pi_bias + self.mask)",
+        "+ self.pi_bias",
+    ),
+    "log-softmax's backward dropped": (
+        "edh_train/gradient.py",
+        "d_logits = torch.addcmul(d_logp, p, d_logp.sum(dim=-1, keepdim=True), value=-1.0)",
+        "d_logits = d_logp",
+    ),
+    "critic's gradient sign flipped": (
+        "edh_train/gradient.py",
+        "d_values = cells.value_weight * values - cells.value_target",
+        "d_values = cells.value_target - cells.value_weight * values",
+    ),
+    "tanh's derivative wrong (1 + h^2)": (
+        "edh_train/gradient.py",
+        "d_pre = torch.addcmul(d_h, d_h, h * h, value=-1.0)",
+        "d_pre = torch.addcmul(d_h, d_h, h * h, value=1.0)",
+    ),
+    "gradient clip inverted (scale up)": (
+        "edh_train/gradient.py",
+        "(self.cfg.max_grad_norm / (norm + 1e-6)).clamp_(max=1.0)",
+        "(self.cfg.max_grad_norm / (norm + 1e-6)).clamp_(min=1.0)",
+    ),
+    "the surrogate's gradient where the clip binds": (
+        "edh_train/gradient.py",
+        "d_logp = (cells.surrogate_weight * ratio).mul_(unclipped)",
+        "d_logp = cells.surrogate_weight * ratio",
     ),
     "value target wrong": (
         "edh_train/ppo.py",
@@ -88,6 +113,7 @@ def main() -> int:
                     "-p",
                     "no:cacheprovider",
                     "tests/train/test_rlhf_core.py",
+                    "tests/train/test_gradient.py",
                 ],
                 cwd=copy,
                 capture_output=True,

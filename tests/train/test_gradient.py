@@ -1,0 +1,217 @@
+"""The hand-written PPO update against autograd and torch.optim on the same loss.
+
+The reference is the textbook per-sample PPO step (CleanRL's, and this trainer's before the
+update was written out): log-softmax of the policy's logits for every sample of the minibatch,
+the clipped surrogate of Schulman et al. 2017 eq. 7, the entropy bonus, the squared value error,
+``loss.backward()``, ``torch.nn.utils.clip_grad_norm_`` and ``torch.optim.AdamW(fused=True)``.
+:class:`Update` works on (state, action) cells weighted by counts instead; each test checks that
+it reaches the same gradient and the same parameters after a step, to float tolerance.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import pytest
+import torch
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from edh_train.config import TrainConfig
+from edh_train.gradient import STATS, Cells, Update, diagnostics
+from edh_train.model import ActorCritic
+
+pytestmark = pytest.mark.rlhf
+
+FEATURES, ACTIONS, ROWS = 6, 4, 5
+MASKED = torch.tensor([False, True, False, False])
+
+
+def _model(seed: int, hidden: list[int], activation: str = "tanh") -> ActorCritic:
+    low, high = -torch.ones(FEATURES), torch.ones(FEATURES)
+    gen = torch.Generator().manual_seed(seed)
+    model = ActorCritic(low, high, MASKED, hidden, gen, activation)
+    with torch.no_grad():  # open heads and non-zero biases, so every term has a gradient
+        for p in model.parameters():
+            p.add_(0.3 * torch.randn(p.shape, generator=gen))
+    return model
+
+
+def _minibatch(seed: int, n: int) -> dict[str, torch.Tensor]:
+    """n samples over ROWS states of unmasked actions; one advantage, G and pi_old per cell."""
+    gen = torch.Generator().manual_seed(seed)
+    open_ = torch.nonzero(~MASKED).squeeze(1)
+    rows = torch.randint(0, ROWS, (n,), generator=gen)
+    actions = open_[torch.randint(0, len(open_), (n,), generator=gen)]
+    cell_adv = torch.randn(ROWS, ACTIONS, generator=gen)
+    cell_ret = torch.randn(ROWS, ACTIONS, generator=gen)
+    cell_old = torch.log_softmax(torch.randn(ROWS, ACTIONS, generator=gen), dim=1)
+    adv = cell_adv[rows, actions]
+    return {
+        "x": torch.rand(ROWS, FEATURES, generator=gen) * 2 - 1,
+        "rows": rows,
+        "actions": actions,
+        "adv": (adv - adv.mean()) / (adv.std() + 1e-8),
+        "cell_adv": (cell_adv - adv.mean()) / (adv.std() + 1e-8),
+        "ret": cell_ret[rows, actions],
+        "cell_ret": cell_ret,
+        "old": cell_old[rows, actions],
+        "cell_old": cell_old,
+    }
+
+
+def _cells(b: dict[str, torch.Tensor], cfg: TrainConfig) -> Cells:
+    count = torch.zeros(ROWS, ACTIONS).index_put_(
+        (b["rows"], b["actions"]), torch.ones(len(b["rows"])), accumulate=True
+    )
+    return Cells.of(
+        cfg,
+        b["x"],
+        count,
+        b["cell_adv"],
+        b["cell_old"],
+        b["cell_ret"],
+        len(b["rows"]),
+    )
+
+
+def _reference_loss(model: ActorCritic, b: dict[str, torch.Tensor], cfg: TrainConfig) -> Any:
+    """The per-sample PPO loss, as autograd sees it, and its diagnostics."""
+    logits, v = model(b["x"][b["rows"]])
+    logp_all = torch.log_softmax(logits, dim=1)
+    logp = logp_all.gather(1, b["actions"][:, None]).squeeze(1)
+    log_ratio = logp - b["old"]
+    ratio = log_ratio.exp()
+    adv = b["adv"]
+    policy = -torch.min(ratio * adv, ratio.clamp(1 - cfg.clip, 1 + cfg.clip) * adv).mean()
+    entropy = -(logp_all.exp() * logp_all).sum(dim=1).mean()
+    value = 0.5 * ((v - b["ret"]) ** 2).mean()
+    loss = policy - cfg.ent_coef * entropy + cfg.vf_coef * value
+    if cfg.input_l1 > 0:
+        loss = loss + cfg.input_l1 * model.weights[0].abs().sum()
+    kl = ((ratio - 1) - log_ratio).mean()
+    clipfrac = ((ratio - 1).abs() > cfg.clip).float().mean()
+    return loss, torch.stack([value, policy, entropy, kl, clipfrac]).detach()
+
+
+def _reference_step(model: ActorCritic, b: dict[str, torch.Tensor], cfg: TrainConfig) -> Any:
+    optimizer = torch.optim.AdamW(
+        model.parameters(), lr=cfg.lr, eps=cfg.adam_eps, weight_decay=cfg.weight_decay, fused=True
+    )
+    loss, stats = _reference_loss(model, b, cfg)
+    loss.backward()
+    grads = [p.grad.clone() for p in model.parameters()]  # type: ignore[union-attr]
+    torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.max_grad_norm)
+    optimizer.step()
+    return grads, stats
+
+
+CONFIGS = {
+    "paper": {},
+    "clipping binds": {"clip": 0.05, "max_grad_norm": 1e-3},
+    "relu, lasso, decay": {"activation": "relu", "input_l1": 0.01, "weight_decay": 0.1},
+    "three layers": {"hidden": [8, 7, 5], "ent_coef": 0.5, "vf_coef": 0.3},
+}
+
+
+@pytest.mark.parametrize("name", list(CONFIGS))
+def test_one_step_matches_autograd_and_adamw(name: str) -> None:
+    overrides: dict[str, Any] = {"hidden": [16, 8], "lr": 0.05, **CONFIGS[name]}
+    cfg = TrainConfig.model_validate(overrides)
+    b = _minibatch(1, 64)
+    reference = _model(0, cfg.hidden, cfg.activation)
+    ours = _model(0, cfg.hidden, cfg.activation)  # pi_old is random: ratios differ from 1
+    grads, ref_stats = _reference_step(reference, b, cfg)
+    update = Update(ours, cfg)
+    cells = _cells(b, cfg)
+    logits, values = ours(cells.x, keep=(hidden := []))
+    update.backward(hidden, *update.loss_gradient(logits, values, cells))
+    stats = diagnostics([(logits, values, cells)], cfg.clip)[0]
+    for (pname, _), g, mine in zip(
+        ours.named_parameters(), grads, update.grads.values(), strict=True
+    ):
+        torch.testing.assert_close(mine, g, rtol=1e-4, atol=1e-6, msg=pname)
+    torch.testing.assert_close(stats, ref_stats, rtol=1e-4, atol=1e-6)
+    update.grad.zero_()
+    update.step(cells)
+    for (pname, p), q in zip(ours.named_parameters(), reference.parameters(), strict=True):
+        torch.testing.assert_close(p.detach(), q.detach(), rtol=1e-4, atol=1e-6, msg=pname)
+
+
+def test_ratio_away_from_one_takes_the_clipped_branch() -> None:
+    # The reference step above starts at pi = pi_old only by accident of the draw; here every
+    # cell's pi_old is far from pi, so whole cells sit outside [1 - eps, 1 + eps] and their
+    # surrogate gradient must vanish where the clipped term binds.
+    cfg = TrainConfig.model_validate({"hidden": [16], "clip": 0.1})
+    b = _minibatch(2, 200)
+    reference, ours = _model(3, cfg.hidden), _model(3, cfg.hidden)
+    with torch.no_grad():  # pi_old within about +-15% of pi: some cells clip, some do not
+        now = torch.log_softmax(reference(b["x"])[0], dim=1)
+    noise = 0.15 * torch.randn(ROWS, ACTIONS, generator=torch.Generator().manual_seed(4))
+    b["cell_old"] = now + noise
+    b["old"] = b["cell_old"][b["rows"], b["actions"]]
+    grads, ref_stats = _reference_step(reference, b, cfg)
+    assert 0.2 < float(ref_stats[STATS.index("clipfrac")]) < 0.95, ref_stats
+    update = Update(ours, cfg)
+    logits, values = ours(b["x"], keep=(hidden := []))
+    update.backward(hidden, *update.loss_gradient(logits, values, _cells(b, cfg)))
+    for g, mine in zip(grads, update.grads.values(), strict=True):
+        torch.testing.assert_close(mine, g, rtol=1e-4, atol=1e-6)
+
+
+def test_adam_state_round_trips_through_a_checkpoint() -> None:
+    # Two steps straight, or one step, the state moved to a fresh Update, then the second: the
+    # same parameters (resume is exact only if AdamW's moments and step count travel).
+    cfg = TrainConfig.model_validate({"hidden": [16, 8], "lr": 0.05})
+    batches = [_cells(_minibatch(s, 50), cfg) for s in (5, 6)]
+    straight = _model(1, cfg.hidden)
+    update = Update(straight, cfg)
+    for cells in batches:
+        update.step(cells)
+    first = _model(1, cfg.hidden)
+    before = Update(first, cfg)
+    before.step(batches[0])
+    second = _model(1, cfg.hidden)
+    second.load_state_dict(first.state_dict())
+    after = Update(second, cfg)
+    after.load_state_dict({k: v.clone() for k, v in before.state_dict().items()})
+    after.step(batches[1])
+    for p, q in zip(straight.parameters(), second.parameters(), strict=True):
+        assert torch.equal(p, q)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    n=st.integers(2, 80),
+    seed=st.integers(0, 10**6),
+    ent=st.floats(0.0, 1.0),
+    clip=st.floats(0.01, 1.0),
+)
+def test_loss_gradient_matches_autograd_on_any_minibatch(
+    n: int, seed: int, ent: float, clip: float
+) -> None:
+    cfg = TrainConfig.model_validate({"hidden": [8], "ent_coef": ent, "clip": clip})
+    b = _minibatch(seed, n)
+    model = _model(seed % 97, cfg.hidden)
+    logits, values = model(b["x"])
+    logits.retain_grad()
+    values.retain_grad()
+    # the reference loss on the same logits: per sample, gathered from the distinct states
+    logp_all = torch.log_softmax(logits[b["rows"]], dim=1)
+    logp = logp_all.gather(1, b["actions"][:, None]).squeeze(1)
+    ratio = (logp - b["old"]).exp()
+    adv = b["adv"]
+    loss = (
+        -torch.min(ratio * adv, ratio.clamp(1 - clip, 1 + clip) * adv).mean()
+        - ent * (-(logp_all.exp() * logp_all).sum(dim=1).mean())
+        + 0.5 * ((values[b["rows"]] - b["ret"]) ** 2).mean()
+    )
+    loss.backward()
+    update = Update(_model(0, cfg.hidden), cfg)
+    d_logits, d_values = update.loss_gradient(logits.detach(), values.detach(), _cells(b, cfg))
+    open_ = ~MASKED
+    assert logits.grad is not None and values.grad is not None
+    torch.testing.assert_close(d_logits[:, open_], logits.grad[:, open_], rtol=1e-4, atol=1e-6)
+    torch.testing.assert_close(d_values, values.grad, rtol=1e-4, atol=1e-6)
+    assert math.isfinite(float(d_logits.abs().sum()))
