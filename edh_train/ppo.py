@@ -143,7 +143,7 @@ class Trainer:
             if self.per_sample
             else torch.arange(n_train)
         ).to(self.device)
-        self.rm_table = torch.zeros_like(self.base["train"][self.table_rows])
+        self._rm_table: torch.Tensor | None = torch.zeros_like(self.base["train"][self.table_rows])
 
     # ---- reward model -------------------------------------------------------------------------
 
@@ -243,13 +243,23 @@ class Trainer:
         self.rm_loss = float(loss.detach())
         self.refresh_rm_table()
 
-    @torch.no_grad()
     def refresh_rm_table(self) -> None:
-        """R_psi for every (train scenario, unmasked action) of ``table_rows`` (0 for the masked
-        actions, which no policy takes): the rollout reads rewards
-        from this table (all train rows), or only the diagnostics do (``per_sample``)."""
+        """Mark ``rm_table`` out of date: the reward model changed (it is recomputed when read,
+        so the many updates of a gated warm-up cost no table each)."""
         if self.rm is not None:
-            self.rm_table = self.rm.table(self.x["train"][self.table_rows], self.open_actions)
+            self._rm_table = None
+
+    @property
+    @torch.no_grad()
+    def rm_table(self) -> torch.Tensor:
+        """R_psi for every (train scenario, unmasked action) of ``table_rows`` (0 for the masked
+        actions, which no policy takes), float32 [rows, actions]: the rollout reads rewards from
+        it (all train rows), or only the diagnostics do (``per_sample``). Zero until the reward
+        model's first update."""
+        if self._rm_table is None:
+            assert self.rm is not None
+            self._rm_table = self.rm.table(self.x["train"][self.table_rows], self.open_actions)
+        return self._rm_table
 
     # ---- one PPO iteration --------------------------------------------------------------------
 

@@ -422,6 +422,9 @@ def reproduce(
                     "preferences": str(preferences(raters, seed)) if raters else None,
                 }
             )
+    # the longest runs first (Full RLHF adds the reward model), so the pool's last, lone run is
+    # a short one
+    jobs.sort(key=lambda job: job["config"]["mode"] == "direct")
     run_jobs(jobs, backend, address)
 
     def summary(c: Condition) -> dict[str, Any]:
