@@ -92,7 +92,6 @@ class Cells:
         ]
 
 
-@torch.no_grad()
 def diagnostics(steps: list[tuple[torch.Tensor, torch.Tensor, Cells]], clip: float) -> torch.Tensor:
     """The STATS float32 [S, 5] of S gradient steps, each (logits [R, A], values [R], cells)
     as :meth:`Update.step` saw them: the losses, entropy, k3 KL estimate and clip fraction,
@@ -140,6 +139,7 @@ class Update:
         for name, param in model.named_parameters():
             size = param.numel()
             param.data = self.flat[offset : offset + size].view_as(param)  # reads the buffer
+            param.requires_grad_(False)  # its gradient is this class's, not autograd's
             grads[name] = self.grad[offset : offset + size].view_as(param)
             offset += size
         self.grads = grads
@@ -152,7 +152,6 @@ class Update:
 
     # ---- the loss's gradient per cell ---------------------------------------------------------
 
-    @torch.no_grad()
     def loss_gradient(
         self, logits: torch.Tensor, values: torch.Tensor, cells: Cells
     ) -> tuple[torch.Tensor, torch.Tensor]:
@@ -178,7 +177,6 @@ class Update:
 
     # ---- backward, clip, Adam -----------------------------------------------------------------
 
-    @torch.no_grad()
     def backward(
         self, hidden: list[torch.Tensor], d_logits: torch.Tensor, d_values: torch.Tensor
     ) -> None:
@@ -209,7 +207,6 @@ class Update:
         if self.cfg.input_l1 > 0:  # d(c sum |W_1|)/dW_1 = c sign(W_1)
             self.g_weights[0].add_(model.weights[0].detach().sign(), alpha=self.cfg.input_l1)
 
-    @torch.no_grad()
     def step(
         self, cells: Cells, hidden: list[torch.Tensor] | None = None
     ) -> tuple[torch.Tensor, torch.Tensor]:

@@ -80,7 +80,9 @@ class ActorCritic(nn.Module):
             keep.append(h)
         for w, b in zip(self.weights, self.biases, strict=True):
             if self.activation == "tanh":  # tanh(u) = 2 sigmoid(2u) - 1: half torch.tanh's time
-                h = torch.sigmoid(torch.baddbmm(b, h, w, beta=2.0, alpha=2.0)).mul(2.0).sub_(1.0)
+                s = torch.sigmoid(torch.baddbmm(b, h, w, beta=2.0, alpha=2.0))
+                # in place unless autograd records it (it needs sigmoid's own output)
+                h = (s.mul(2.0) if s.requires_grad else s.mul_(2.0)).sub_(1.0)
             else:
                 h = torch.baddbmm(b, h, w).clamp_min_(0.0)
             if keep is not None:

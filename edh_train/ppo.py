@@ -2,7 +2,8 @@
 
 In paper order: the environment (each scenario of the train split is a one-step episode, sampled
 2048 at a time as tensors), the reward model and its warm-up, the rollout with the composite
-reward, GAE, the clipped-surrogate minibatch epochs, evaluation, checkpoints.
+reward, GAE, the minibatch epochs (as weighted (state, action) cells; their clipped-surrogate
+gradient steps are in ``edh_train/gradient.py``), evaluation, checkpoints.
 """
 
 from __future__ import annotations
@@ -151,10 +152,11 @@ class Trainer:
         prefs = self.preferences
         assert prefs is not None
         n_train = self.x["train"].shape[0]
-        self.pref_x = torch.cat([self.x["train"], self.x["test"]])
-        self.step_state = torch.from_numpy(prefs.step_split * n_train + prefs.step_row).to(
-            self.device
-        )
+        # only the states some comparison shows, so a table over them stays small on a large
+        # dataset: step_state indexes pref_x
+        shown = torch.from_numpy(prefs.step_split * n_train + prefs.step_row).to(self.device)
+        states, self.step_state = torch.unique(shown, return_inverse=True)
+        self.pref_x = torch.cat([self.x["train"], self.x["test"]])[states]
         self.step_action = torch.from_numpy(prefs.step_action).to(self.device)
         self.step_sign = torch.from_numpy(prefs.step_sign).to(self.device)
         self.step_pair = torch.from_numpy(prefs.step_pair).to(self.device)
@@ -425,7 +427,8 @@ class Trainer:
         results = {}
         split_logits = {}
         for split in ("train", "test"):
-            logits, _ = self.model(self.x[split])
+            # in blocks of 8192 states, so a large split's activations stay small
+            logits = torch.cat([self.model(x)[0] for x in torch.split(self.x[split], 8192)])
             split_logits[split] = logits
             # the whole split, so the action distribution covers every scenario (as Figure 5)
             results[split] = evaluate_split(logits, self.y[split], self.masked)

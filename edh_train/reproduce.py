@@ -405,7 +405,7 @@ def reproduce(
     def seeds_of(cond: Condition) -> int:
         return few if cond.reading is not DEFAULT else seeds
 
-    jobs = []
+    jobs: list[dict[str, Any]] = []
     for key, cond, raters in cells:
         for seed in range(seeds_of(cond)):
             run = out / "runs" / key / f"seed{seed}"

@@ -110,6 +110,7 @@ def _reference_step(model: ActorCritic, b: dict[str, torch.Tensor], cfg: TrainCo
 CONFIGS = {
     "paper": {},
     "clipping binds": {"clip": 0.05, "max_grad_norm": 1e-3},
+    "norm clip idle": {"max_grad_norm": 1e3},
     "relu, lasso, decay": {"activation": "relu", "input_l1": 0.01, "weight_decay": 0.1},
     "three layers": {"hidden": [8, 7, 5], "ent_coef": 0.5, "vf_coef": 0.3},
 }
@@ -179,6 +180,44 @@ def test_adam_state_round_trips_through_a_checkpoint() -> None:
     after.step(batches[1])
     for p, q in zip(straight.parameters(), second.parameters(), strict=True):
         assert torch.equal(p, q)
+
+
+def test_a_step_reusing_the_rollouts_forward_pass_equals_a_fresh_one() -> None:
+    # The first step of an iteration reuses the rollout's activations: the same step as one that
+    # runs the forward pass itself, for a network of several layers.
+    cfg = TrainConfig.model_validate({"hidden": [16, 8, 4], "lr": 0.05})
+    cells = _cells(_minibatch(7, 60), cfg)
+    fresh, reused = _model(2, cfg.hidden), _model(2, cfg.hidden)
+    Update(fresh, cfg).step(cells)
+    update = Update(reused, cfg)
+    reused(cells.x, keep=(hidden := []))
+    update.step(cells, hidden)
+    for p, q in zip(fresh.parameters(), reused.parameters(), strict=True):
+        assert torch.equal(p, q)
+
+
+def test_diagnostics_of_minibatches_of_different_sizes() -> None:
+    # n_steps not a multiple of the minibatch: the last minibatch is smaller, and the STATS are
+    # taken step by step, each the same as on its own.
+    cfg = TrainConfig.model_validate({"hidden": [8]})
+    model = _model(1, cfg.hidden)
+    steps = []
+    for seed, n in ((1, 40), (2, 7)):
+        b = _minibatch(seed, n)
+        x = b["x"][b["rows"]]  # one row per sample, as the trainer's per-sample cells
+        count = torch.nn.functional.one_hot(b["actions"], ACTIONS).float()
+        expand = (n, ACTIONS)
+        cells = Cells.of(
+            cfg, x, count, b["adv"][:, None].expand(expand), b["old"][:, None].expand(expand),
+            b["ret"][:, None].expand(expand), n,
+        )  # fmt: skip
+        logits, values = model(x)
+        steps.append((logits.detach(), values.detach(), cells))
+    stats = diagnostics(steps, cfg.clip)
+    assert stats.shape == (2, len(STATS))
+    for i, one in enumerate(steps):
+        torch.testing.assert_close(stats[i], diagnostics([one], cfg.clip)[0])
+    assert 0 <= float(stats[1, STATS.index("clipfrac")]) <= 1
 
 
 @settings(max_examples=40, deadline=None)
