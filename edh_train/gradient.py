@@ -22,7 +22,7 @@ from edh_train.config import TrainConfig
 from edh_train.model import ActorCritic
 
 STATS = ("value_loss", "policy_loss", "entropy", "approx_kl", "clipfrac")
-"""The per-step diagnostics :meth:`Update.step` returns, in this order."""
+"""The per-step diagnostics :func:`diagnostics` returns, in this order."""
 
 
 @dataclass(frozen=True)

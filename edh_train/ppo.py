@@ -290,7 +290,6 @@ class Trainer:
             self.update_reward_model()
         return warming and cfg.rm_schedule == "in_loop"  # R_learned waits for the warm-up
 
-    @torch.no_grad()
     def plan(
         self, gated: bool, fit_logits: torch.Tensor | None, fit_values: torch.Tensor | None
     ) -> list[Cells]:
@@ -320,11 +319,12 @@ class Trainer:
             + self.lam * self.explicit["train"][idx, actions]
         )
         if self.rm is not None and not gated:
-            learned = (
-                self.rm(self.x["train"][idx], actions)
-                if self.per_sample
-                else self.rm_table[idx, actions]
-            )
+            with torch.no_grad():  # the reward model's parameters are autograd's
+                learned = (
+                    self.rm(self.x["train"][idx], actions)
+                    if self.per_sample
+                    else self.rm_table[idx, actions]
+                )
             self.stats.update(learned.cpu().numpy())
             z = ((learned - self.stats.mean) / max(self.stats.std, 1e-8)).clamp(
                 -self.clip_learned, self.clip_learned
