@@ -13,7 +13,7 @@ Run alone with ``pytest -m rlhf``; part of the default run.
 | Bradley-Terry labels swapped | test_reward_model_fits_the_preferences, ..._raters_prefer |
 | PPO clip removed | test_clip_bounds_one_update |
 | entropy sign flipped | test_entropy_bonus_keeps_the_policy_open |
-| advantage normalisation removed | test_advantages_are_normalised_per_minibatch |
+| advantage normalisation removed (or its scale wrong) | test_advantages_are_normalised_per_minibatch, test_advantages_have_mean_zero_... |
 | masking removed | test_rollouts_never_sample_a_masked_action |
 | value target wrong | test_critic_learns_the_expected_reward |
 | Gumbel-max sign flipped (rollouts off the policy) | test_rollouts_sample_the_policy_distribution |
@@ -204,6 +204,35 @@ def test_advantages_are_normalised_per_minibatch(data: Dataset) -> None:
     trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0, epochs=1, minibatch=512)
     trainer.iterate()
     assert abs(trainer.last["policy_loss"]) < 1e-5, trainer.last
+
+
+@pytest.mark.parametrize("minibatch", [128, 256])  # one row per sample; the distinct states
+def test_advantages_have_mean_zero_and_std_one_in_every_minibatch(
+    data: Dataset, minibatch: int
+) -> None:
+    # The cells carry each minibatch's advantages normalised over its samples: weighted by the
+    # cells' counts, mean 0 and (unbiased) standard deviation 1 in every minibatch.
+    trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0, minibatch=minibatch)
+    trainer.iterate()  # an untrained policy has no spread; one iteration gives it some
+    with torch.no_grad():
+        logits, values = trainer.model(trainer.x_fit)
+    minibatches = trainer.plan(False, logits, values)
+    n = trainer.config.minibatch
+    assert len(minibatches) == trainer.config.epochs * trainer.config.n_steps // n
+    for cells in minibatches:
+        mean = float((cells.weight * cells.advantage).sum())
+        second = float((cells.weight * cells.advantage**2).sum())
+        assert abs(mean) < 1e-5, mean
+        assert abs(second * n / (n - 1) - 1.0) < 1e-4, second
+
+
+def test_rollouts_draw_every_train_scenario_but_the_validation_slice(data: Dataset) -> None:
+    trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0)
+    drawn: set[int] = set()
+    for _ in range(6):  # 6 x 512 draws from 144 scenarios: each is drawn with probability ~1
+        trainer.iterate()
+        drawn |= set(trainer.recent[0].tolist())
+    assert drawn == set(trainer.fit_rows.tolist())
 
 
 def test_rollouts_never_sample_a_masked_action(data: Dataset) -> None:
