@@ -205,7 +205,7 @@ class Update:
             if i > 0:
                 d_h = torch.bmm(d_pre, model.weights[i].transpose(1, 2))
         if self.cfg.input_l1 > 0:  # d(c sum |W_1|)/dW_1 = c sign(W_1)
-            self.g_weights[0].add_(model.weights[0].detach().sign(), alpha=self.cfg.input_l1)
+            self.g_weights[0].add_(model.weights[0].sign(), alpha=self.cfg.input_l1)
 
     def step(
         self, cells: Cells, hidden: list[torch.Tensor] | None = None

@@ -21,6 +21,14 @@ from torch import nn
 MASK_BIAS = -1e9
 
 
+def tanh_of_double(doubled: torch.Tensor) -> torch.Tensor:
+    """tanh(u) from float32 ``doubled`` = 2u, any shape, as 2 sigmoid(2u) - 1: half the time of
+    ``torch.tanh`` on this CPU. In place where autograd records nothing (it needs the sigmoid's
+    own output)."""
+    s = torch.sigmoid(doubled)
+    return (s.mul(2.0) if s.requires_grad else s.mul_(2.0)).sub_(1.0)
+
+
 def _orthogonal(shape: tuple[int, ...], gain: float, generator: torch.Generator) -> torch.Tensor:
     """An orthogonal [.., in, out] weight (for x @ W), from ``generator``."""
     out = torch.empty(shape)
@@ -79,10 +87,8 @@ class ActorCritic(nn.Module):
         if keep is not None:
             keep.append(h)
         for w, b in zip(self.weights, self.biases, strict=True):
-            if self.activation == "tanh":  # tanh(u) = 2 sigmoid(2u) - 1: half torch.tanh's time
-                s = torch.sigmoid(torch.baddbmm(b, h, w, beta=2.0, alpha=2.0))
-                # in place unless autograd records it (it needs sigmoid's own output)
-                h = (s.mul(2.0) if s.requires_grad else s.mul_(2.0)).sub_(1.0)
+            if self.activation == "tanh":  # baddbmm doubles u: 2 (b + h W)
+                h = tanh_of_double(torch.baddbmm(b, h, w, beta=2.0, alpha=2.0))
             else:
                 h = torch.baddbmm(b, h, w).clamp_min_(0.0)
             if keep is not None:
@@ -128,7 +134,7 @@ class RewardModel(nn.Module):
         for every normalised state [n, f]; 0 in the other columns.
 
         The state's share of the first layer is computed once per state, not once per action,
-        and tanh is 2 sigmoid(2u) - 1, as in :meth:`ActorCritic.forward`.
+        and tanh is :func:`tanh_of_double`, as in :meth:`ActorCritic.forward`.
         """
         first, *rest = (m for m in self.net if isinstance(m, nn.Linear))
         n, f = x.shape
@@ -137,8 +143,7 @@ class RewardModel(nn.Module):
         state = torch.addmm(first.bias, x, first.weight[:, :f].T)  # [n, h]
         h = (state[:, None, :] + first.weight[:, f + columns].T[None]).flatten(0, 1)
         for linear in rest:
-            h = torch.sigmoid(h.mul_(2.0)).mul_(2.0).sub_(1.0)
-            h = torch.addmm(linear.bias, h, linear.weight.T)
+            h = torch.addmm(linear.bias, tanh_of_double(h.mul_(2.0)), linear.weight.T)
         table = x.new_zeros(n, self.n_actions)
         table[:, columns] = h.view(n, len(columns))
         return table
