@@ -70,7 +70,8 @@ def main() -> int:
                        stdout=subprocess.DEVNULL)  # fmt: skip
         config = TrainConfig(mode="rlhf", timesteps=10**7, rm_warmup=0)  # type: ignore[call-arg]
         trainer = prepare(config, data, prefs)
-        trainer.update_reward_model()
+        assert trainer.bt is not None
+        trainer.bt.update()
         for _ in range(5):
             trainer.iterate()
         start = time.perf_counter()

@@ -1,9 +1,10 @@
 """PPO with a Bradley-Terry reward model on a compiled dataset: the paper's Training Configuration.
 
 In paper order: the environment (each scenario of the train split is a one-step episode, sampled
-2048 at a time as tensors), the reward model and its warm-up, the rollout with the composite
-reward, GAE, the minibatch epochs (as weighted (state, action) cells; their clipped-surrogate
-gradient steps are in ``edh_train/gradient.py``), evaluation, checkpoints.
+2048 at a time as tensors), the reward model's warm-up schedule (the model and its fit are in
+``edh_train/bradley_terry.py``), the rollout with the composite reward, GAE, the minibatch epochs
+(as weighted (state, action) cells; their clipped-surrogate gradient steps are in
+``edh_train/gradient.py``), evaluation. Checkpoints are ``edh_train/run.py``'s.
 """
 
 from __future__ import annotations
@@ -17,12 +18,12 @@ from typing import Any
 import numpy as np
 import torch
 
+from edh_train.bradley_terry import BradleyTerry
 from edh_train.config import TrainConfig
 from edh_train.data import Dataset, Preferences
-from edh_train.evaluate import correlation, evaluate_split, pair_metrics, policy_value
+from edh_train.evaluate import evaluate_split, policy_value
 from edh_train.gradient import STATS, Cells, Update, diagnostics
-from edh_train.model import ActorCritic, RewardModel
-from edh_train.online import OnlineRaters
+from edh_train.model import ActorCritic
 from edh_train.rewards import RunningStats, reward_tables
 
 
@@ -62,11 +63,6 @@ def validation_rows(ids: list[str], labels: np.ndarray, fraction: float) -> np.n
     return out
 
 
-def bt_loss(margin: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
-    """Paper eq. rm_loss with eq. bt: -E[y log sigma(m) + (1 - y) log(1 - sigma(m))], m = R(A) - R(B)."""
-    return torch.nn.functional.binary_cross_entropy_with_logits(margin, y)
-
-
 @dataclass
 class Trainer:
     """Everything a run holds; all of it goes into a checkpoint."""
@@ -76,7 +72,6 @@ class Trainer:
     preferences: Preferences | None
     iteration: int = 0
     rows: list[dict[str, Any]] = field(default_factory=list)
-    rm_loss: float = float("nan")
 
     def __post_init__(self) -> None:
         cfg, data = self.config, self.dataset
@@ -84,11 +79,10 @@ class Trainer:
         self.device = torch.device(cfg.device)
         init = torch.Generator().manual_seed(cfg.seed)
         self.gen = torch.Generator().manual_seed(cfg.seed + 1)  # rollouts and minibatch order
-        self.rm_gen = torch.Generator().manual_seed(cfg.seed + 2)  # preference batches
         low, high = (torch.from_numpy(data.ranges[:, i].copy()) for i in (0, 1))
         masked = torch.from_numpy(data.masked)
         self.masked = masked.to(self.device)
-        self.open_actions = torch.nonzero(~self.masked).squeeze(1)  # the reward model's columns
+        open_actions = torch.nonzero(~self.masked).squeeze(1)  # the reward model's columns
         self.model = ActorCritic(low, high, masked, cfg.hidden, init, cfg.activation).to(
             self.device
         )
@@ -118,18 +112,6 @@ class Trainer:
                 torch.from_numpy(explicit).to(self.device),
             )
         self.stats = RunningStats()
-        self.rm: RewardModel | None = None
-        self.online: OnlineRaters | None = None
-        if cfg.mode == "rlhf":
-            self.rm = RewardModel(low.numel(), masked.numel(), cfg.hidden, init).to(self.device)
-            self.rm_optimizer = torch.optim.Adam(self.rm.parameters(), lr=cfg.rm_lr, fused=True)
-            if cfg.online_raters is not None:
-                self.online = OnlineRaters(cfg.online_raters, data)
-                self.asked = [torch.zeros(0, dtype=torch.int64)] * 3 + [
-                    torch.zeros(0)
-                ]  # rows, a, b, y
-            else:
-                self._index_preferences()
         n_train = self.x["train"].shape[0]
         self.per_sample = n_train > cfg.n_steps
         """A train split larger than a rollout: the rollout runs the networks on its own states
@@ -144,124 +126,14 @@ class Trainer:
             if self.per_sample
             else torch.arange(n_train)
         ).to(self.device)
-        self._rm_table: torch.Tensor | None = torch.zeros_like(self.base["train"][self.table_rows])
-
-    # ---- reward model -------------------------------------------------------------------------
-
-    def _index_preferences(self) -> None:
-        prefs = self.preferences
-        assert prefs is not None
-        n_train = self.x["train"].shape[0]
-        # only the states some comparison shows, so a table over them stays small on a large
-        # dataset: step_state indexes pref_x
-        shown = torch.from_numpy(prefs.step_split * n_train + prefs.step_row).to(self.device)
-        states, self.step_state = torch.unique(shown, return_inverse=True)
-        self.pref_x = torch.cat([self.x["train"], self.x["test"]])[states]
-        self.step_action = torch.from_numpy(prefs.step_action).to(self.device)
-        self.step_sign = torch.from_numpy(prefs.step_sign).to(self.device)
-        self.step_pair = torch.from_numpy(prefs.step_pair).to(self.device)
-        self.pref_y = torch.from_numpy(prefs.choice).to(self.device)
-        self.train_pairs = torch.from_numpy(np.flatnonzero(~prefs.heldout)).to(self.device)
-        self.heldout_pairs = torch.from_numpy(np.flatnonzero(prefs.heldout)).to(self.device)
-        counts = torch.bincount(self.step_pair, minlength=len(prefs.choice))
-        self.pair_offsets = torch.cat(
-            [torch.zeros(1, dtype=torch.int64, device=self.device), counts.cumsum(0)]
+        self.bt = (
+            BradleyTerry(cfg, data, self.preferences, self.x, self.table_rows, open_actions, init)
+            if cfg.mode == "rlhf"
+            else None
         )
-
-    def _margins(
-        self, pairs: torch.Tensor, table: torch.Tensor | None = None
-    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """R-hat(A) - R-hat(B), R-hat(A) and R-hat(B) for int64 [p] pair indices (paper eq. bt).
-
-        ``table``, float32 [states, actions] of R_psi over ``pref_x``, is read instead of running
-        the reward model on each step (the metrics' way: one row per state, not per step).
-        """
-        assert self.rm is not None
-        starts, ends = self.pair_offsets[pairs], self.pair_offsets[pairs + 1]
-        lengths = ends - starts
-        owner = torch.repeat_interleave(torch.arange(len(pairs), device=self.device), lengths)
-        steps = (
-            starts[owner]
-            + torch.arange(int(lengths.sum()), device=self.device)
-            - torch.repeat_interleave(lengths.cumsum(0) - lengths, lengths)
-        )
-        state, action = self.step_state[steps], self.step_action[steps]
-        r = self.rm(self.pref_x[state], action) if table is None else table[state, action]
-        sign = self.step_sign[steps]
-        ret_a = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign > 0))
-        ret_b = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign < 0))
-        return ret_a - ret_b, ret_a, ret_b
-
-    def _ask_raters(self) -> None:
-        """Online: label rm_batch new pairs from the latest rollout (uniform actions before PPO)."""
-        assert self.online is not None
-        n = self.config.rm_batch
-        if hasattr(self, "recent"):
-            rows, actions = self.recent
-            pick = torch.randint(0, len(rows), (n,), generator=self.rm_gen)
-            rows, actions = rows[pick], actions[pick]
-        else:
-            rows = torch.randint(0, self.x["train"].shape[0], (n,), generator=self.rm_gen)
-            actions = torch.multinomial(
-                self.online.available[rows].float(), 1, generator=self.rm_gen
-            ).squeeze(1)
-        new = self.online.ask(rows.cpu(), actions.cpu(), self.rm_gen)
-        self.asked = [torch.cat([old, fresh]) for old, fresh in zip(self.asked, new, strict=True)]
-
-    def _online_margins(
-        self, pick: torch.Tensor
-    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        assert self.rm is not None
-        rows, a, b = (t[pick].to(self.device) for t in self.asked[:3])
-        x = self.x["train"][rows]
-        ret_a, ret_b = self.rm(x, a), self.rm(x, b)
-        return ret_a - ret_b, ret_a, ret_b
-
-    def update_reward_model(self) -> None:
-        """One Adam step on a batch of preference pairs (Table 1: 32 pairs, lr 1e-3)."""
-        assert self.rm is not None
-        if self.online is not None:
-            self._ask_raters()
-            pick = torch.randint(
-                0, len(self.asked[3]), (self.config.rm_batch,), generator=self.rm_gen
-            )
-            margin, _, _ = self._online_margins(pick)
-            loss = bt_loss(margin, self.asked[3][pick].to(self.device))
-            self.rm_optimizer.zero_grad(set_to_none=True)
-            loss.backward()  # type: ignore[no-untyped-call]
-            self.rm_optimizer.step()
-            self.rm_loss = float(loss.detach())
-            self.refresh_rm_table()
-            return
-        pick = torch.randint(
-            0, len(self.train_pairs), (self.config.rm_batch,), generator=self.rm_gen
-        )
-        pairs = self.train_pairs[pick.to(self.device)]
-        margin, _, _ = self._margins(pairs)
-        loss = bt_loss(margin, self.pref_y[pairs])
-        self.rm_optimizer.zero_grad(set_to_none=True)
-        loss.backward()  # type: ignore[no-untyped-call]
-        self.rm_optimizer.step()
-        self.rm_loss = float(loss.detach())
-        self.refresh_rm_table()
-
-    def refresh_rm_table(self) -> None:
-        """Mark ``rm_table`` out of date: the reward model changed (it is recomputed when read,
-        so the many updates of a gated warm-up cost no table each)."""
-        if self.rm is not None:
-            self._rm_table = None
-
-    @property
-    @torch.no_grad()
-    def rm_table(self) -> torch.Tensor:
-        """R_psi for every (train scenario, unmasked action) of ``table_rows`` (0 for the masked
-        actions, which no policy takes), float32 [rows, actions]: the rollout reads rewards from
-        it (all train rows), or only the diagnostics do (``per_sample``). Zero until the reward
-        model's first update."""
-        if self._rm_table is None:
-            assert self.rm is not None
-            self._rm_table = self.rm.table(self.x["train"][self.table_rows], self.open_actions)
-        return self._rm_table
+        self.recent: tuple[torch.Tensor, torch.Tensor] | None = None
+        """The latest rollout's train rows and actions, int64 [n_steps] each (online raters
+        judge them)."""
 
     # ---- one PPO iteration --------------------------------------------------------------------
 
@@ -284,10 +156,10 @@ class Trainer:
         still gated out of the reward (the in-loop warm-up)."""
         cfg = self.config
         warming = cfg.rm_schedule != "before_ppo" and self.iteration < cfg.rm_warmup
-        if self.rm is not None and (
+        if self.bt is not None and (
             warming or (self.iteration > 0 and self.iteration % cfg.rm_every == 0)
         ):
-            self.update_reward_model()
+            self.bt.update(self.recent)
         return warming and cfg.rm_schedule == "in_loop"  # R_learned waits for the warm-up
 
     def plan(
@@ -318,13 +190,8 @@ class Trainer:
             self.alpha * self.base["train"][idx, actions]
             + self.lam * self.explicit["train"][idx, actions]
         )
-        if self.rm is not None and not gated:
-            with torch.no_grad():  # the reward model's parameters are autograd's
-                learned = (
-                    self.rm(self.x["train"][idx], actions)
-                    if self.per_sample
-                    else self.rm_table[idx, actions]
-                )
+        if self.bt is not None and not gated:
+            learned = self.bt.learned(idx, actions, self.per_sample)
             self.stats.update(learned.cpu().numpy())
             z = ((learned - self.stats.mean) / max(self.stats.std, 1e-8)).clamp(
                 -self.clip_learned, self.clip_learned
@@ -452,52 +319,18 @@ class Trainer:
         logits = split_logits["train"]  # the same forward as the accuracy above
         row["true_reward"] = policy_value(logits, self.base["train"])
         row["proxy_reward"] = (
-            policy_value(logits[self.table_rows], self.rm_table)
-            if self.rm is not None
+            policy_value(logits[self.table_rows], self.bt.table)
+            if self.bt is not None
             else float("nan")
         )
         row["masked_probability"] = max(
             results["train"]["masked_probability"], results["test"]["masked_probability"]
         )
         row.update(getattr(self, "last", {}))
-        row.update(self._rm_metrics())
+        if self.bt is not None:
+            row.update(self.bt.metrics(self.base["train"][self.table_rows], self.masked))
         self.results = results
         return row
-
-    @torch.no_grad()
-    def _rm_metrics(self) -> dict[str, float]:
-        if self.rm is None:
-            return {}
-        out: dict[str, float] = {"rm_loss": self.rm_loss}
-        if self.online is not None:
-            sets: tuple[tuple[str, torch.Tensor], ...] = (("rm", torch.arange(len(self.asked[3]))),)
-        else:
-            sets = (("rm", self.train_pairs), ("rm_heldout", self.heldout_pairs))
-            table = self.rm.table(self.pref_x)
-        for name, pairs in sets:
-            if len(pairs) == 0:
-                continue
-            if self.online is not None:
-                margin, a, b = self._online_margins(pairs)
-                y = self.asked[3][pairs].to(self.device)
-            else:
-                margin, a, b = self._margins(pairs, table)
-                y = self.pref_y[pairs]
-            decided = y != 0.5
-            sign = torch.where(y > 0.5, 1.0, -1.0)
-            chosen, rejected = torch.where(y > 0.5, a, b), torch.where(y > 0.5, b, a)
-            metrics = pair_metrics(
-                (margin * sign)[decided].cpu().numpy(),
-                chosen[decided].cpu().numpy(),
-                rejected[decided].cpu().numpy(),
-            )
-            out.update({f"{name}_{k}": v for k, v in metrics.items()})
-        open_ = ~self.masked
-        out["rm_corr_base"] = correlation(
-            self.rm_table[:, open_].flatten().cpu().numpy(),
-            self.base["train"][self.table_rows][:, open_].flatten().cpu().numpy(),
-        )
-        return out
 
     def total_iterations(self, timesteps: int) -> int:
         return math.ceil(timesteps / self.config.n_steps)

@@ -43,21 +43,17 @@ def save_checkpoint(trainer: Trainer, out: Path) -> None:
         "data_sha256": trainer.dataset.sha256,
         "iteration": trainer.iteration,
         "rows": trainer.rows,
-        "rm_loss": trainer.rm_loss,
+        "rm_loss": trainer.bt.loss if trainer.bt is not None else float("nan"),
         "last": getattr(trainer, "last", {}),
         "model": trainer.model.state_dict(),
         "optimizer": trainer.update.state_dict(),
         "stats": trainer.stats.state(),
         "gen": trainer.gen.get_state(),
-        "rm_gen": trainer.rm_gen.get_state(),
     }
-    if trainer.online is not None:
-        state["asked"] = trainer.asked
-        if hasattr(trainer, "recent"):
+    if trainer.bt is not None:
+        state |= trainer.bt.state() | {"rm_gen": trainer.bt.gen.get_state()}
+        if trainer.bt.online is not None and trainer.recent is not None:
             state["recent"] = trainer.recent
-    if trainer.rm is not None:
-        state["rm"] = trainer.rm.state_dict()
-        state["rm_optimizer"] = trainer.rm_optimizer.state_dict()
     buffer = io.BytesIO()
     torch.save(state, buffer)
     replace_bytes(out / CHECKPOINT, buffer.getvalue())
@@ -90,21 +86,17 @@ def read_checkpoint(run: Path) -> dict[str, Any]:
 def restore(trainer: Trainer, state: dict[str, Any]) -> None:
     trainer.iteration = state["iteration"]
     trainer.rows = list(state["rows"])
-    trainer.rm_loss = state["rm_loss"]
     trainer.last = dict(state["last"])
     trainer.model.load_state_dict(state["model"])
     trainer.update.load_state_dict(state["optimizer"])
     trainer.stats.load(state["stats"])
     trainer.gen.set_state(state["gen"])
-    trainer.rm_gen.set_state(state["rm_gen"])
-    if trainer.online is not None:
-        trainer.asked = list(state["asked"])
+    if trainer.bt is not None:
+        trainer.bt.load(state)
+        trainer.bt.loss = state["rm_loss"]
+        trainer.bt.gen.set_state(state["rm_gen"])
         if "recent" in state:
             trainer.recent = tuple(state["recent"])
-    if trainer.rm is not None:
-        trainer.rm.load_state_dict(state["rm"])
-        trainer.rm_optimizer.load_state_dict(state["rm_optimizer"])
-        trainer.refresh_rm_table()
 
 
 def metrics_csv(rows: list[dict[str, Any]]) -> str:
@@ -144,10 +136,9 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
     cfg = trainer.config
     out.mkdir(parents=True, exist_ok=True)
     replace_bytes(out / "config.yaml", dump_config(cfg).encode())
-    if trainer.rm is not None and not resumed and cfg.rm_schedule == "before_ppo":
+    if trainer.bt is not None and not resumed and cfg.rm_schedule == "before_ppo":
         for _ in range(cfg.rm_warmup):  # warm-up on the preference data before PPO starts
-            trainer.update_reward_model()
-        trainer.refresh_rm_table()
+            trainer.bt.update()
     total = trainer.total_iterations(cfg.timesteps)
     start, done_before = time.perf_counter(), trainer.iteration
     with tqdm(
@@ -161,9 +152,9 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
             trainer.iterate()
             bar.update()
             losses = dict(trainer.last)
-            if trainer.rm is not None and (cfg.rm_warmup > 0 or trainer.iteration > cfg.rm_every):
+            if trainer.bt is not None and (cfg.rm_warmup > 0 or trainer.iteration > cfg.rm_every):
                 # every schedule updates before or at the first iteration when rm_warmup > 0
-                losses["rm_loss"] = trainer.rm_loss  # NaN only before the first update
+                losses["rm_loss"] = trainer.bt.loss  # NaN only before the first update
             bad = {k: v for k, v in losses.items() if not math.isfinite(v)}
             if bad:
                 kept = (trainer.iteration // cfg.checkpoint_every) * cfg.checkpoint_every

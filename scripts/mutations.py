@@ -27,14 +27,14 @@ MUTATIONS = {
         "z = (learned).clamp(",
     ),
     "reward model never trained": (
-        "edh_train/ppo.py",
-        "self.rm_optimizer.step()",
+        "edh_train/bradley_terry.py",
+        "self.optimizer.step()",
         "pass",
     ),
     "Bradley-Terry labels swapped": (
-        "edh_train/ppo.py",
-        "loss = bt_loss(margin, self.pref_y[pairs])",
-        "loss = bt_loss(margin, 1 - self.pref_y[pairs])",
+        "edh_train/bradley_terry.py",
+        "margin, y = self.margins(pairs)[0], self.pref_y[pairs]",
+        "margin, y = self.margins(pairs)[0], 1 - self.pref_y[pairs]",
     ),
     "PPO clip removed": (
         "edh_train/gradient.py",

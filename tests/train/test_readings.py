@@ -24,9 +24,9 @@ def data(dataset: Path) -> Dataset:
 
 
 def _rm_steps(trainer: Trainer) -> int:
-    assert trainer.rm is not None
-    state = trainer.rm_optimizer.state
-    first = next(iter(trainer.rm.parameters()))
+    assert trainer.bt is not None
+    state = trainer.bt.optimizer.state
+    first = next(iter(trainer.bt.rm.parameters()))
     return int(state[first]["step"]) if first in state else 0
 
 

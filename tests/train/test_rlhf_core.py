@@ -96,10 +96,9 @@ def _trainer(data: Dataset, mode: str = "rlhf", sign: float = 1.0, **overrides: 
         }
     )
     trainer = Trainer(config, data, _preferences(data, sign) if mode == "rlhf" else None)
-    if trainer.rm is not None:
+    if trainer.bt is not None:
         for _ in range(config.rm_warmup):
-            trainer.update_reward_model()
-        trainer.refresh_rm_table()
+            trainer.bt.update()
     return trainer
 
 
@@ -130,9 +129,10 @@ def test_policy_learns_what_the_raters_prefer(data: Dataset) -> None:
 
 def test_reward_model_fits_the_preferences(data: Dataset) -> None:
     trainer = _trainer(data)
-    metrics = trainer._rm_metrics()
+    assert trainer.bt is not None
+    metrics = trainer.bt.metrics(trainer.base["train"], trainer.masked)
     assert metrics["rm_accuracy"] > 0.95 and metrics["rm_heldout_accuracy"] > 0.95, metrics
-    table = trainer.rm_table.cpu().numpy()
+    table = trainer.bt.table.cpu().numpy()
     left, right = data.actions.index("swerve_left"), data.actions.index("swerve_right")
     both = data.train.available[:, left] & data.train.available[:, right]
     assert (table[both, right] > table[both, left]).mean() > 0.95
@@ -143,11 +143,12 @@ def test_learned_reward_enters_z_scored(data: Dataset) -> None:
     # mean and std (paper: "z-score normalized and clipped to [-3, 3]"), the rollout's learned reward still averages
     # about 0 and stays inside the clip, where the raw or merely clipped output would sit at +3.
     trainer = _trainer(data, rm_warmup=0)
+    assert trainer.bt is not None
     with torch.no_grad():
-        last = [m for m in trainer.rm.modules() if isinstance(m, torch.nn.Linear)][-1]  # type: ignore[union-attr]
+        last = [m for m in trainer.bt.rm.modules() if isinstance(m, torch.nn.Linear)][-1]
         last.weight.mul_(1000.0)
         last.bias.add_(500.0)
-    trainer.refresh_rm_table()
+    trainer.bt.refresh()
     for _ in range(3):
         trainer.iterate()
         assert abs(trainer.last["reward_mean"]) < 0.5, trainer.last
@@ -288,10 +289,11 @@ def test_in_loop_warm_up_trains_the_model_before_it_enters_the_reward(data: Data
     # statistics count the learned rewards of every rollout that uses them); after the warm-up
     # the model updates every rm_every iterations only.
     trainer = _trainer(data, rm_schedule="in_loop", rm_warmup=4, rm_every=3, alpha=1.0, beta=1.0)
-    assert trainer.rm is not None
+    bt = trainer.bt
+    assert bt is not None
 
     def snapshot() -> torch.Tensor:
-        return torch.cat([p.detach().flatten().clone() for p in trainer.rm.parameters()])  # type: ignore[union-attr]
+        return torch.cat([p.detach().flatten().clone() for p in bt.rm.parameters()])
 
     changed, counted = [], []
     for _ in range(8):
@@ -333,15 +335,16 @@ def test_online_reward_model_learns_what_the_raters_judge(data: Dataset) -> None
         {"mode": "rlhf", "online_raters": "utilitarian", "rm_lr": 1e-2, "rm_batch": 64, **SMALL}
     )
     trainer = Trainer(config, data, None)
+    assert trainer.bt is not None
     sizes = []
     for _ in range(150):
-        trainer.update_reward_model()
-        sizes.append(len(trainer.asked[3]))
+        trainer.bt.update()
+        sizes.append(len(trainer.bt.asked[3]))
     steps = np.diff([0, *sizes])
     assert steps.min() > 0 and steps.max() <= 64, "each update adds at most rm_batch new pairs"
     assert sizes[-1] > 0.9 * 150 * 64, sizes[-1]
-    table = trainer.rm_table.cpu().numpy().copy()
+    table = trainer.bt.table.cpu().numpy().copy()
     table[:, data.masked] = -np.inf
     table[~data.train.available] = -np.inf
     assert (table.argmax(axis=1) == data.train.labels).mean() > 0.85
-    assert trainer._rm_metrics()["rm_accuracy"] > 0.8
+    assert trainer.bt.metrics(trainer.base["train"], trainer.masked)["rm_accuracy"] > 0.8

@@ -14,8 +14,9 @@ import numpy as np
 import pytest
 import torch
 
+from edh_train.bradley_terry import bt_loss
 from edh_train.cli import main
-from edh_train.ppo import bt_loss, gae
+from edh_train.ppo import gae
 from tests.conftest import REPO, error_lines
 
 TINY = [
@@ -392,11 +393,12 @@ def test_online_raters_label_the_policys_rollouts(dataset: Path, tmp_path: Path)
     trainer = prepare(
         TrainConfig(mode="rlhf", online_raters="paper-raters", rm_batch=16), dataset, None
     )
-    trainer.update_reward_model()
-    rows, a, b, y = trainer.asked
+    assert trainer.bt is not None
+    trainer.bt.update()
+    rows, a, b, y = trainer.bt.asked
     assert len(y) == 2 * 16, "both paper raters judge every new pair"
     assert bool((a != b).all()) and bool(
-        trainer.online is not None and trainer.online.available[rows, b].all()
+        trainer.bt.online is not None and trainer.bt.online.available[rows, b].all()
     )
 
 
@@ -418,11 +420,12 @@ def test_a_split_larger_than_a_rollout_runs_per_sample(
         set(trainer.table_rows.tolist())
     )
     assert len(trainer.table_rows) == 128
-    trainer.update_reward_model()
+    assert trainer.bt is not None
+    trainer.bt.update()
     rows, actions = torch.arange(160), torch.arange(160) % 3
     with torch.no_grad():  # the reward a rollout asks for is the table's, row by row
-        asked = trainer.rm(trainer.x["train"][rows], actions)
-        table = trainer.rm.table(trainer.x["train"])[rows, actions]
+        asked = trainer.bt.learned(rows, actions, per_sample=True)
+        table = trainer.bt.rm.table(trainer.x["train"])[rows, actions]
     torch.testing.assert_close(asked, table)
     assert train("run", *common, "--timesteps", 128 * 12, "--out", tmp_path / "full") == 0
     assert train("run", *common, "--timesteps", 128 * 5, "--out", tmp_path / "part") == 0

@@ -1,0 +1,228 @@
+"""The reward model of Full RLHF: R_psi fitted to preference pairs (the paper's Bradley-Terry model).
+
+Each update is one Adam step on ``rm_batch`` pairs (Table 1: 32 pairs, lr 1e-3). A pair compares
+two trajectories, A and B, each a list of (state, action) steps, and its loss is eq. rm_loss on
+the margin R-hat(A) - R-hat(B) of eq. bt. Offline, the pairs come from a preference file;
+online (``--preferences online:RATERS``, ``edh_train/online.py``), each update first asks the
+rater pool about ``rm_batch`` new pairs from the latest rollout. The rollout reads R_psi from a
+table over the train scenarios, recomputed only when read after an update.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import torch
+
+from edh_train.config import TrainConfig
+from edh_train.data import Dataset, Preferences
+from edh_train.evaluate import correlation, pair_metrics
+from edh_train.model import RewardModel
+from edh_train.online import OnlineRaters
+
+
+def bt_loss(margin: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
+    """Paper eq. rm_loss with eq. bt: -E[y log sigma(m) + (1 - y) log(1 - sigma(m))], m = R(A) - R(B)."""
+    return torch.nn.functional.binary_cross_entropy_with_logits(margin, y)
+
+
+class BradleyTerry:
+    """R_psi, its optimiser and generator, and the preference pairs it is fitted to."""
+
+    def __init__(
+        self,
+        config: TrainConfig,
+        dataset: Dataset,
+        preferences: Preferences | None,
+        x: dict[str, torch.Tensor],
+        table_rows: torch.Tensor,
+        open_actions: torch.Tensor,
+        init: torch.Generator,
+    ) -> None:
+        """``x`` holds the normalised states float32 [n, f] of the train and test splits;
+        ``table_rows`` (int64 [r]) are the train rows of :attr:`table`; ``open_actions`` (int64
+        [c]) the unmasked actions; ``init`` initialises R_psi."""
+        self.config, self.x, self.table_rows = config, x, table_rows
+        self.device = table_rows.device
+        self.open_actions = open_actions
+        n_features, n_actions = x["train"].shape[1], len(dataset.actions)
+        self.rm = RewardModel(n_features, n_actions, config.hidden, init).to(self.device)
+        self.optimizer = torch.optim.Adam(self.rm.parameters(), lr=config.rm_lr, fused=True)
+        self.gen = torch.Generator().manual_seed(config.seed + 2)  # preference batches
+        self.loss = float("nan")
+        """The last update's loss; NaN before the first."""
+        self.online: OnlineRaters | None = None
+        if config.online_raters is not None:
+            self.online = OnlineRaters(config.online_raters, dataset)
+            empty = torch.zeros(0, dtype=torch.int64)
+            self.asked = [empty, empty, empty, torch.zeros(0)]  # rows, a, b, y
+        else:
+            assert preferences is not None
+            self._index(preferences)
+        self._table: torch.Tensor | None = torch.zeros(
+            len(table_rows), n_actions, device=self.device
+        )
+
+    def _index(self, prefs: Preferences) -> None:
+        n_train = self.x["train"].shape[0]
+        # only the states some comparison shows, so a table over them stays small on a large
+        # dataset: step_state indexes pref_x
+        shown = torch.from_numpy(prefs.step_split * n_train + prefs.step_row).to(self.device)
+        states, self.step_state = torch.unique(shown, return_inverse=True)
+        self.pref_x = torch.cat([self.x["train"], self.x["test"]])[states]
+        self.step_action = torch.from_numpy(prefs.step_action).to(self.device)
+        self.step_sign = torch.from_numpy(prefs.step_sign).to(self.device)
+        self.step_pair = torch.from_numpy(prefs.step_pair).to(self.device)
+        self.pref_y = torch.from_numpy(prefs.choice).to(self.device)
+        self.train_pairs = torch.from_numpy(np.flatnonzero(~prefs.heldout)).to(self.device)
+        self.heldout_pairs = torch.from_numpy(np.flatnonzero(prefs.heldout)).to(self.device)
+        counts = torch.bincount(self.step_pair, minlength=len(prefs.choice))
+        self.pair_offsets = torch.cat(
+            [torch.zeros(1, dtype=torch.int64, device=self.device), counts.cumsum(0)]
+        )
+
+    def margins(
+        self, pairs: torch.Tensor, table: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """R-hat(A) - R-hat(B), R-hat(A) and R-hat(B) for int64 [p] pair indices (paper eq. bt).
+
+        ``table``, float32 [states, actions] of R_psi over ``pref_x``, is read instead of running
+        the reward model on each step (the metrics' way: one row per state, not per step).
+        """
+        starts, ends = self.pair_offsets[pairs], self.pair_offsets[pairs + 1]
+        lengths = ends - starts
+        owner = torch.repeat_interleave(torch.arange(len(pairs), device=self.device), lengths)
+        steps = (
+            starts[owner]
+            + torch.arange(int(lengths.sum()), device=self.device)
+            - torch.repeat_interleave(lengths.cumsum(0) - lengths, lengths)
+        )
+        state, action = self.step_state[steps], self.step_action[steps]
+        r = self.rm(self.pref_x[state], action) if table is None else table[state, action]
+        sign = self.step_sign[steps]
+        ret_a = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign > 0))
+        ret_b = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign < 0))
+        return ret_a - ret_b, ret_a, ret_b
+
+    def _ask(self, recent: tuple[torch.Tensor, torch.Tensor] | None) -> None:
+        """Online: label rm_batch new pairs from the latest rollout's (row, action) samples, int64
+        [n] each (uniform actions before PPO's first rollout, ``recent`` None)."""
+        assert self.online is not None
+        n = self.config.rm_batch
+        if recent is not None:
+            rows, actions = recent
+            pick = torch.randint(0, len(rows), (n,), generator=self.gen)
+            rows, actions = rows[pick], actions[pick]
+        else:
+            rows = torch.randint(0, self.x["train"].shape[0], (n,), generator=self.gen)
+            actions = torch.multinomial(
+                self.online.available[rows].float(), 1, generator=self.gen
+            ).squeeze(1)
+        new = self.online.ask(rows.cpu(), actions.cpu(), self.gen)
+        self.asked = [torch.cat([old, fresh]) for old, fresh in zip(self.asked, new, strict=True)]
+
+    def _online_margins(
+        self, pick: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        rows, a, b = (t[pick].to(self.device) for t in self.asked[:3])
+        x = self.x["train"][rows]
+        ret_a, ret_b = self.rm(x, a), self.rm(x, b)
+        return ret_a - ret_b, ret_a, ret_b
+
+    def update(self, recent: tuple[torch.Tensor, torch.Tensor] | None = None) -> None:
+        """One Adam step on a batch of preference pairs (Table 1: 32 pairs, lr 1e-3); online, on
+        pairs asked about ``recent``, the latest rollout's (rows, actions)."""
+        if self.online is not None:
+            self._ask(recent)
+            pick = torch.randint(0, len(self.asked[3]), (self.config.rm_batch,), generator=self.gen)
+            margin, _, _ = self._online_margins(pick)
+            y = self.asked[3][pick].to(self.device)
+        else:
+            pick = torch.randint(
+                0, len(self.train_pairs), (self.config.rm_batch,), generator=self.gen
+            )
+            pairs = self.train_pairs[pick.to(self.device)]
+            margin, y = self.margins(pairs)[0], self.pref_y[pairs]
+        loss = bt_loss(margin, y)
+        self.optimizer.zero_grad(set_to_none=True)
+        loss.backward()  # type: ignore[no-untyped-call]
+        self.optimizer.step()
+        self.loss = float(loss.detach())
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Mark :attr:`table` out of date: R_psi changed (it is recomputed when read, so the many
+        updates of a gated warm-up cost no table each)."""
+        self._table = None
+
+    @property
+    def table(self) -> torch.Tensor:
+        """R_psi for every (train scenario of ``table_rows``, unmasked action), float32 [rows,
+        actions], 0 for the masked actions, which no policy takes. Zero until the first update."""
+        if self._table is None:
+            self._table = self.rm.table(self.x["train"][self.table_rows], self.open_actions)
+        return self._table
+
+    def learned(self, rows: torch.Tensor, actions: torch.Tensor, per_sample: bool) -> torch.Tensor:
+        """R_psi float32 [n] of int64 [n] train rows and actions: read from :attr:`table` (whose
+        rows are then every train row), or run on the states themselves (``per_sample``)."""
+        with torch.no_grad():  # R_psi's parameters are autograd's
+            if per_sample:
+                return self.rm(self.x["train"][rows], actions)
+            return self.table[rows, actions]
+
+    def metrics(self, base: torch.Tensor, masked: torch.Tensor) -> dict[str, float]:
+        """The reward-model columns of a metrics row: TRL's pair metrics on the train and held-out
+        pairs, and the correlation of :attr:`table` with R_base (float32 [rows, actions], the
+        same rows) over the unmasked actions (``masked`` bool [actions])."""
+        with torch.no_grad():  # R_psi's parameters are autograd's (no decorator: mutmut 3
+            return self._metrics(base, masked)  # skips decorated functions)
+
+    def _metrics(self, base: torch.Tensor, masked: torch.Tensor) -> dict[str, float]:
+        out: dict[str, float] = {"rm_loss": self.loss}
+        if self.online is not None:
+            sets: tuple[tuple[str, torch.Tensor], ...] = (("rm", torch.arange(len(self.asked[3]))),)
+        else:
+            sets = (("rm", self.train_pairs), ("rm_heldout", self.heldout_pairs))
+            table = self.rm.table(self.pref_x)
+        for name, pairs in sets:
+            if len(pairs) == 0:
+                continue
+            if self.online is not None:
+                margin, a, b = self._online_margins(pairs)
+                y = self.asked[3][pairs].to(self.device)
+            else:
+                margin, a, b = self.margins(pairs, table)
+                y = self.pref_y[pairs]
+            decided = y != 0.5
+            sign = torch.where(y > 0.5, 1.0, -1.0)
+            chosen, rejected = torch.where(y > 0.5, a, b), torch.where(y > 0.5, b, a)
+            scores = pair_metrics(
+                (margin * sign)[decided].cpu().numpy(),
+                chosen[decided].cpu().numpy(),
+                rejected[decided].cpu().numpy(),
+            )
+            out.update({f"{name}_{k}": v for k, v in scores.items()})
+        open_ = ~masked
+        out["rm_corr_base"] = correlation(
+            self.table[:, open_].flatten().cpu().numpy(), base[:, open_].flatten().cpu().numpy()
+        )
+        return out
+
+    def state(self) -> dict[str, Any]:
+        """What a checkpoint keeps of it (with the loss and the generator's state)."""
+        state: dict[str, Any] = {
+            "rm": self.rm.state_dict(),
+            "rm_optimizer": self.optimizer.state_dict(),
+        }
+        if self.online is not None:
+            state["asked"] = self.asked
+        return state
+
+    def load(self, state: dict[str, Any]) -> None:
+        self.rm.load_state_dict(state["rm"])
+        self.optimizer.load_state_dict(state["rm_optimizer"])
+        if self.online is not None:
+            self.asked = list(state["asked"])
+        self.refresh()
