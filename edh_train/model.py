@@ -95,6 +95,20 @@ class ActorCritic(nn.Module):
                 keep.append(h)
         return self.head(h)
 
+    def policy_logits(self, x: torch.Tensor) -> torch.Tensor:
+        """The masked logits float32 [b, actions] of pi_theta alone, for normalised states [b, f]:
+        the policy's tower without the critic's (half of :meth:`forward`'s work, for
+        evaluation). The same logits as :meth:`forward` to float rounding (bit for bit at the
+        shipped dataset's shapes on this project's machine; MKL may pick other kernels for a
+        single matrix than for a batch of two at other shapes)."""
+        h = x
+        for w, b in zip(self.weights, self.biases, strict=True):
+            if self.activation == "tanh":
+                h = tanh_of_double(torch.addmm(b[0], h, w[0], beta=2.0, alpha=2.0))
+            else:
+                h = torch.addmm(b[0], h, w[0]).clamp_min_(0.0)
+        return torch.mm(self.pi_head.T, h.T).T + (self.pi_bias + self.mask)
+
     def head(self, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Logits [b, actions] and values [b] from the last activations float32 [2, b, h]."""
         # (W^T h^T)^T: MKL takes this skinny product at twice the speed of h W on this layout

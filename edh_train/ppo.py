@@ -294,8 +294,10 @@ class Trainer:
         results = {}
         split_logits = {}
         for split in ("train", "test"):
-            # in blocks of 8192 states, so a large split's activations stay small
-            logits = torch.cat([self.model(x)[0] for x in torch.split(self.x[split], 8192)])
+            # the policy's tower alone, in blocks of 8192 states, so a large split's activations
+            # stay small
+            blocks = torch.split(self.x[split], 8192)
+            logits = torch.cat([self.model.policy_logits(x) for x in blocks])
             split_logits[split] = logits
             # the whole split, so the action distribution covers every scenario (as Figure 5)
             results[split] = evaluate_split(logits, self.y[split], self.masked)

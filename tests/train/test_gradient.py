@@ -254,3 +254,18 @@ def test_loss_gradient_matches_autograd_on_any_minibatch(
     torch.testing.assert_close(d_logits[:, open_], logits.grad[:, open_], rtol=1e-4, atol=1e-6)
     torch.testing.assert_close(d_values, values.grad, rtol=1e-4, atol=1e-6)
     assert math.isfinite(float(d_logits.abs().sum()))
+
+
+@pytest.mark.parametrize(
+    ("hidden", "activation", "rows"),
+    [([256, 128], "tanh", 160), ([256, 128], "tanh", 8192), ([16, 8, 4], "relu", 7)],
+)
+def test_the_policys_tower_alone_gives_the_forward_passs_logits(
+    hidden: list[int], activation: str, rows: int
+) -> None:
+    # Evaluation runs the policy's tower without the critic's: the same logits to float
+    # rounding (a single matrix product may take another MKL kernel than a batch of two).
+    model = _model(4, hidden, activation)
+    x = torch.rand(rows, FEATURES, generator=torch.Generator().manual_seed(rows)) * 2 - 1
+    with torch.no_grad():
+        torch.testing.assert_close(model.policy_logits(x), model(x)[0], rtol=1e-5, atol=1e-5)
