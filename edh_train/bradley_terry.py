@@ -48,7 +48,12 @@ class BradleyTerry:
         self.open_actions = open_actions
         n_features, n_actions = x["train"].shape[1], len(dataset.actions)
         self.rm = RewardModel(n_features, n_actions, config.hidden, init).to(self.device)
-        self.optimizer = torch.optim.Adam(self.rm.parameters(), lr=config.rm_lr, fused=True)
+        self.params: list[torch.Tensor] = list(self.rm.parameters())
+        # Adam's moments and step count (the state torch.optim.Adam keeps; without the class,
+        # whose first use imports torch._dynamo: 1.5 s per process on this CPU)
+        self.exp_avg = [torch.zeros_like(p) for p in self.params]
+        self.exp_avg_sq = [torch.zeros_like(p) for p in self.params]
+        self.steps = torch.zeros((), device=self.device)
         self.gen = torch.Generator().manual_seed(config.seed + 2)  # preference batches
         self.loss = float("nan")
         """The last update's loss; NaN before the first."""
@@ -145,9 +150,26 @@ class BradleyTerry:
             pairs = self.train_pairs[pick.to(self.device)]
             margin, y = self.margins(pairs)[0], self.pref_y[pairs]
         loss = bt_loss(margin, y)
-        self.optimizer.zero_grad(set_to_none=True)
-        loss.backward()  # type: ignore[no-untyped-call]
-        self.optimizer.step()
+        grads = list(torch.autograd.grad(loss, self.params))
+        self.steps += 1
+        with torch.no_grad():  # Adam (Kingma and Ba 2015), torch.optim.Adam(fused=True)'s kernel
+            torch._fused_adam_(
+                self.params,
+                grads,
+                self.exp_avg,
+                self.exp_avg_sq,
+                [],
+                [self.steps] * len(self.params),
+                lr=self.config.rm_lr,
+                beta1=0.9,
+                beta2=0.999,
+                weight_decay=0.0,
+                eps=1e-8,
+                amsgrad=False,
+                maximize=False,
+                grad_scale=None,
+                found_inf=None,
+            )
         self.loss = float(loss.detach())
         self.refresh()
 
@@ -214,7 +236,11 @@ class BradleyTerry:
         """What a checkpoint keeps of it (with the loss and the generator's state)."""
         state: dict[str, Any] = {
             "rm": self.rm.state_dict(),
-            "rm_optimizer": self.optimizer.state_dict(),
+            "rm_adam": {
+                "exp_avg": self.exp_avg,
+                "exp_avg_sq": self.exp_avg_sq,
+                "steps": self.steps,
+            },
         }
         if self.online is not None:
             state["asked"] = self.asked
@@ -222,7 +248,12 @@ class BradleyTerry:
 
     def load(self, state: dict[str, Any]) -> None:
         self.rm.load_state_dict(state["rm"])
-        self.optimizer.load_state_dict(state["rm_optimizer"])
+        adam = state["rm_adam"]
+        for mine, theirs in zip(
+            [*self.exp_avg, *self.exp_avg_sq], [*adam["exp_avg"], *adam["exp_avg_sq"]], strict=True
+        ):
+            mine.copy_(theirs)
+        self.steps.copy_(adam["steps"])
         if self.online is not None:
             self.asked = list(state["asked"])
         self.refresh()

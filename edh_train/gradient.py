@@ -16,7 +16,6 @@ from dataclasses import dataclass
 from dataclasses import fields as fields_of
 
 import torch
-from torch.optim.adam import adam
 
 from edh_train.config import TrainConfig
 from edh_train.model import ActorCritic
@@ -146,6 +145,11 @@ class Update:
         layers = len(model.weights)
         self.g_weights = [grads[f"weights.{i}"] for i in range(layers)]
         self.g_biases = [grads[f"biases.{i}"] for i in range(layers)]
+        # the transposed views the backward pass reads, made once: the parameters and their
+        # gradient change in place, so each view stays current (a view costs a few us per step)
+        self.weights_t = [w.transpose(1, 2) for w in model.weights]
+        self.pi_head_t, self.v_column = model.pi_head.T, model.v_head[:, 0]
+        self.g_pi_head_t, self.g_v_head = grads["pi_head"].T, grads["v_head"].view(-1)
         self.exp_avg = torch.zeros_like(self.flat)
         self.exp_avg_sq = torch.zeros_like(self.flat)
         self.steps = torch.zeros((), device=self.flat.device)
@@ -187,13 +191,15 @@ class Update:
         [R].
         """
         model, g, top = self.model, self.grads, hidden[-1]
-        g["pi_head"].copy_(torch.mm(d_logits.T, top[0]).T)  # the skinny layout MKL is fast at
+        actor, critic = top.unbind()
+        torch.mm(d_logits.T, actor, out=self.g_pi_head_t)  # the skinny layout MKL is fast at
         torch.sum(d_logits, dim=0, out=g["pi_bias"])
-        torch.mv(top[1].T, d_values, out=g["v_head"].view(-1))
+        torch.mv(critic.T, d_values, out=self.g_v_head)
         torch.sum(d_values, dim=0, keepdim=True, out=g["v_bias"])
         d_h = torch.empty_like(top)
-        torch.mm(d_logits, model.pi_head.T, out=d_h[0])
-        torch.outer(d_values, model.v_head[:, 0], out=d_h[1])
+        d_actor, d_critic = d_h.unbind()
+        torch.mm(d_logits, self.pi_head_t, out=d_actor)
+        torch.outer(d_values, self.v_column, out=d_critic)
         for i in reversed(range(len(model.weights))):
             h = hidden[i + 1]
             if model.activation == "tanh":  # tanh' = 1 - tanh^2
@@ -203,7 +209,7 @@ class Update:
             torch.bmm(hidden[i].transpose(1, 2), d_pre, out=self.g_weights[i])
             torch.sum(d_pre, dim=1, keepdim=True, out=self.g_biases[i])
             if i > 0:
-                d_h = torch.bmm(d_pre, model.weights[i].transpose(1, 2))
+                d_h = torch.bmm(d_pre, self.weights_t[i])
         if self.cfg.input_l1 > 0:  # d(c sum |W_1|)/dW_1 = c sign(W_1)
             self.g_weights[0].add_(model.weights[0].sign(), alpha=self.cfg.input_l1)
 
@@ -222,25 +228,30 @@ class Update:
         else:
             logits, values = self.model.head(hidden[-1])
         self.backward(hidden, *self.loss_gradient(logits, values, cells))
-        # the global L2 clip of torch.nn.utils.clip_grad_norm_: max_norm / (norm + 1e-6), at most 1
+        # the global L2 clip of torch.nn.utils.clip_grad_norm_, g x max_norm / (norm + 1e-6) when
+        # that factor is below 1, applied by the AdamW kernel as g / scale
         norm = torch.linalg.vector_norm(self.grad)
-        self.grad.mul_((self.cfg.max_grad_norm / (norm + 1e-6)).clamp_(max=1.0))
-        adam(  # AdamW (Loshchilov and Hutter 2019): torch's own fused kernel
+        scale = (norm + 1e-6).div_(self.cfg.max_grad_norm).clamp_(min=1.0)
+        self.steps += 1
+        # AdamW (Loshchilov and Hutter 2019): the fused kernel torch.optim.AdamW(fused=True)
+        # runs, called as torch.optim.adam's _fused_adam calls it (its Python wrapper cost more
+        # than the kernel's own time on this CPU)
+        torch._fused_adamw_(
             [self.flat],
             [self.grad],
             [self.exp_avg],
             [self.exp_avg_sq],
             [],
             [self.steps],
-            fused=True,
-            decoupled_weight_decay=True,
-            amsgrad=False,
+            lr=self.cfg.lr,
             beta1=0.9,
             beta2=0.999,
-            lr=self.cfg.lr,
             weight_decay=self.cfg.weight_decay,
             eps=self.cfg.adam_eps,
+            amsgrad=False,
             maximize=False,
+            grad_scale=scale,
+            found_inf=None,
         )
         return logits, values
 

@@ -24,8 +24,9 @@ from edh_train.data import DataError, Dataset, load_dataset, load_preferences
 from edh_train.ppo import Trainer
 
 CHECKPOINT = "checkpoint.pt"
-FORMAT = "edh-run/2"
-"""edh-run/2: one flat Adam state (edh_train/gradient.py); edh-run/1 held torch.optim's."""
+FORMAT = "edh-run/3"
+"""edh-run/3: both Adam states as plain tensors; edh-run/2 held torch.optim's for the reward
+model, edh-run/1 for the actor-critic too."""
 COMMAND = "edh-train run"
 FILES = ("checkpoint.pt", "config.yaml", "metrics.csv", "preferences.txt", "result.json")
 """Everything a run folder may hold (with the marker): ``--force`` replaces nothing else."""

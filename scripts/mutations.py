@@ -28,8 +28,8 @@ MUTATIONS = {
     ),
     "reward model never trained": (
         "edh_train/bradley_terry.py",
-        "self.optimizer.step()",
-        "pass",
+        "torch._fused_adam_(",
+        "(lambda *args, **kwargs: None)(",
     ),
     "Bradley-Terry labels swapped": (
         "edh_train/bradley_terry.py",
@@ -73,8 +73,8 @@ MUTATIONS = {
     ),
     "gradient clip inverted (scale up)": (
         "edh_train/gradient.py",
-        "(self.cfg.max_grad_norm / (norm + 1e-6)).clamp_(max=1.0)",
-        "(self.cfg.max_grad_norm / (norm + 1e-6)).clamp_(min=1.0)",
+        "scale = (norm + 1e-6).div_(self.cfg.max_grad_norm).clamp_(min=1.0)",
+        "scale = (norm + 1e-6).div_(self.cfg.max_grad_norm).clamp_(max=1.0)",
     ),
     "the surrogate's gradient where the clip binds": (
         "edh_train/gradient.py",

@@ -25,9 +25,7 @@ def data(dataset: Path) -> Dataset:
 
 def _rm_steps(trainer: Trainer) -> int:
     assert trainer.bt is not None
-    state = trainer.bt.optimizer.state
-    first = next(iter(trainer.bt.rm.parameters()))
-    return int(state[first]["step"]) if first in state else 0
+    return int(trainer.bt.steps)
 
 
 @pytest.mark.parametrize(

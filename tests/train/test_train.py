@@ -178,23 +178,25 @@ def test_resume_equals_uninterrupted(dataset: Path, prefs: Path, tmp_path: Path)
     assert full == part
 
 
+@pytest.mark.parametrize("old", ["edh-run/1", "edh-run/2"])
 def test_a_checkpoint_of_another_format_is_refused(
-    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    old: str, dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    # A checkpoint written before the update was written out (edh-run/1: torch.optim's state)
-    # cannot resume exactly; it is refused with one error line, and nothing is written.
+    # A checkpoint written before the update was written out (edh-run/1: torch.optim's state),
+    # or before the reward model's Adam state was (edh-run/2), cannot resume exactly; it is
+    # refused with one error line, and nothing is written.
     run = tmp_path / "old"
     argv = ["--data", dataset, "--mode", "direct", *TINY, "--timesteps", 2048, "--out", run]
     assert train("run", *argv) == 0
     state = torch.load(run / "checkpoint.pt", weights_only=True)
-    state["format"] = "edh-run/1"
+    state["format"] = old
     torch.save(state, run / "checkpoint.pt")
     before = {f.name: f.read_bytes() for f in run.iterdir()}
     capsys.readouterr()
     assert train("run", "--resume", run, "--timesteps", 2048 * 3) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "checkpoint format 'edh-run/1'" in err[0], err
-    assert "expected 'edh-run/2'" in err[0], err
+    assert len(err) == 1 and f"checkpoint format '{old}'" in err[0], err
+    assert "expected 'edh-run/3'" in err[0], err
     assert {f.name: f.read_bytes() for f in run.iterdir()} == before
 
 
