@@ -142,6 +142,7 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
             trainer.bt.update()
     total = trainer.total_iterations(cfg.timesteps)
     start, done_before = time.perf_counter(), trainer.iteration
+    evaluated = -1  # the iteration this process last evaluated
     with tqdm(
         total=total,
         initial=trainer.iteration,
@@ -167,16 +168,16 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
                 )
             if trainer.iteration % cfg.eval_every == 0:
                 trainer.rows.append(trainer.evaluate())
+                evaluated = trainer.iteration
                 bar.set_postfix(test=f"{trainer.rows[-1]['test_accuracy']:.3f}")
             if trainer.iteration % cfg.checkpoint_every == 0:
                 save_checkpoint(trainer, out)
     wall = time.perf_counter() - start
-    final = trainer.evaluate()
-    rows = (
-        trainer.rows
-        if trainer.rows and trainer.rows[-1]["iteration"] == trainer.iteration
-        else [*trainer.rows, final]
-    )
+    rows = trainer.rows
+    if evaluated != trainer.iteration:  # the final state, unless the loop's last row holds it
+        final = trainer.evaluate()
+        if not rows or rows[-1]["iteration"] != trainer.iteration:
+            rows = [*rows, final]
     save_checkpoint(trainer, out)
     replace_bytes(out / "metrics.csv", metrics_csv(rows).encode())
     result = summarise(trainer, rows, wall, trainer.iteration - done_before)
