@@ -34,8 +34,8 @@ GROUPS = {
         "aten::mv",
         "outer",
     ),
-    "activations and their gradients": ("tanh", "sigmoid"),
-    "optimiser (Adam)": ("adam", "_foreach_", "lerp", "addcdiv", "addcmul", "sqrt"),
+    "activations and their gradients": ("tanh", "sigmoid", "addcmul"),  # tanh' = 1 - h^2
+    "optimiser (Adam)": ("adam", "_foreach_"),
     "gradient clipping": ("norm", "clip"),
     "softmax, gather, losses": ("softmax", "gather", "exp", "clamp", "min", "mean", "std", "sum"),
     "indexing and copies": ("index", "copy", "select", "slice", "expand", "view", "cat", "stack"),

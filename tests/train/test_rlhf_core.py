@@ -30,6 +30,7 @@ import numpy as np
 import pytest
 import torch
 
+from edh_train.bradley_terry import bt_loss
 from edh_train.config import TrainConfig
 from edh_train.data import Dataset, Preferences, load_dataset
 from edh_train.ppo import Trainer
@@ -125,6 +126,30 @@ def test_policy_learns_what_the_raters_prefer(data: Dataset) -> None:
             trainer.iterate()
         assert _share(trainer, data, wanted) > 0.9, (sign, _share(trainer, data, wanted))
         assert _share(trainer, data, shunned) < 0.1, (sign, _share(trainer, data, shunned))
+
+
+def test_reward_models_adam_step_is_torch_optims(data: Dataset) -> None:
+    # BradleyTerry.update takes torch.optim.Adam(fused=True)'s step without the class: the same
+    # pairs, the same loss.backward() gradient, then torch.optim's step, give the same
+    # parameters and moments, bit for bit, over several steps (bias correction included).
+    ours, theirs = _trainer(data, rm_warmup=0), _trainer(data, rm_warmup=0)
+    assert ours.bt is not None and theirs.bt is not None
+    bt = theirs.bt
+    optimizer = torch.optim.Adam(bt.rm.parameters(), lr=bt.config.rm_lr, fused=True)
+    for _ in range(4):
+        ours.bt.update()
+        pick = torch.randint(0, len(bt.train_pairs), (bt.config.rm_batch,), generator=bt.gen)
+        pairs = bt.train_pairs[pick]
+        optimizer.zero_grad()
+        bt_loss(bt.margins(pairs)[0], bt.pref_y[pairs]).backward()  # type: ignore[no-untyped-call]
+        optimizer.step()
+    for p, q, m, v in zip(
+        bt.rm.parameters(), ours.bt.params, ours.bt.exp_avg, ours.bt.exp_avg_sq, strict=True
+    ):
+        assert torch.equal(p, q)
+        assert torch.equal(optimizer.state[p]["exp_avg"], m)
+        assert torch.equal(optimizer.state[p]["exp_avg_sq"], v)
+    assert int(ours.bt.steps) == 4
 
 
 def test_reward_model_fits_the_preferences(data: Dataset) -> None:
