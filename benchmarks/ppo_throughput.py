@@ -232,9 +232,12 @@ def step_flops(n_states: int, n_features: int, n_actions: int) -> float:
 def rollout_rows(data: Path) -> int:
     """How many distinct states a rollout draws: the train split less its validation slice."""
     from edh_train.config import TrainConfig
-    from edh_train.run import prepare
+    from edh_train.data import load_dataset
+    from edh_train.ppo import validation_rows
 
-    return len(prepare(TrainConfig(), data, None).fit_rows)
+    config = TrainConfig()  # type: ignore[call-arg]
+    train = load_dataset(data, config.framework).train
+    return int((~validation_rows(train.ids, train.labels, config.validation_fraction)).sum())
 
 
 def edh_sps(data: Path, minibatch: int, steps: int, mode: str, prefs: Path | None) -> float:
