@@ -140,15 +140,10 @@ class Trainer:
     def iterate(self) -> None:
         """Rollout, GAE, then the clipped-surrogate epochs (paper eqs. actor_loss, critic_loss)."""
         gated = self.reward_model_turn()
-        hidden: list[torch.Tensor] = []
-        fit_logits = fit_values = None
-        if not self.per_sample:  # each distinct state once, kept for the first gradient step
-            with torch.no_grad():
-                fit_logits, fit_values = self.model(self.x_fit, keep=hidden)
+        minibatches, hidden = self.plan(gated)
         steps = []
-        for i, cells in enumerate(self.plan(gated, fit_logits, fit_values)):
-            kept = hidden if i == 0 and cells.x is self.x_fit else None
-            steps.append((*self.update.step(cells, kept), cells))
+        for i, cells in enumerate(minibatches):  # the first reuses the rollout's forward pass
+            steps.append((*self.update.step(cells, hidden if i == 0 else None), cells))
         self.finish(diagnostics(steps, self.config.clip))
 
     def reward_model_turn(self) -> bool:
@@ -162,22 +157,21 @@ class Trainer:
             self.bt.update(self.recent)
         return warming and cfg.rm_schedule == "in_loop"  # R_learned waits for the warm-up
 
-    def plan(
-        self, gated: bool, fit_logits: torch.Tensor | None, fit_values: torch.Tensor | None
-    ) -> list[Cells]:
+    def plan(self, gated: bool) -> tuple[list[Cells], list[torch.Tensor]]:
         """The rollout, its rewards and advantages, and the cells of every minibatch of the
-        iteration's epochs, in order.
-
-        ``fit_logits`` float32 [R, A] and ``fit_values`` [R] are the networks on ``x_fit``, the
-        distinct states a rollout draws (None when ``per_sample``).
+        iteration's epochs, in order; with the activations of the first minibatch's states (as
+        :meth:`ActorCritic.forward` keeps them), which the rollout's forward pass computed at
+        the parameters the first gradient step starts from.
         """
         cfg = self.config
         n = cfg.n_steps
         pick = torch.randint(0, len(self.fit_rows), (n,), generator=self.gen).to(self.device)
         idx = self.fit_rows[pick]  # the validation slice is never rolled out
-        if fit_logits is None or fit_values is None:  # per_sample: the rollout's own states
-            logits, values = self.model(self.x["train"][idx])
-        else:
+        hidden: list[torch.Tensor] = []
+        if self.per_sample:  # the rollout's own states
+            logits, values = self.model(self.x["train"][idx], keep=hidden)
+        else:  # each distinct state once
+            fit_logits, fit_values = self.model(self.x_fit, keep=hidden)
             logits, values = fit_logits[pick], fit_values[pick]
         gumbel = -torch.log(
             -torch.log(
@@ -212,10 +206,11 @@ class Trainer:
             self.device
         )
         m, rows = cfg.minibatch, len(self.fit_rows)
-        if fit_logits is not None and m >= rows and n % m == 0:  # the distinct states, weighted
-            return self._cell_table(
+        if not self.per_sample and m >= rows and n % m == 0:  # the distinct states, weighted
+            table = self._cell_table(
                 orders.view(-1, m), pick, actions, advantages, returns, fit_logits
             )
+            return table, hidden
         cells = []  # one row per sample
         n_actions = logits.shape[1]
         old_logp = torch.log_softmax(logits, dim=1).gather(1, actions[:, None]).squeeze(1)
@@ -235,7 +230,8 @@ class Trainer:
                         len(mb),
                     )
                 )
-        return cells
+        first = orders[0, :m]  # the first minibatch's samples, as rows of the rollout's forward
+        return cells, [h[:, first if self.per_sample else pick[first]] for h in hidden]
 
     def _cell_table(
         self,

@@ -240,9 +240,7 @@ def test_advantages_have_mean_zero_and_std_one_in_every_minibatch(
     # cells' counts, mean 0 and (unbiased) standard deviation 1 in every minibatch.
     trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0, minibatch=minibatch)
     trainer.iterate()  # an untrained policy has no spread; one iteration gives it some
-    with torch.no_grad():
-        logits, values = trainer.model(trainer.x_fit)
-    minibatches = trainer.plan(False, logits, values)
+    minibatches, _ = trainer.plan(False)
     n = trainer.config.minibatch
     assert len(minibatches) == trainer.config.epochs * trainer.config.n_steps // n
     for cells in minibatches:
