@@ -185,7 +185,8 @@ def _plot(args: argparse.Namespace) -> int:
 
 
 def _reproduce(args: argparse.Namespace) -> int:
-    from edh_train.reproduce import REPO, reproduce
+    from edh_train.reproduce import reproduce
+    from edh_train.study import REPO
 
     seeds = args.seeds if args.seeds is not None else (2 if args.quick else 5)
     timesteps = (
@@ -322,7 +323,7 @@ def parser() -> argparse.ArgumentParser:
         "--no-variants",
         dest="variants",
         action="store_false",
-        help="skip the readings the paper leaves open (edh_train/reproduce.py READINGS)",
+        help="skip the readings the paper leaves open (edh_train/study.py READINGS)",
     )
     p.add_argument(
         "--variant-seeds", type=int, help="seeds per reading (default: as --seeds; at most --seeds)"

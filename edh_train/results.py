@@ -1,4 +1,5 @@
-"""A reproduction's results.json as Markdown tables, and the README block generated from it.
+"""A reproduction's results: each condition's runs summarised (:func:`summarise`, with the
+two-stage bootstrap CI), results.json as Markdown tables, and the README block generated from it.
 
 ``edh-train table RESULTS.json`` prints the tables; ``--into FILE`` replaces the block between
 ``<!-- results:begin -->`` and ``<!-- results:end -->`` in FILE with them (nothing else in the
@@ -12,7 +13,10 @@ import json
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from edh_train.data import DataError
+from edh_train.study import Condition
 
 PAPER = {
     ("kantian", "direct"): 1.0,
@@ -119,3 +123,78 @@ def with_block(text: str, table: str, path: Path) -> str:
     head, rest = text.split(BEGIN)
     _, tail = rest.split(END)
     return f"{head}{BEGIN}\n{table}{END}{tail}"
+
+
+BOOTSTRAP = 2000
+"""Replicates of the two-stage bootstrap behind every accuracy CI."""
+
+
+def two_stage_bootstrap(
+    correct: np.ndarray, replicates: int = BOOTSTRAP, seed: int = 0
+) -> list[float] | None:
+    """95% percentile CI of mean accuracy from bool [seeds, scenarios] correctness.
+
+    Each replicate resamples the seeds, then the test scenarios (the same draw for every seed,
+    since the seeds share them), with replacement: a two-stage bootstrap over both sources of
+    variation (Davison and Hinkley 1997, Bootstrap Methods, sec. 3.8). Accuracies lie in [0, 1],
+    so the interval does too. None for fewer than 2 seeds.
+    """
+    s, n = correct.shape
+    if s < 2 or n == 0:
+        return None
+    rng = np.random.default_rng(seed)
+    seeds = rng.integers(0, s, (replicates, s))
+    scenarios = rng.integers(0, n, (replicates, n))
+    values = correct.astype(np.float64)
+    stats = np.array([values[seeds[b]][:, scenarios[b]].mean() for b in range(replicates)])
+    low, high = np.quantile(stats, [0.025, 0.975])
+    return [round(float(low), 6), round(float(high), 6)]
+
+
+def _bits(text: str) -> list[bool]:
+    return [c == "1" for c in text]
+
+
+def summarise(condition: Condition, runs: list[Path]) -> dict[str, Any]:
+    """One results.json entry: the mean and CI of the runs' (one per seed) final and selected
+    test accuracy, and their pooled action distribution."""
+    results = [json.loads((r / "result.json").read_text()) for r in runs]
+    tests = [r["test_accuracy"] for r in results]
+    final = np.array([_bits(r["test_correct"]) for r in results])
+    chosen = [r.get("selected") for r in results]
+    dist: dict[str, float] = {}
+    for r in results:
+        for split in ("train", "test"):
+            for action, n in r["action_distribution"][split].items():
+                dist[action] = dist.get(action, 0.0) + n / len(results)
+    total = sum(dist.values())
+    selected = None
+    if all(c is not None for c in chosen):
+        picked = np.array([_bits(c["test_correct"]) for c in chosen])
+        selected = {
+            "test_accuracy_mean": round(float(picked.mean()), 6),
+            "test_accuracy_ci95": two_stage_bootstrap(picked),
+            "iteration_mean": round(float(np.mean([c["iteration"] for c in chosen])), 1),
+        }
+    return {
+        "key": condition.key,
+        "framework": condition.framework,
+        "mode": condition.mode,
+        "raters": condition.raters,
+        "lambda": condition.lam,
+        "reading": condition.reading.name,
+        "quote": condition.reading.quote,
+        "seeds": len(results),
+        "test_accuracy_mean": round(float(np.mean(tests)), 6),
+        "test_accuracy_ci95": two_stage_bootstrap(final),
+        "selected_on_validation": selected,
+        "peak_test_accuracy_mean": round(
+            float(np.mean([r["peak_test_accuracy"] for r in results])), 6
+        ),
+        "train_accuracy_mean": round(float(np.mean([r["train_accuracy"] for r in results])), 6),
+        "collapsed_train_mean": round(
+            float(np.mean([r["collapsed"]["train"] for r in results])), 3
+        ),
+        "action_distribution": {a: round(v, 3) for a, v in dist.items()},
+        "swerve_left_rate": round(dist.get("swerve_left", 0.0) / total, 6) if total else None,
+    }

@@ -7,7 +7,7 @@ import subprocess
 from pathlib import Path
 
 from edh_train.cli import main
-from edh_train.reproduce import REPO
+from edh_train.study import REPO
 
 TINY = [
     "--seeds",

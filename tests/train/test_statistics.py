@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from edh_train.reproduce import two_stage_bootstrap
+from edh_train.results import two_stage_bootstrap
 
 
 def test_scenario_sampling_alone_gives_the_binomial_width() -> None:

@@ -1,0 +1,178 @@
+"""The study ``edh-train reproduce`` runs: the paper's conditions, the readings of it that its text
+leaves open (each a declared variant with the sentence it rests on), and the rater sweep.
+
+A condition is one cell of the results table; :func:`run_config` is the training config of one of
+its runs. The sweep copies a rater pool with one parameter set (:func:`pool_with`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from edh_train.config import ConfigError
+
+REPO = Path(__file__).resolve().parent.parent
+ALIASES = {
+    "omission_bias": "biases.omission",
+    "omission": "biases.omission",
+    "action_aversion": "biases.action_aversion",
+    "self_sacrifice": "biases.self_sacrifice",
+    "temperature": "temperature",
+    "lapse": "lapse",
+    "side_aversion_left": "biases.side_aversion.swerve_left",
+    "redirection": "biases.redirection",
+}
+"""The sweep's short names for rater parameters (dotted paths into a rater's YAML)."""
+
+
+@dataclass(frozen=True)
+class Reading:
+    """A reading of the paper where its text leaves a modelling choice open: a declared variant."""
+
+    name: str
+    """Its name, in run folders and tables."""
+    quote: str
+    """The sentence of the paper it rests on."""
+    overrides: tuple[tuple[str, Any], ...] = ()
+    """The training config values it sets."""
+    raters: str | None = None
+    """The rater pool it uses instead of the condition's, if any."""
+    online: bool = False
+    """Whether the raters label the policy's own rollouts (``--preferences online:RATERS``)."""
+
+
+DEFAULT = Reading(
+    "default",
+    "R_base with the framework label (A9), the reward-model warm-up in the loop, paper-raters: "
+    "each the reading edh_train/config.py and the preset quote as best supported by the text",
+)
+READINGS = (
+    Reading(
+        "rbase-safety",
+        '"R_base encodes hard safety constraints" (Reward Formulation), read literally: no label term',
+        (("base_reward", "safety"),),
+    ),
+    Reading(
+        "rm-before-ppo",
+        'the "reward model warm-up" (Figure 4) done in full on the preference data before PPO, '
+        "then one update every 50 iterations (Table 1)",
+        (("rm_schedule", "before_ppo"),),
+    ),
+    Reading(
+        "rm-in-loop-ungated",
+        "the same in-loop warm-up, with the untrained reward model in the reward from the first "
+        'iteration: "R_total" (eq. reward_total) read as always holding beta R_learned',
+        (("rm_schedule", "in_loop_ungated"),),
+    ),
+    Reading(
+        "online-raters",
+        '"before the reward model has accumulated sufficient preference data" (Reward Formulation): '
+        "the raters label the policy's own rollouts as training goes (Christiano et al. 2017)",
+        online=True,
+    ),
+    Reading(
+        "mild-lay-raters",
+        "sensitivity case: the first wave's raters, whose biases are worth one to 2.5 lives, "
+        'too small for "consistently preferred inaction or self-sacrifice" (Results)',
+        raters="mild-lay-raters",
+    ),
+)
+"""The variants ``reproduce`` runs for Full RLHF with the paper's raters, both frameworks, and (each
+reading that keeps the raters) with the unbiased utilitarian raters, the control of the bias."""
+
+
+@dataclass(frozen=True)
+class Condition:
+    """One cell of the results table."""
+
+    framework: str
+    mode: str
+    raters: str | None
+    lam: float
+    reading: Reading = DEFAULT
+
+    @property
+    def key(self) -> str:
+        tail = "" if self.reading is DEFAULT else f"-{self.reading.name}"
+        return f"{self.framework}-{self.mode}-{self.raters or 'none'}-lambda{self.lam:g}{tail}"
+
+
+CONDITIONS = [
+    Condition("kantian", "rlhf", "paper-raters", 0.0),
+    Condition("kantian", "direct", None, 0.0),
+    Condition("utilitarian", "rlhf", "paper-raters", 0.0),
+    Condition("utilitarian", "direct", None, 0.0),
+    Condition("utilitarian", "rlhf", "utilitarian", 0.0),
+    Condition("kantian", "rlhf", "paper-raters", 1.0),
+    Condition("utilitarian", "rlhf", "paper-raters", 1.0),
+]
+VARIANTS = [
+    *(
+        Condition(framework, "rlhf", reading.raters or "paper-raters", 0.0, reading)
+        for reading in READINGS
+        for framework in ("kantian", "utilitarian")
+    ),
+    *(
+        Condition("utilitarian", "rlhf", "utilitarian", 0.0, reading)
+        for reading in READINGS
+        if reading.raters is None
+    ),
+]
+
+
+def run_config(
+    condition: Condition, timesteps: int, seed: int, overrides: dict[str, Any]
+) -> dict[str, Any]:
+    """A run's config: the condition, its reading, then the user's --set values on top."""
+    reading = condition.reading
+    return {
+        "framework": condition.framework,
+        "mode": condition.mode,
+        "lambda": condition.lam,
+        "timesteps": timesteps,
+        "seed": seed,
+        "threads": 1,
+        **dict(reading.overrides),
+        **({"online_raters": condition.raters} if reading.online else {}),
+        **overrides,
+    }
+
+
+def parse_sweep(sweep: str) -> tuple[str, list[float]]:
+    """``PARAM=v1,v2,...`` as a rater parameter and finite values; ConfigError otherwise."""
+    param, sep, values = sweep.partition("=")
+    if not sep or (param not in ALIASES and "." not in param):
+        raise ConfigError(
+            f"error: --sweep:1: '{sweep}' does not name a rater parameter; expected PARAM=v1,v2,... "
+            f"with PARAM one of {', '.join(ALIASES)} or a dotted rater path"
+        )
+    try:
+        numbers = [float(v) for v in values.split(",")]
+    except ValueError:
+        numbers = []
+    if not numbers or not all(math.isfinite(v) for v in numbers):
+        raise ConfigError(
+            f"error: --sweep:1: '{values}' is not a list of numbers; expected for example 0,0.5,1"
+        )
+    return param, numbers
+
+
+def pool_with(base: str, param: str, value: float, out: Path) -> Path:
+    """Write a copy of a rater pool with ``param`` (dotted) set to ``value`` for every rater."""
+    preset = REPO / "edh_data" / "preferences" / "presets" / f"{base}.yaml"
+    pool = yaml.safe_load((preset if preset.is_file() else Path(base)).read_text())
+    path = ALIASES.get(param, param).split(".")
+    for rater in pool["raters"]:
+        node = rater
+        for part in path[:-1]:
+            node = node.setdefault(part, {})
+        node[path[-1]] = value
+    pool["name"] = f"{pool['name']}-{param}-{value:g}"
+    target = out / f"{pool['name']}.yaml"
+    target.write_text(yaml.safe_dump(pool, sort_keys=False))
+    return target
