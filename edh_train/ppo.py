@@ -134,6 +134,8 @@ class Trainer:
         self.recent: tuple[torch.Tensor, torch.Tensor] | None = None
         """The latest rollout's train rows and actions, int64 [n_steps] each (online raters
         judge them)."""
+        self.reward = torch.zeros(0, device=self.device)
+        """The latest rollout's R_total of each sample, float32 [n_steps] (eq. reward_total)."""
 
     # ---- one PPO iteration --------------------------------------------------------------------
 
@@ -191,7 +193,7 @@ class Trainer:
                 -self.clip_learned, self.clip_learned
             )
             reward = reward + self.beta * z
-        self.reward_mean = reward.mean()
+        self.reward = reward
         ones = torch.ones(1, n, device=self.device)
         advantages, returns = gae(
             reward[None],
@@ -274,7 +276,7 @@ class Trainer:
     def finish(self, stats: torch.Tensor) -> None:
         """Log the iteration's STATS float32 [S, 5] (one row per gradient step) as their means."""
         self.last = dict(zip(STATS, stats.mean(dim=0).tolist(), strict=True))
-        self.last["reward_mean"] = float(self.reward_mean)
+        self.last["reward_mean"] = float(self.reward.mean())
         self.iteration += 1
 
     # ---- evaluation ---------------------------------------------------------------------------
