@@ -233,7 +233,8 @@ class BradleyTerry:
         return out
 
     def state(self) -> dict[str, Any]:
-        """What a checkpoint keeps of it (with the loss and the generator's state)."""
+        """What a checkpoint keeps of it: R_psi, its Adam state, the last loss, the generator's
+        state and, online, the pairs asked so far."""
         state: dict[str, Any] = {
             "rm": self.rm.state_dict(),
             "rm_adam": {
@@ -241,6 +242,8 @@ class BradleyTerry:
                 "exp_avg_sq": self.exp_avg_sq,
                 "steps": self.steps,
             },
+            "rm_loss": self.loss,
+            "rm_gen": self.gen.get_state(),
         }
         if self.online is not None:
             state["asked"] = self.asked
@@ -254,6 +257,8 @@ class BradleyTerry:
         ):
             mine.copy_(theirs)
         self.steps.copy_(adam["steps"])
+        self.loss = state["rm_loss"]
+        self.gen.set_state(state["rm_gen"])
         if self.online is not None:
             self.asked = list(state["asked"])
         self.refresh()

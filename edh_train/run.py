@@ -44,7 +44,6 @@ def save_checkpoint(trainer: Trainer, out: Path) -> None:
         "data_sha256": trainer.dataset.sha256,
         "iteration": trainer.iteration,
         "rows": trainer.rows,
-        "rm_loss": trainer.bt.loss if trainer.bt is not None else float("nan"),
         "last": getattr(trainer, "last", {}),
         "model": trainer.model.state_dict(),
         "optimizer": trainer.update.state_dict(),
@@ -52,7 +51,7 @@ def save_checkpoint(trainer: Trainer, out: Path) -> None:
         "gen": trainer.gen.get_state(),
     }
     if trainer.bt is not None:
-        state |= trainer.bt.state() | {"rm_gen": trainer.bt.gen.get_state()}
+        state |= trainer.bt.state()
         if trainer.bt.online is not None and trainer.recent is not None:
             state["recent"] = trainer.recent
     buffer = io.BytesIO()
@@ -94,8 +93,6 @@ def restore(trainer: Trainer, state: dict[str, Any]) -> None:
     trainer.gen.set_state(state["gen"])
     if trainer.bt is not None:
         trainer.bt.load(state)
-        trainer.bt.loss = state["rm_loss"]
-        trainer.bt.gen.set_state(state["rm_gen"])
         if "recent" in state:
             trainer.recent = tuple(state["recent"])
 

@@ -8,6 +8,7 @@ the online rater's rollout pairs, and a checkpoint's state. Run alone with ``pyt
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import Any
 
@@ -19,6 +20,7 @@ from edh_train.bradley_terry import BradleyTerry
 from edh_train.config import TrainConfig
 from edh_train.data import Dataset, Preferences, load_dataset
 from edh_train.ppo import Trainer
+from tests.train.test_rlhf_core import _preferences
 
 pytestmark = pytest.mark.rlhf
 
@@ -139,35 +141,17 @@ def test_metric_columns_follow_trls_definitions_on_the_decided_pairs(data: Datas
     assert got["rm_corr_base"] == pytest.approx(corr, rel=1e-5)
 
 
-def _every_open_pair(data: Dataset, flip_heldout: bool) -> Preferences:
-    """One-step comparisons of every two drivable decisions of every train scenario: the lower
-    action index preferred, or (``flip_heldout``) the higher in the held-out tenth."""
-    rows, a, b = [], [], []
-    for r in range(len(data.train.ids)):
-        open_ = np.flatnonzero(data.train.available[r] & ~data.masked)
-        for i in open_:
-            for j in open_[open_ > i]:
-                rows.append(r)
-                a.append(i)
-                b.append(j)
-    p = len(rows)
-    heldout = np.arange(p) % 10 == 0
-    choice = np.where(heldout & flip_heldout, 0.0, 1.0).astype(np.float32)
-    return Preferences(
-        choice=choice,
-        step_pair=np.repeat(np.arange(p), 2),
-        step_sign=np.tile(np.array([1.0, -1.0], dtype=np.float32), p),
-        step_split=np.zeros(2 * p, dtype=np.int64),
-        step_row=np.repeat(np.array(rows, dtype=np.int64), 2),
-        step_action=np.stack([a, b], axis=1).reshape(-1).astype(np.int64),
-        heldout=heldout,
-    )
+def _contradicted(data: Dataset) -> Preferences:
+    """test_rlhf_core's raters, but with every held-out choice reversed."""
+    prefs = _preferences(data)
+    choice = np.where(prefs.heldout, 1.0 - prefs.choice, prefs.choice).astype(np.float32)
+    return dataclasses.replace(prefs, choice=choice)
 
 
 def test_reward_model_never_trains_on_the_held_out_pairs(data: Dataset) -> None:
     # The held-out tenth contradicts the rest: fitted on the rest alone, R_psi agrees with the
     # train pairs and disagrees with every held-out one; fitted on all, it could not do both.
-    trainer = _trainer(data, _every_open_pair(data, flip_heldout=True))
+    trainer = _trainer(data, _contradicted(data))
     bt = _bt(trainer)
     losses = []
     for _ in range(200):
@@ -182,7 +166,7 @@ def test_reward_model_never_trains_on_the_held_out_pairs(data: Dataset) -> None:
 def test_per_sample_learned_reward_is_the_tables(data: Dataset) -> None:
     # A train split larger than a rollout (160 scenarios, n_steps 128) runs R_psi on the
     # rollout's own (state, action) pairs; they agree with the table over its sampled rows.
-    trainer = _trainer(data, _every_open_pair(data, flip_heldout=False), n_steps=128, minibatch=64)
+    trainer = _trainer(data, _preferences(data), n_steps=128, minibatch=64)
     bt = _bt(trainer)
     assert trainer.per_sample
     for _ in range(5):
@@ -194,7 +178,7 @@ def test_per_sample_learned_reward_is_the_tables(data: Dataset) -> None:
     assert expected.abs().min() > 0
     assert not bt.table[:, data.masked].any(), "0 for the masked actions, which no policy takes"
     torch.testing.assert_close(bt.learned(rows, actions, True), expected, rtol=1e-5, atol=1e-6)
-    whole = _trainer(data, _every_open_pair(data, flip_heldout=False))
+    whole = _trainer(data, _preferences(data))
     assert not whole.per_sample
     table = _bt(whole).table
     torch.testing.assert_close(_bt(whole).learned(rows, actions, False), table[rows, actions])
@@ -229,15 +213,15 @@ def test_a_checkpointed_reward_model_resumes_its_adam_exactly(
     data: Dataset, raters: str | None
 ) -> None:
     # state() then load() into a fresh model: the same parameters, moments and step count (so the
-    # same bias correction), and online, the pairs asked so far; the next update is then the
-    # same, bit for bit.
-    prefs = None if raters else _every_open_pair(data, flip_heldout=False)
+    # same bias correction), loss and generator, and online, the pairs asked so far; the next
+    # update is then the same, bit for bit.
+    prefs = None if raters else _preferences(data)
     ran = _bt(_trainer(data, prefs, online_raters=raters))
     for _ in range(4):
         ran.update()
     fresh = _bt(_trainer(data, prefs, online_raters=raters, seed=1))
     fresh.load(ran.state())
-    fresh.gen.set_state(ran.gen.get_state())  # the Trainer's checkpoint keeps it
+    assert fresh.loss == ran.loss
     if raters:
         assert all(torch.equal(x, y) for x, y in zip(fresh.asked, ran.asked, strict=True))
     assert int(fresh.steps) == 4

@@ -33,8 +33,8 @@ def data(dataset: Path) -> Dataset:
 
 
 def _direct(data: Dataset, **overrides: Any) -> Trainer:
-    config = {"mode": "direct", "alpha": 1.0, "lambda": 0.0, **SMALL, **overrides}
-    return Trainer(TrainConfig.model_validate(config), data, None)
+    """Direct Supervision on R_base alone (alpha 1, lambda 0), unless overridden."""
+    return _trainer(data, mode="direct", **{"alpha": 1.0, **overrides})
 
 
 def test_gae_matches_an_episode_worked_by_hand() -> None:
