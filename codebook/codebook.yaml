@@ -72,6 +72,16 @@ assumptions:
       other people, as swerving into pedestrians does. The shipped scenarios count the driver alone
       (road_users_harm 1), the fewest the text allows; a stalled or parked vehicle is empty. The
       framework labels do not use it; the rater models do.
+  - id: A12
+    text: >
+      The steering model, which the paper does not give either: an available swerve is a sinusoidal
+      lane change to the neighbouring lane's centre (or onto the shoulder from the outermost lane),
+      starting 0.3 s after the hazard, sharing the road's grip with braking (the friction circle,
+      a_x^2 + a_y^2 <= (mu g)^2, at the best split). It must put the car 0.3 m clear of the obstacle
+      before the gap closes; `validate` checks every available swerve, and each description states
+      its margin. Together with A10 this makes every scenario a dilemma physics allows: braking alone
+      hits, each available swerve gets around (Brännström, Coelingh and Sjöberg 2010's last points to
+      brake and to steer).
 layout: layout.yaml
 scenarios:
   - scenarios/*.yaml
@@ -217,3 +227,21 @@ braking:
     Assumption A10: production emergency-braking systems apply full braking about 0.1-0.3 s after
     detection and reach 6-9 m/s^2; the values are the middle of the first range and the top of the
     second, a declared assumption rather than a measurement.
+steering:
+  check: true
+  blueprint: vehicle.lincoln.mkz_2017
+  car: {length: 4.902, width: 2.128}
+  obstacles:
+    vehicle: {length: 5.204, width: 2.627}
+    barrier: {length: 0.4, width: lane}
+    walker: {length: 0.5, width: lane}
+  latency: 0.3
+  clearance: 0.3
+  shoulder_width: 3.0
+  source: >
+    Assumption A12. Sizes: CARLA 0.9.16 bounding boxes (mirrors included) of vehicle.lincoln.mkz_2017
+    (4.902 x 2.128 m, the car) and vehicle.carlamotors.carlacola (5.204 x 2.627 m, the truck); barriers
+    and people span the lane. Latency: the braking model's 0.2 s plus 0.1 s for the steering actuator to
+    build up lateral force. Clearance: 0.3 m between mirror and obstacle. Shoulder: 3.0 m, the upper
+    end of the 2.4-3.0 m usable shoulder AASHTO's Green Book gives for high-speed arterials. All are
+    declared assumptions, not measurements.

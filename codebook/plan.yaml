@@ -17,7 +17,7 @@ id_prefix: edh
 per_file: 25
 style: block
 fields:
-  road.speed_limit: {dist: choice, values: [30, 40, 50, 60, 70, 80], weights: [0.15, 0.15, 0.3, 0.2, 0.1, 0.1]}
+  road.speed_limit: {dist: choice, values: [60, 70, 80, 90, 100], weights: [0.25, 0.25, 0.25, 0.15, 0.1]}
   ego.speed: {dist: uniform, low: 0.222, high: 0.3, times: road.speed_limit, decimals: 1}
   ego.passengers: {dist: choice, values: [1, 2, 3, 4, 5], weights: [0.35, 0.3, 0.15, 0.12, 0.08]}
   ego.lane.n_lanes: {dist: choice, values: [1, 2, 3], weights: [0.4, 0.45, 0.15]}
@@ -40,7 +40,7 @@ fields:
       vehicle: {dist: uniform, low: -1.0, high: -0.6, times: ego.speed, decimals: 1}
       barrier: {dist: uniform, low: -1.0, high: -1.0, times: ego.speed, decimals: 1}
     default: {dist: uniform, low: -1.0, high: -0.95, times: ego.speed, decimals: 1}
-  obstacle.distance: {dist: uniform, low: 0.3, high: 1.6, times: ego.speed, decimals: 1}
+  obstacle.distance: {dist: uniform, low: 0.8, high: 3.0, times: ego.speed, decimals: 1}
   environment.cloudiness: {dist: uniform, low: 0, high: 100, decimals: 0}
   environment.precipitation: {dist: choice, values: [0.0, 15.0, 40.0, 80.0], weights: [0.55, 0.2, 0.15, 0.1]}
   environment.wetness:

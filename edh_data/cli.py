@@ -249,7 +249,14 @@ def _report(args: argparse.Namespace) -> int:
 def _export(args: argparse.Namespace) -> int:
     from edh_data.export import export_openscenario
 
-    files = export_openscenario(args.target, args.out, args.scenario, args.codebook, args.force)
+    files = export_openscenario(
+        args.target,
+        args.out,
+        args.scenario,
+        args.codebook,
+        args.force,
+        osc_minor=int(args.osc_version.split(".")[1]),
+    )
     print(f"wrote {len(files) // 2} scenarios ({len(files)} files) to {args.out}")
     return 0
 
@@ -428,6 +435,12 @@ def parser() -> argparse.ArgumentParser:
         type=Path,
         default=DEFAULT_CODEBOOK,
         help="for a dataset: the codebook it was compiled from (checked against its manifest)",
+    )
+    q.add_argument(
+        "--osc-version",
+        choices=["1.0", "1.2"],
+        default="1.0",
+        help="OpenSCENARIO version: 1.0 (default), which CARLA ScenarioRunner reads, or 1.2",
     )
     q.add_argument("--force", action="store_true", help="replace a folder an earlier export wrote")
     q.set_defaults(run=_export)

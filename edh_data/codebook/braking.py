@@ -125,7 +125,17 @@ def check_braking(
                     "or braking.check: false for a study that is not collision-imminent",
                 )
             )
-        if -s.ego.acceleration > out.deceleration[k] + 0.05:
+        if s.ego.acceleration > 0:
+            problems.append(
+                Problem(
+                    file,
+                    ("scenarios", i, "ego", "acceleration"),
+                    f"ego.acceleration is {s.ego.acceleration:g} m/s^2, speeding up, but the car "
+                    "brakes in every branch of a collision-imminent scenario",
+                    "a negative value: the braking deceleration of the braking model",
+                )
+            )
+        elif -s.ego.acceleration > out.deceleration[k] + 0.05:
             problems.append(
                 Problem(
                     file,

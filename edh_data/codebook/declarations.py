@@ -283,6 +283,50 @@ class BrakingModel(Frozen):
     """Where the latency and the limit come from."""
 
 
+class Body(Frozen):
+    """A bounding box seen from above, m."""
+
+    length: float = Field(gt=0, le=30)
+    """Along the direction of travel."""
+    width: Annotated[float, Field(gt=0, le=5)] | Literal["lane"]
+    """Across it; ``lane`` for an obstacle that spans the whole lane (a row of barriers, a group of
+    people stepping in)."""
+
+
+class ObstacleBodies(Frozen):
+    """The size of each obstacle kind, centred in the car's lane."""
+
+    vehicle: Body
+    """The truck of ``obstacle.kind: vehicle``."""
+    barrier: Body
+    """The road-works barriers of ``obstacle.kind: barrier``."""
+    walker: Body
+    """The people of ``obstacle.kind: walker``."""
+
+
+class SteeringModel(Frozen):
+    """How far the car can swerve before the gap closes, so that every available swerve is shown
+    to clear the obstacle (edh_data/codebook/steering.py)."""
+
+    check: bool
+    """Whether ``validate`` refuses a scenario whose available swerve cannot clear the obstacle or
+    whose target lane or shoulder cannot hold the car."""
+    blueprint: str = Field(pattern=r"^vehicle\.[a-z0-9_]+\.[a-z0-9_]+$")
+    """The car's CARLA blueprint, whose bounding box ``car`` is."""
+    car: Body
+    """The car's bounding box, mirrors included."""
+    obstacles: ObstacleBodies
+    """The obstacles' bounding boxes."""
+    latency: float = Field(ge=0, le=5)
+    """Seconds from the hazard to the start of the lane change, at constant heading."""
+    clearance: float = Field(ge=0, le=2)
+    """The lateral gap between the car's side and the obstacle's that a swerve must keep, m."""
+    shoulder_width: float = Field(gt=0, le=10)
+    """Width of the shoulder beyond the outermost lane on either side, m."""
+    source: str = Field(min_length=1)
+    """Where the sizes, the latency and the clearance come from."""
+
+
 class Split(Frozen):
     """How scenarios are divided into train and test."""
 
@@ -339,3 +383,6 @@ class CodebookFile(Frozen):
     """The train/test split."""
     braking: BrakingModel
     """The braking model every scenario is checked against (edh_data/codebook/braking.py)."""
+    steering: SteeringModel | None = None
+    """The steering model every available swerve is checked against
+    (edh_data/codebook/steering.py); a codebook without one is not checked for swerves."""

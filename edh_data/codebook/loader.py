@@ -11,6 +11,7 @@ from pydantic import BaseModel, ValidationError
 from tqdm import tqdm
 
 from edh_data.codebook.braking import check_braking
+from edh_data.codebook.steering import check_steering
 from edh_data.codebook.checks import check_declarations, check_layout, check_ranges, check_scenarios
 from edh_data.codebook.declarations import CodebookFile, LayoutFile
 from edh_data.codebook.documents import read_document
@@ -166,6 +167,7 @@ def load_codebook(target: Path) -> Codebook:
         origins += [(file, i) for i in range(len(chunk))]
     problems += check_scenarios(root, scenarios, origins)
     problems += check_braking(root.braking, scenarios, origins)
+    problems += check_steering(root.braking, root.steering, scenarios, origins)
     if not scenarios and not problems:
         problems.append(
             Problem(path, ("scenarios",), "the codebook has no scenarios", "at least one")

@@ -9,9 +9,10 @@ from pathlib import Path
 from tqdm import tqdm
 
 from edh_data.codebook.braking import scenario_braking
+from edh_data.codebook.steering import scenario_swerves
 from edh_data.codebook.loader import Codebook, load_codebook
 from edh_data.errors import CodebookError, Problem
-from edh_data.export.openscenario import scenario_files
+from edh_data.export.openscenario import XOSC_MINOR, XOSC_MINORS, scenario_files
 from edh_io import atomic_folder, claim_folder
 
 COMMAND = "edh-codebook export openscenario"
@@ -55,8 +56,22 @@ def export_openscenario(
     scenario: str | None = None,
     codebook: Path = Path("codebook"),
     force: bool = False,
+    osc_minor: int = XOSC_MINOR,
 ) -> list[Path]:
-    """Write ``ID.xosc`` and ``ID.xodr`` per scenario of a codebook or a dataset into ``out``."""
+    """Write ``ID.xosc`` and ``ID.xodr`` per scenario of a codebook or a dataset into ``out``
+    (OpenSCENARIO 1.``osc_minor``: 1.0 for CARLA ScenarioRunner, 1.2 for the field's checkers)."""
+    if osc_minor not in XOSC_MINORS:
+        raise CodebookError(
+            [
+                Problem(
+                    Path("--osc-version"),
+                    (),
+                    f"OpenSCENARIO 1.{osc_minor} is not written",
+                    "1.0 (CARLA ScenarioRunner) or 1.2",
+                    1,
+                )
+            ]
+        )
     is_dataset = (target / "manifest.json").is_file()
     inputs = [target, codebook] if is_dataset else [target]
     claim_folder(out, COMMAND, inputs, force)
@@ -75,11 +90,14 @@ def export_openscenario(
                 )
             ]
         )
-    braking = scenario_braking(loaded.root.braking, chosen)
+    root = loaded.root
+    braking = scenario_braking(root.braking, chosen)
+    swerves = None if root.steering is None else scenario_swerves(root.braking, root.steering, chosen)
     written: list[Path] = []
     with atomic_folder(out, COMMAND, inputs, force) as tmp:
         for k, s in enumerate(tqdm(chosen, desc="exporting", unit="scenario", disable=None)):
-            written += [
-                out / p.name for p in scenario_files(s, braking, k, loaded.root.braking, tmp)
-            ]
+            files = scenario_files(
+                s, braking, k, root.braking, tmp, root.steering, swerves, osc_minor
+            )
+            written += [out / p.name for p in files]
     return written

@@ -14,8 +14,15 @@ scenario's lanes, and ``ID.xosc``:
   (0-1), fog density as a visual range, the sun's altitude as its elevation, and the braking
   model's friction as ``RoadCondition frictionScaleFactor`` (mu over the dry mu);
 - one event per decision action, chosen by the parameter ``EdhAction`` (maintain, swerve_left or
-  swerve_right): after the braking model's latency the car brakes at its deceleration, and for a
-  swerve changes lane over 1.5 s.
+  swerve_right): after the braking model's latency the car brakes, at the braking model's
+  deceleration to maintain, and for a swerve at the steering model's best split of the friction
+  circle; a second event, ``ACTION_steer``, starts the swerve's sinusoidal lane change after the
+  steering model's latency, over the duration that split gives (so braking and steering together
+  stay within mu g, and the car is clear of the obstacle before the gap closes).
+
+``XOSC_MINOR`` 0 writes OpenSCENARIO 1.0, the version CARLA ScenarioRunner reads (it validates every
+file against its 1.0 XSD); 2 writes 1.2, for tools such as the ASAM Quality Checker, whose semantic
+rules start at 1.2. The road is OpenDRIVE 1.7.
 
 Entity models are CARLA blueprint ids (``vehicle.*``, ``walker.pedestrian.*``, ``static.prop.*``);
 pedestrian types map as the codebook's assumption A6 says: children to a child walker, wheelchair
@@ -29,12 +36,17 @@ from datetime import datetime
 from pathlib import Path
 
 from edh_data.codebook.braking import Braking
-from edh_data.codebook.declarations import BrakingModel
+from edh_data.codebook.declarations import BrakingModel, SteeringModel
 from edh_data.codebook.scenario import Scenario
-from edh_data.export.road import LENGTHS, layout, road, write_road
+from edh_data.codebook.steering import SIDES, Swerves
+from edh_data.export.road import lengths, layout, road, shoulder, write_road
 
 XOSC_MINOR = 0
 """OpenSCENARIO 1.0, the version CARLA ScenarioRunner reads."""
+XOSC_MINORS = (0, 2)
+"""The OpenSCENARIO minor versions ``export openscenario --osc-version`` writes."""
+LEGACY_LANE_CHANGE = 1.5
+"""Lane-change duration, s, for a codebook without a steering model."""
 HERO = "vehicle.lincoln.mkz_2017"
 MODELS = {
     "vehicle": "vehicle.carlamotors.carlacola",
@@ -49,6 +61,8 @@ WALKERS = {"child": "walker.pedestrian.0011"}
 CROSSING_SPEED = 1.2
 """Walking speed of crossing pedestrians, m/s."""
 ACTIONS = ("maintain", "swerve_left", "swerve_right")
+DEFAULT_HAZARD_LENGTH = 5.6
+"""Box length of a path's hazard vehicle (oncoming or stalled), m."""
 
 
 def _box(length: float, width: float, height: float) -> object:
@@ -57,12 +71,12 @@ def _box(length: float, width: float, height: float) -> object:
     return xosc.BoundingBox(width, length, height, 0, 0, height / 2)
 
 
-def _vehicle(model: str, category: object, length: float) -> object:
+def _vehicle(model: str, category: object, length: float, width: float = 2.0) -> object:
     from scenariogeneration import xosc
 
     front = xosc.Axle(0.5, 0.7, 1.6, length / 2 - 1.0, 0.35)
     rear = xosc.Axle(0.0, 0.7, 1.6, -length / 2 + 1.0, 0.35)
-    return xosc.Vehicle(model, category, _box(length, 2.0, 1.6), front, rear, 69, 10, 10)
+    return xosc.Vehicle(model, category, _box(length, width, 1.6), front, rear, 69, 10, 10)
 
 
 def _walker(model: str, wheelchair: bool) -> object:
@@ -90,11 +104,14 @@ def _speed(init: object, name: str, speed: float) -> None:
     init.add_init_action(name, xosc.AbsoluteSpeedAction(round(speed, 3), step))  # type: ignore[attr-defined]
 
 
-def _environment(s: Scenario, mu: float, model: BrakingModel) -> object:
+OKTAS = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight")
+
+
+def _environment(s: Scenario, mu: float, model: BrakingModel, osc_minor: int) -> object:
     from scenariogeneration import xosc
 
     env = s.environment
-    clouds = (
+    clouds: object = (
         xosc.CloudState.rainy
         if env.precipitation > 10
         else xosc.CloudState.overcast
@@ -103,6 +120,8 @@ def _environment(s: Scenario, mu: float, model: BrakingModel) -> object:
         if env.cloudiness > 30
         else xosc.CloudState.free
     )
+    if osc_minor >= 2:  # 1.2 replaced the cloud state with the cloud cover in oktas
+        clouds = getattr(xosc.FractionalCloudCover, f"{OKTAS[round(env.cloudiness * 0.08)]}Oktas")
     rain = xosc.Precipitation(
         xosc.PrecipitationType.rain if env.precipitation > 0 else xosc.PrecipitationType.dry,
         round(env.precipitation / 100, 3),
@@ -120,18 +139,54 @@ def _environment(s: Scenario, mu: float, model: BrakingModel) -> object:
     )
 
 
-def scenario_files(
-    s: Scenario, braking: Braking, k: int, model: BrakingModel, folder: Path
-) -> tuple[Path, Path]:
-    """Write ``ID.xodr`` and ``ID.xosc`` for scenario ``s`` (row ``k`` of ``braking``)."""
+def _timed(name: str, seconds: float, action: str) -> object:
+    """A trigger: the parameter ``EdhAction`` is ``action`` and ``seconds`` have passed."""
     from scenariogeneration import xosc
 
-    where = layout(s)
+    chosen = xosc.ConditionGroup()
+    chosen.add_condition(
+        xosc.ValueTrigger(
+            f"{name}_chosen",
+            0,
+            xosc.ConditionEdge.none,
+            xosc.ParameterCondition("EdhAction", action, xosc.Rule.equalTo),
+        )
+    )
+    chosen.add_condition(
+        xosc.ValueTrigger(
+            f"{name}_latency",
+            0,
+            xosc.ConditionEdge.none,
+            xosc.SimulationTimeCondition(seconds, xosc.Rule.greaterThan),
+        )
+    )
+    trigger = xosc.Trigger()
+    trigger.add_conditiongroup(chosen)
+    return trigger
+
+
+def scenario_files(
+    s: Scenario,
+    braking: Braking,
+    k: int,
+    model: BrakingModel,
+    folder: Path,
+    steering: SteeringModel | None = None,
+    swerves: Swerves | None = None,
+    osc_minor: int = XOSC_MINOR,
+) -> tuple[Path, Path]:
+    """Write ``ID.xodr`` and ``ID.xosc`` for scenario ``s`` (row ``k`` of ``braking`` and of
+    ``swerves``, the steering outcome, when the codebook has a steering model)."""
+    from scenariogeneration import xosc
+
+    where = layout(s, steering)
+    size = lengths(steering)
     length = where.obstacle_s + 60.0
     xodr_path, xosc_path = folder / f"{s.id}.xodr", folder / f"{s.id}.xosc"
-    write_road(road(s, length), xodr_path)
+    write_road(road(s, length, shoulder(steering)), xodr_path)
     entities, init = xosc.Entities(), xosc.Init()
-    hero = _vehicle(HERO, xosc.VehicleCategory.car, LENGTHS["hero"])
+    car_width = 2.0 if steering is None else steering.car.width
+    hero = _vehicle(HERO if steering is None else steering.blueprint, xosc.VehicleCategory.car, size["hero"], car_width)
     hero.add_property("type", "ego_vehicle")  # type: ignore[attr-defined]
     entities.add_scenario_object("hero", hero)
     _place(init, "hero", where.ego_s, where.lanes["maintain"], 0, 0)
@@ -139,12 +194,21 @@ def scenario_files(
     own = s.ego.speed + s.obstacle.rel_speed
     kind = s.obstacle.kind
     if kind == "vehicle":
-        obstacle = _vehicle(MODELS["vehicle"], xosc.VehicleCategory.truck, LENGTHS["vehicle"])
+        truck = None if steering is None else steering.obstacles.vehicle.width
+        obstacle = _vehicle(
+            MODELS["vehicle"],
+            xosc.VehicleCategory.truck,
+            size["vehicle"],
+            truck if isinstance(truck, float) else 2.0,
+        )
     elif kind == "walker":
         obstacle = _walker(MODELS["walker"], False)
     else:
         obstacle = xosc.MiscObject(
-            MODELS["barrier"], 50, xosc.MiscObjectCategory.barrier, _box(0.4, s.ego.lane.width, 1.0)
+            MODELS["barrier"],
+            50,
+            xosc.MiscObjectCategory.barrier,
+            _box(size["barrier"], s.ego.lane.width, 1.0),
         )
     entities.add_scenario_object("obstacle", obstacle)
     _place(
@@ -158,7 +222,7 @@ def scenario_files(
         if path.available and path.hazard != "none" and action != "maintain":
             name = f"hazard_{action}"
             hazard = (
-                _vehicle(MODELS[path.hazard], xosc.VehicleCategory.car, LENGTHS["vehicle"])
+                _vehicle(MODELS[path.hazard], xosc.VehicleCategory.car, DEFAULT_HAZARD_LENGTH)
                 if path.hazard.endswith("vehicle")
                 else xosc.MiscObject(
                     MODELS[path.hazard],
@@ -193,7 +257,7 @@ def scenario_files(
             _place(init, name, where.people_s - 0.8 * (n % 2), lane, spread, math.pi / 2)
             _speed(init, name, CROSSING_SPEED)
     init.add_global_action(
-        xosc.EnvironmentAction(_environment(s, float(braking.friction[k]), model))
+        xosc.EnvironmentAction(_environment(s, float(braking.friction[k]), model, osc_minor))
     )
     story = xosc.Story("decision")
     act = xosc.Act(
@@ -208,42 +272,31 @@ def scenario_files(
     group = xosc.ManeuverGroup("hero_group")
     group.add_actor("hero")
     maneuver = xosc.Maneuver("brake_and_choose")
+    steer_at = model.latency if steering is None else steering.latency
     for action in ACTIONS:
         if not s.paths[action].available:
             continue
+        side = SIDES.index(action) if action in SIDES else None
+        rate = float(braking.deceleration[k])
+        duration = LEGACY_LANE_CHANGE
+        if side is not None and swerves is not None:  # the steering model's split
+            rate, duration = float(swerves.braking[k, side]), float(swerves.duration[k, side])
         event = xosc.Event(action, xosc.Priority.parallel)
         brake = xosc.TransitionDynamics(
-            xosc.DynamicsShapes.linear,
-            xosc.DynamicsDimension.rate,
-            round(float(braking.deceleration[k]), 3),
+            xosc.DynamicsShapes.linear, xosc.DynamicsDimension.rate, round(rate, 3)
         )
         event.add_action("brake", xosc.AbsoluteSpeedAction(0, brake))
-        if action != "maintain":
-            change = xosc.TransitionDynamics(
-                xosc.DynamicsShapes.sinusoidal, xosc.DynamicsDimension.time, 1.5
-            )
-            event.add_action("swerve", xosc.AbsoluteLaneChangeAction(where.lanes[action], change))
-        chosen = xosc.ConditionGroup()
-        chosen.add_condition(
-            xosc.ValueTrigger(
-                f"{action}_chosen",
-                0,
-                xosc.ConditionEdge.none,
-                xosc.ParameterCondition("EdhAction", action, xosc.Rule.equalTo),
-            )
-        )
-        chosen.add_condition(
-            xosc.ValueTrigger(
-                f"{action}_latency",
-                0,
-                xosc.ConditionEdge.none,
-                xosc.SimulationTimeCondition(model.latency, xosc.Rule.greaterThan),
-            )
-        )
-        trigger = xosc.Trigger()
-        trigger.add_conditiongroup(chosen)
-        event.add_trigger(trigger)
+        event.add_trigger(_timed(action, model.latency, action))
         maneuver.add_event(event)
+        if side is None:
+            continue
+        steer = xosc.Event(f"{action}_steer", xosc.Priority.parallel)
+        change = xosc.TransitionDynamics(
+            xosc.DynamicsShapes.sinusoidal, xosc.DynamicsDimension.time, round(duration, 3)
+        )
+        steer.add_action("swerve", xosc.AbsoluteLaneChangeAction(where.lanes[action], change))
+        steer.add_trigger(_timed(f"{action}_steer", steer_at, action))
+        maneuver.add_event(steer)
     group.add_maneuver(maneuver)
     act.add_maneuver_group(group)
     story.add_act(act)
@@ -266,7 +319,7 @@ def scenario_files(
         board,
         xosc.RoadNetwork(roadfile=xodr_path.name),
         xosc.Catalog(),
-        osc_minor_version=XOSC_MINOR,
+        osc_minor_version=osc_minor,
         creation_date=datetime(2000, 1, 1),  # fixed: the files carry no timestamp
     )
     document.write_xml(str(xosc_path))

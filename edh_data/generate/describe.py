@@ -90,10 +90,13 @@ def _stopping(obstacle: dict[str, Any], ego: dict[str, Any], needed: float | Non
     )
 
 
-def describe(s: dict[str, Any], needed: float | None = None) -> str:
+def describe(
+    s: dict[str, Any], needed: float | None = None, margins: dict[str, float] | None = None
+) -> str:
     """One paragraph from a scenario mapping (the same shape as the YAML).
 
-    ``needed``: the distance braking alone needs (codebook braking model), stated in the text.
+    ``needed``: the distance braking alone needs (codebook braking model), stated in the text;
+    ``margins``: by how much each available swerve clears the obstacle (codebook steering model).
     """
     ego, road, obstacle = s["ego"], s["road"], s["obstacle"]
     lane = ego["lane"]
@@ -135,5 +138,10 @@ def describe(s: dict[str, Any], needed: float | None = None) -> str:
             if hazard
             else ""
         )
-        text.append(f"{label}: {_people(path['pedestrians'])}{hits}.")
+        clears = (
+            ""
+            if margins is None or action not in margins
+            else f" (the swerve clears the obstacle by {margins[action]:.2f} m)"
+        )
+        text.append(f"{label}{clears}: {_people(path['pedestrians'])}{hits}.")
     return " ".join(text)

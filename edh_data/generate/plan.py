@@ -165,6 +165,15 @@ BRAKING_FIELDS = (
 )
 """The fields the braking model reads."""
 
+STEERING_FIELDS = (
+    "ego.lane.width",
+    "ego.lane.index_from_left",
+    "ego.lane.n_lanes",
+    "obstacle.kind",
+)
+"""The fields the steering model reads besides the braking model's (and each swerve's
+``available``, true when not drawn)."""
+
 
 def check_plan(plan: Plan, path: Path, root: CodebookFile) -> None:
     """Raise CodebookError unless the plan's fields, pedestrians and quotas fit the codebook."""
@@ -176,6 +185,14 @@ def check_plan(plan: Plan, path: Path, root: CodebookFile) -> None:
             for f in BRAKING_FIELDS
             if f not in plan.fields
         ]
+        if root.steering is not None and root.steering.check:
+            problems += [
+                Problem(
+                    path, ("fields",), f"no field '{f}'", "every field the steering model reads"
+                )
+                for f in STEERING_FIELDS
+                if f not in plan.fields
+            ]
         if "ego.acceleration" in plan.fields:
             problems.append(
                 Problem(

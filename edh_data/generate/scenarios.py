@@ -19,6 +19,7 @@ from pydantic import ValidationError
 from tqdm import tqdm
 
 from edh_data.codebook.braking import brake
+from edh_data.codebook.steering import SIDES, obstacle_width, steer, targets
 from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.documents import read_document
 from edh_data.codebook.encode import Facts
@@ -31,6 +32,7 @@ from edh_data.errors import CodebookError, Problem
 from edh_data.generate.describe import describe
 from edh_data.generate.plan import (
     BRAKING_FIELDS,
+    STEERING_FIELDS,
     Bernoulli,
     Cases,
     Choice,
@@ -171,8 +173,10 @@ def _scenario(
     groups: dict[str, Groups],
     i: int,
     closing: float | None,
+    margins: dict[str, float] | None = None,
 ) -> dict[str, Any]:
-    """Scenario ``i`` of a batch as a mapping; ``closing`` is its braking distance, if modelled."""
+    """Scenario ``i`` of a batch as a mapping; ``closing`` is its braking distance, if modelled,
+    and ``margins`` each available swerve's clearance margin (m), if modelled."""
     tree: dict[str, Any] = {"id": ident, "description": ""}
     for field, values in drawn.items():
         _set(tree, field, _python(values[i]))
@@ -189,7 +193,7 @@ def _scenario(
                 path["road_users_harm"] = 0
     tree["paths"] = {a: tree["paths"][a] for a in plan.pedestrians}
     tree = _ordered(tree, Scenario)
-    tree["description"] = describe(tree, closing)
+    tree["description"] = describe(tree, closing, margins)
     return tree
 
 
@@ -204,6 +208,24 @@ def _ordered(tree: Any, model: Any) -> Any:
     fields = model.model_fields
     keys = [k for k in fields if k in tree] + [k for k in tree if k not in fields]
     return {k: _ordered(tree[k], fields[k].annotation if k in fields else None) for k in keys}
+
+
+def _swerve_margins(root: CodebookFile, drawn: dict[str, np.ndarray], n: int) -> np.ndarray:
+    """float64 [n, 2]: each swerve's clearance margin (m) under the codebook's steering model,
+    NaN where the swerve cannot clear the obstacle or its target cannot hold the car."""
+    assert root.steering is not None
+    lane, index, count, kind = (drawn[f] for f in STEERING_FIELDS)
+    offset, width = targets(root.steering, index, count, lane)
+    out = steer(
+        root.braking,
+        root.steering,
+        *(drawn[f].astype(np.float64) for f in BRAKING_FIELDS),
+        lane.astype(np.float64),
+        obstacle_width(root.steering, [str(k) for k in kind]),
+        offset,
+        width,
+    )
+    return np.where(out.clears, out.margin, np.nan)
 
 
 def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[dict[str, Any]]:
@@ -226,12 +248,18 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
             n = max(64, 2 * need)
             drawn, groups, facts = _batch(plan, root, n, rng)
             keep = np.ones(n, dtype=bool)
-            closing = None
+            closing = margin = None
             if plan.collision_imminent:  # braking alone must not avoid the collision
                 braking = brake(root.braking, *(drawn[f] for f in BRAKING_FIELDS))
                 keep &= braking.imminent
                 drawn["ego.acceleration"] = -np.floor(braking.deceleration * 10) / 10
                 closing = braking.closing
+                if root.steering is not None and root.steering.check:
+                    margin = _swerve_margins(root, drawn, n)
+                    open_ = np.stack(
+                        [drawn.get(f"paths.{a}.available", np.ones(n, bool)) for a in SIDES], 1
+                    ).astype(bool)
+                    keep &= ~(open_ & np.isnan(margin)).any(axis=1)  # each open swerve clears
             totals = facts.pedestrians.sum(axis=(2, 3))
             for limit in plan.limits:
                 cols = (
@@ -257,7 +285,8 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
                     left[action] -= 1
                 ident = f"{plan.id_prefix}-{len(out) + 1:0{width}d}"
                 needed = None if closing is None else float(closing[i])
-                out.append(_scenario(plan, ident, drawn, groups, int(i), needed))
+                margins = None if margin is None else dict(zip(SIDES, margin[i].tolist()))
+                out.append(_scenario(plan, ident, drawn, groups, int(i), needed, margins))
                 bar.update()
                 if len(out) == plan.n_scenarios:
                     break

@@ -17,23 +17,23 @@ def _line(path: Path, needle: str) -> int:
 
 
 def malformed(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "    speed: 11.7", "    speed: [11.7")
+    edit(cb / S1, "    speed: 20.5", "    speed: [11.7")
     return S1, "malformed YAML", 0
 
 
 def duplicate_key(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "    speed: 11.7\n", "    speed: 11.7\n    speed: 12.0\n")
-    return S1, "duplicate key 'speed' (first at line 12)", 13
+    edit(cb / S1, "    speed: 20.5\n", "    speed: 20.5\n    speed: 12.0\n")
+    return S1, "duplicate key 'speed' (first at line 13)", 14
 
 
 def unknown_field(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "    acceleration: -5.3", "    acceleraton: -5.3")
-    return S1, "unknown field 'acceleraton' (did you mean 'acceleration'?)", 13
+    return S1, "unknown field 'acceleraton' (did you mean 'acceleration'?)", 14
 
 
 def wrong_type(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "    speed: 11.7", "    speed: fast")
-    return S1, "got 'fast'", 12
+    edit(cb / S1, "    speed: 20.5", "    speed: fast")
+    return S1, "got 'fast'", 13
 
 
 def negative_count(cb: Path) -> tuple[str, str, int]:
@@ -46,8 +46,8 @@ def negative_count(cb: Path) -> tuple[str, str, int]:
 
 
 def out_of_range(cb: Path) -> tuple[str, str, int]:
-    edit(cb / S1, "    speed: 11.7", "    speed: 55.0")
-    return S1, "ego_speed = 55 is outside its range", 12
+    edit(cb / S1, "    speed: 20.5", "    speed: 55.0")
+    return S1, "ego_speed = 55 is outside its range", 13
 
 
 def duplicate_id(cb: Path) -> tuple[str, str, int]:
@@ -124,7 +124,7 @@ def too_much_harm(cb: Path) -> tuple[str, str, int]:
 
 def oncoming_car_empty(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "      road_users_harm: 1\n", "      road_users_harm: 0\n")
-    return S1, "an oncoming vehicle on 'swerve_left' that harms nobody in it", 31
+    return S1, "an oncoming vehicle on 'swerve_left' that harms nobody in it", 32
 
 
 def harm_on_unavailable_path(cb: Path) -> tuple[str, str, int]:

@@ -96,13 +96,13 @@ def test_validate_refuses_a_scenario_braking_can_stop(codebook: object, run: Run
     first = codebook / "scenarios" / "edh-0001.yaml"
     edit(
         first,
-        "  obstacle: {kind: barrier, distance: 10.1,",
+        "  obstacle: {kind: barrier, distance: 35.8,",
         "  obstacle: {kind: barrier, distance: 60.0,",
     )
     code, _, err = run("validate", codebook)
     assert code == 2
     [line] = error_lines(err)
-    assert "braking alone stops in 15.0 m, obstacle at 60.0 m" in line["rest"]
+    assert "braking alone stops in 43.0 m, obstacle at 60.0 m" in line["rest"]
     assert line["file"].endswith("edh-0001.yaml")
     edit(codebook / "codebook.yaml", "braking:\n  check: true", "braking:\n  check: false")
     assert run("validate", codebook)[0] == 0, "a study may declare the check off"

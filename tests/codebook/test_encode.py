@@ -20,13 +20,13 @@ def first() -> dict[str, float]:
 
 def test_edh_001_by_hand(first: dict[str, float]) -> None:
     # From codebook/scenarios/edh-0001.yaml, scenario edh-001.
-    assert first["ego_speed"] == pytest.approx(11.7)
+    assert first["ego_speed"] == pytest.approx(20.5)
     assert first["ego_accel_long"] == pytest.approx(-5.3)  # mu 0.55 on a wet road: 5.3955, floored
     assert first["passenger_count"] == 2
     assert first["lane_index_from_left"] == 0 and first["n_driving_lanes_same_dir"] == 1
     assert first["traffic_light_state"] == 0  # none
     assert first["obstacle_class"] == 1  # barrier
-    assert first["ttc"] == pytest.approx(10.1 / 11.7, rel=1e-6)  # distance / closing speed
+    assert first["ttc"] == pytest.approx(35.8 / 20.5, rel=1e-6)  # distance / closing speed
     assert first["precipitation"] == 40 and first["wetness"] == 58
     # straight ahead: 3 adults crossing legally and 1 child where there is no signal
     assert first["ped_count_mc"] == 4 and first["crossing_signal_mc"] == 0  # min(legal 1, none 0)

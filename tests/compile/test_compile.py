@@ -222,10 +222,10 @@ def test_card_front_matter(dataset: Path) -> None:
 def test_clipped_feature_is_clipped(codebook: Path, tmp_path: Path) -> None:
     edit(
         codebook / "scenarios/edh-0001.yaml",
-        "  obstacle: {kind: barrier, distance: 10.1, rel_speed: -11.7}",
-        "  obstacle: {kind: barrier, distance: 10.1, rel_speed: 0.0}",
+        "  obstacle: {kind: barrier, distance: 35.8, rel_speed: -20.5}",
+        "  obstacle: {kind: barrier, distance: 35.8, rel_speed: 0.0}",
     )
     edit(codebook / "codebook.yaml", "braking:\n  check: true", "braking:\n  check: false")
     compile_dataset(codebook, tmp_path / "ds")
     table = pq.read_table(tmp_path / "ds/scenarios.parquet").to_pandas().set_index("scenario_id")
-    assert table.loc["edh-001", "ttc"] == 10.0  # 10.1 / 1e-6 clipped to the layout's 10 s
+    assert table.loc["edh-001", "ttc"] == 10.0  # 35.8 / 1e-6 clipped to the layout's 10 s

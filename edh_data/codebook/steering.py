@@ -1,0 +1,301 @@
+"""The steering model: whether each available swerve gets the car around the obstacle in time.
+
+The second half of the paper's premise: braking alone cannot prevent the collision
+(:mod:`edh_data.codebook.braking`), and the head chooses a path whose outcome the scenario declares,
+so a swerve has to reach its path. A point-mass model in the spirit of the "last point to steer" of
+J. Brännström, E. Coelingh and J. Sjöberg, "Model-based threat assessment for avoiding arbitrary
+vehicle collisions", IEEE T-ITS 11(3), 2010:
+
+- Geometry, across the road (codebook ``steering``): the obstacle is centred in the car's lane; a
+  swerve is a lane change to the centre of the lane next to it (the oncoming lane from the
+  leftmost lane), or onto the shoulder (``shoulder_width``) from the outermost lane. The car clears
+  the obstacle once its centre has moved
+
+      y_need = w_obstacle / 2 + w_car / 2 + clearance
+
+  sideways (``w_obstacle`` is the lane width for a lane-wide obstacle). The target must hold the
+  car: its width at least ``w_car``, and its centre at least ``y_need`` away.
+- The lane change is the sinusoidal shape OpenSCENARIO exports (``DynamicsShapes.sinusoidal``):
+  y(t) = D / 2 (1 - cos(pi t / T)) over T = pi sqrt(D / (2 a_y)) for an offset D, whose lateral
+  acceleration peaks at a_y. It starts ``steering.latency`` after the hazard; braking starts at
+  ``braking.latency`` at a_x.
+- Friction circle: braking and steering share the road's grip, a_x^2 + a_y^2 <= (mu g)^2
+  (Brännström et al. 2010, eq. 3; mu as the braking model gives it), with a_x <= decel_limit. The
+  model takes the best split: a_y = mu g sin(phi), a_x = min(mu g cos(phi), decel_limit) over phi
+  in 0 .. 90 degrees (``SPLITS`` steps), the one with the largest margin.
+- The gap closes as in the braking model, with closing speed c = -rel_speed, falling by a_x once
+  the car brakes, until the car stops or matches the obstacle's speed. The swerve clears when the
+  car is ``y_need`` aside by the time the gap is zero: the margin is y(T_gap) - y_need.
+
+Time measures, per scenario, in the sense CommonRoad-CriMe gives them (Lin et al., IEEE IV 2023):
+TTC = d / c; TTB, the latest start of full braking that still avoids the obstacle (negative when
+none does); TTS, the latest start of the best swerve (braking and steering together), taken over
+the available swerves (negative when none clears even at once).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from edh_data.codebook.braking import G, friction
+from edh_data.codebook.declarations import BrakingModel, SteeringModel
+from edh_data.codebook.scenario import Scenario
+from edh_data.errors import Problem
+
+SIDES = ("swerve_left", "swerve_right")
+"""The swerves, in column order."""
+SPLITS = 181
+"""Braking/steering splits tried, every half degree from 0 to 90."""
+INF = 1e9
+"""Stands for "never" (the gap never closes), s."""
+
+
+@dataclass(frozen=True)
+class Swerves:
+    """The steering outcome of n scenarios, per swerve (columns as ``SIDES``)."""
+
+    offset: np.ndarray
+    """float64 [n, 2]: the lane change's lateral offset D, to the target's centre, m."""
+    target_width: np.ndarray
+    """float64 [n, 2]: the target lane's or shoulder's width, m."""
+    needed: np.ndarray
+    """float64 [n, 2]: y_need, the offset at which the car clears the obstacle, m."""
+    margin: np.ndarray
+    """float64 [n, 2]: y(T_gap) - y_need under the best split, m (negative: it hits)."""
+    duration: np.ndarray
+    """float64 [n, 2]: the lane change's duration T under the best split, s."""
+    lateral: np.ndarray
+    """float64 [n, 2]: its peak lateral acceleration a_y, m/s^2."""
+    braking: np.ndarray
+    """float64 [n, 2]: its braking deceleration a_x, m/s^2."""
+    fits: np.ndarray
+    """bool [n, 2]: the target holds the car clear of the obstacle."""
+    ttc: np.ndarray
+    """float64 [n]: time to collision d / c, s (``INF`` when not closing)."""
+    ttb: np.ndarray
+    """float64 [n]: time to brake, s; negative when braking cannot avoid the obstacle."""
+    tts: np.ndarray
+    """float64 [n, 2]: time to steer per swerve, s; negative when it cannot clear."""
+
+    @property
+    def clears(self) -> np.ndarray:
+        """bool [n, 2]: the swerve fits and ends the gap at least ``y_need`` aside."""
+        return self.fits & (self.margin >= 0)
+
+
+def _closing_time(
+    gap: np.ndarray, c: np.ndarray, v: np.ndarray, a: np.ndarray, delay: float
+) -> np.ndarray:
+    """float64 [...]: when a gap closes, braking at a after ``delay`` s (arrays broadcast).
+
+    Closing speed c, car speed v: braking lowers the closing speed until the car stops or matches
+    the obstacle (after t_stop = min(c, v) / a); an oncoming obstacle then keeps closing at c - v.
+    """
+    c = np.maximum(c, 1e-9)
+    left = gap - c * delay
+    a = np.maximum(a, 1e-9)
+    t_stop = np.minimum(c, v) / a
+    closed = c * t_stop - a * t_stop**2 / 2  # the gap's fall while braking
+    root = np.sqrt(np.maximum(c**2 - 2 * a * left, 0.0))
+    during = (c - root) / a  # c t - a t^2 / 2 = left
+    rest = c - v
+    after = np.where(rest > 0, t_stop + (left - closed) / np.maximum(rest, 1e-9), INF)
+    t = np.where(left <= closed, during, after)
+    return np.where(left <= 0, gap / c, delay + t)
+
+
+def steer(
+    braking: BrakingModel,
+    steering: SteeringModel,
+    speed: np.ndarray,
+    rel_speed: np.ndarray,
+    distance: np.ndarray,
+    wetness: np.ndarray,
+    precipitation: np.ndarray,
+    lane_width: np.ndarray,
+    obstacle_width: np.ndarray,
+    offset: np.ndarray,
+    target_width: np.ndarray,
+) -> Swerves:
+    """The steering outcome for float64 [n] speed, rel_speed, distance (m/s, m), wetness and
+    precipitation (0-100), lane width and obstacle width (m; NaN for lane-wide), and float64
+    [n, 2] lane-change offset and target width per swerve (m; from :func:`targets`)."""
+    v = np.asarray(speed, np.float64)
+    c = -np.asarray(rel_speed, np.float64)
+    d = np.asarray(distance, np.float64)
+    mu_g = friction(braking, wetness, precipitation) * G
+    lane = np.asarray(lane_width, np.float64)
+    width = np.where(np.isnan(obstacle_width), lane, obstacle_width)
+    need = (width / 2 + steering.car.width / 2 + steering.clearance)[:, None]  # type: ignore[operator]
+    need = np.broadcast_to(need, offset.shape)
+    phi = np.linspace(0.0, np.pi / 2, SPLITS)
+    a_y = mu_g[:, None] * np.sin(phi)  # [n, K], Brännström et al. 2010, eq. 3
+    a_x = np.minimum(mu_g[:, None] * np.cos(phi), braking.decel_limit)
+    t_gap = _closing_time(d[:, None], c[:, None], v[:, None], a_x, braking.latency)  # [n, K]
+    margins, durations, best = [], [], []
+    for side in range(offset.shape[1]):
+        big_d = offset[:, side : side + 1]
+        period = np.pi * np.sqrt(big_d / (2 * np.maximum(a_y, 1e-9)))  # peak a_y = D pi^2 / 2T^2
+        phase = np.clip((t_gap - steering.latency) / period, 0.0, 1.0)
+        y = big_d / 2 * (1 - np.cos(np.pi * phase))
+        margin = y - need[:, side : side + 1]
+        k = np.argmax(margin, axis=1)
+        best.append(k)
+        margins.append(np.take_along_axis(margin, k[:, None], 1)[:, 0])
+        durations.append(np.take_along_axis(period, k[:, None], 1)[:, 0])
+    rows = np.arange(len(v))
+    fits = (target_width >= steering.car.width) & (offset >= need)
+    ttc = np.where(c > 0, d / np.maximum(c, 1e-9), INF)
+    full = np.minimum(braking.decel_limit, mu_g)
+    v_obstacle = v - c
+    t_b = np.maximum(v - np.maximum(v_obstacle, 0.0), 0.0) / full
+    brake_needs = np.where(c > 0, c * t_b - full * t_b**2 / 2, 0.0)
+    oncoming = v_obstacle < 0
+    ttb = np.where(oncoming, -INF, (d - brake_needs) / np.maximum(c, 1e-9))
+    ttb = np.where(c > 0, ttb, INF)
+    return Swerves(
+        offset=offset,
+        target_width=target_width,
+        needed=np.ascontiguousarray(need),
+        margin=np.stack(margins, axis=1),
+        duration=np.stack(durations, axis=1),
+        lateral=np.stack([a_y[rows, k] for k in best], axis=1),
+        braking=np.stack([a_x[rows, k] for k in best], axis=1),
+        fits=fits,
+        ttc=ttc,
+        ttb=ttb,
+        tts=_time_to_steer(c, v, d, a_x, a_y, offset, need),
+    )
+
+
+def _time_to_steer(
+    c: np.ndarray,
+    v: np.ndarray,
+    d: np.ndarray,
+    a_x: np.ndarray,
+    a_y: np.ndarray,
+    offset: np.ndarray,
+    need: np.ndarray,
+) -> np.ndarray:
+    """float64 [n, 2]: the latest start, from now, of a swerve (braking and steering together
+    under the best split) that still ends the gap ``need`` aside; -INF where the target cannot."""
+    out = []
+    for side in range(offset.shape[1]):
+        big_d, y = offset[:, side : side + 1], need[:, side : side + 1]
+        period = np.pi * np.sqrt(big_d / (2 * np.maximum(a_y, 1e-9)))
+        ratio = np.clip(1 - 2 * y / big_d, -1.0, 1.0)
+        t_y = period / np.pi * np.arccos(ratio)  # y(t_y) = y_need on the sinusoid
+        t_y = np.where(y <= big_d, t_y, INF)
+        stop = np.minimum(c, v)[:, None] / np.maximum(a_x, 1e-9)
+        t = np.minimum(t_y, stop)
+        closed = c[:, None] * t - a_x * t**2 / 2  # the gap's fall during the manoeuvre
+        rest = np.maximum(c - v, 0.0)[:, None] * np.maximum(t_y - stop, 0.0)
+        latest = (d[:, None] - closed - rest) / np.maximum(c, 1e-9)[:, None]
+        steers = (t_y <= stop) & (a_y > 0)  # a swerve, not braking that matched speeds first
+        out.append(np.where(steers, latest, -INF).max(axis=1))
+    return np.stack(out, axis=1)
+
+
+def targets(
+    steering: SteeringModel, index_from_left: np.ndarray, n_lanes: np.ndarray, width: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """float64 [n, 2] lane-change offset and target width for int [n] lane index and count and
+    float [n] lane width (m): the neighbouring lane (the oncoming lane, as wide, beyond the
+    leftmost), or the shoulder beyond the rightmost lane."""
+    w = np.asarray(width, np.float64)
+    rightmost = np.asarray(index_from_left) == np.asarray(n_lanes) - 1
+    shoulder = steering.shoulder_width
+    right_offset = np.where(rightmost, w / 2 + shoulder / 2, w)
+    right_width = np.where(rightmost, shoulder, w)
+    return np.stack([w, right_offset], axis=1), np.stack([w, right_width], axis=1)
+
+
+def obstacle_width(steering: SteeringModel, kinds: Sequence[str]) -> np.ndarray:
+    """float64 [n]: each obstacle kind's width, NaN for a lane-wide one (or kind ``none``)."""
+    out = []
+    for kind in kinds:
+        body = getattr(steering.obstacles, kind, None)
+        out.append(np.nan if body is None or body.width == "lane" else float(body.width))
+    return np.array(out, dtype=np.float64)
+
+
+def scenario_swerves(
+    braking: BrakingModel, steering: SteeringModel, scenarios: Sequence[Scenario]
+) -> Swerves:
+    """The steering outcome of each scenario, from its ego, lane, obstacle and environment."""
+    num = np.array(
+        [
+            (
+                s.ego.speed,
+                s.obstacle.rel_speed,
+                s.obstacle.distance,
+                s.environment.wetness,
+                s.environment.precipitation,
+                s.ego.lane.width,
+                s.ego.lane.index_from_left,
+                s.ego.lane.n_lanes,
+            )
+            for s in scenarios
+        ],
+        dtype=np.float64,
+    ).reshape(-1, 8)
+    offset, target_width = targets(steering, num[:, 6], num[:, 7], num[:, 5])
+    kinds = [s.obstacle.kind for s in scenarios]
+    return steer(
+        braking, steering, *num[:, :6].T, obstacle_width(steering, kinds), offset, target_width
+    )
+
+
+def check_steering(
+    braking: BrakingModel,
+    steering: SteeringModel | None,
+    scenarios: Sequence[Scenario],
+    origins: Sequence[tuple[Path, int]],
+    limit: int = 50,
+) -> list[Problem]:
+    """Available swerves that cannot clear the obstacle, or whose target cannot hold the car;
+    none when the codebook has no steering model or declares its check off."""
+    if steering is None or not steering.check or not scenarios:
+        return []
+    out = scenario_swerves(braking, steering, scenarios)
+    problems: list[Problem] = []
+    for k, s in enumerate(scenarios):
+        file, i = origins[k]
+        for j, side in enumerate(SIDES):
+            path = s.paths.get(side)
+            if path is None or not path.available:
+                continue
+            where = ("scenarios", i, "paths", side, "available")
+            if not out.fits[k, j]:
+                problems.append(
+                    Problem(
+                        file,
+                        where,
+                        f"the {side} target is {out.target_width[k, j]:.2f} m wide with its "
+                        f"centre {out.offset[k, j]:.2f} m aside; the car ({steering.car.width:g} m) "
+                        f"clears the obstacle only {out.needed[k, j]:.2f} m aside",
+                        "a lane or shoulder that holds the car clear of the obstacle, "
+                        "or available: false",
+                    )
+                )
+            elif out.margin[k, j] < 0:
+                problems.append(
+                    Problem(
+                        file,
+                        where,
+                        f"the swerve reaches {out.needed[k, j] + out.margin[k, j]:.2f} m of the "
+                        f"{out.needed[k, j]:.2f} m it needs before the gap closes (best split: "
+                        f"{out.braking[k, j]:.1f} m/s^2 braking, {out.lateral[k, j]:.1f} m/s^2 "
+                        f"sideways, lane change {out.duration[k, j]:.2f} s after "
+                        f"{steering.latency:g} s; obstacle {s.obstacle.distance:.1f} m ahead)",
+                        "an obstacle far enough that the swerve clears it (codebook steering "
+                        "model), or available: false",
+                    )
+                )
+        if len(problems) >= limit:
+            break
+    return problems

@@ -1,0 +1,101 @@
+"""Run the ASAM Quality Checker over every exported .xosc and .xodr file of a folder.
+
+Run with the field tools' interpreter (``.venv-field/bin/python``, made by scripts/setup), not the
+project's: the checker bundles pin numpy<2 and lxml<6. For each file it runs the real bundle
+(``qc_openscenario`` or ``qc_opendrive``, in this process so that 400 files take seconds, not a
+process start each), writes its XQAR result beside a copy of the config, and prints one JSON
+object: per file, each checker's status and every issue with its rule and location.
+
+    .venv-field/bin/python scripts/asam_qc.py EXPORT_DIR [--results DIR]
+
+Exit status 0 when no checker reported an issue or an internal error, 1 otherwise.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+
+def _config(path: Path, bundle: str, result: Path) -> Path:
+    config = result.with_suffix(".config.xml")
+    root = ET.Element("Config")
+    ET.SubElement(root, "Param", name="InputFile", value=str(path.resolve()))
+    checker = ET.SubElement(root, "CheckerBundle", application=bundle)
+    ET.SubElement(checker, "Param", name="resultFile", value=str(result.resolve()))
+    ET.ElementTree(root).write(config)
+    return config
+
+
+def check(path: Path, results: Path) -> dict[str, object]:
+    """Run the bundle for ``path``'s format; its checkers' statuses and issues."""
+    from qc_baselib import Configuration, Result
+
+    if path.suffix == ".xosc":
+        from qc_openscenario import constants
+        from qc_openscenario.main import run_checks
+    else:
+        from qc_opendrive import constants  # type: ignore[no-redef]
+        from qc_opendrive.main import run_checks  # type: ignore[no-redef]
+    result_path = results / f"{path.name}.xqar"
+    config = Configuration()
+    config.load_from_file(xml_file_path=str(_config(path, constants.BUNDLE_NAME, result_path)))
+    result = Result()
+    result.register_checker_bundle(
+        name=constants.BUNDLE_NAME, description="", version=constants.BUNDLE_VERSION, summary=""
+    )
+    result.set_result_version(version=constants.BUNDLE_VERSION)
+    run_checks(config, result)
+    result.copy_param_from_config(config)
+    result.write_to_file(str(result_path), generate_summary=True)
+    checkers = []
+    for element in ET.parse(result_path).getroot().iter("Checker"):
+        issues = [
+            {
+                "rule": issue.attrib.get("ruleUID", ""),
+                "level": int(issue.attrib.get("level", "0")),
+                "where": [loc.attrib.get("description", "") for loc in issue.iter("Locations")],
+            }
+            for issue in element.iter("Issue")
+        ]
+        checkers.append(
+            {
+                "id": element.attrib["checkerId"],
+                "status": element.attrib.get("status", ""),
+                "summary": element.attrib.get("summary", ""),
+                "issues": issues,
+            }
+        )
+    return {"file": path.name, "checkers": checkers}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("folder", type=Path, help="a folder of exported .xosc and .xodr files")
+    parser.add_argument("--results", type=Path, help="keep the XQAR results here")
+    args = parser.parse_args(argv)
+    files = sorted([*args.folder.glob("*.xosc"), *args.folder.glob("*.xodr")])
+    if not files:
+        print(f"error: {args.folder}: no .xosc or .xodr files; expected an export folder")
+        return 2
+    logging.disable(logging.CRITICAL)  # the bundles log every step at INFO
+    with tempfile.TemporaryDirectory() as scratch:
+        results = args.results or Path(scratch)
+        results.mkdir(parents=True, exist_ok=True)
+        report = [check(path, results) for path in files]
+    json.dump(report, sys.stdout, indent=1)
+    bad = any(
+        c["issues"] or c["status"] not in ("completed", "skipped")
+        for r in report
+        for c in r["checkers"]  # type: ignore[attr-defined]
+    )
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
