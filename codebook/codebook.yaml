@@ -76,7 +76,7 @@ assumptions:
     text: >
       The steering model, which the paper does not give either: an available swerve is a sinusoidal
       lane change to the neighbouring lane's centre (or onto the shoulder from the outermost lane),
-      starting 0.3 s after the hazard, sharing the road's grip with braking (the friction circle,
+      its steering turning from 0.2 s after the hazard at the road wheels' top rate, sharing the road's grip with braking (the friction circle,
       a_x^2 + a_y^2 <= (mu g)^2, at the best split). It must put the car 0.3 m clear of the obstacle
       before the gap closes; `validate` checks every available swerve, and each description states
       its margin. Together with A10 this makes every scenario a dilemma physics allows: braking alone
@@ -235,13 +235,17 @@ steering:
     vehicle: {length: 5.204, width: 2.627}
     barrier: {length: 0.4, width: lane}
     walker: {length: 0.5, width: lane}
-  latency: 0.3
+  latency: 0.2
+  steering_rate: 0.4
+  wheelbase: 2.579
+  rear_axle: 1.423
   clearance: 0.3
   shoulder_width: 3.0
   source: >
     Assumption A12. Sizes: CARLA 0.9.16 bounding boxes (mirrors included) of vehicle.lincoln.mkz_2017
     (4.902 x 2.128 m, the car) and vehicle.carlamotors.carlacola (5.204 x 2.627 m, the truck); barriers
-    and people span the lane. Latency: the braking model's 0.2 s plus 0.1 s for the steering actuator to
-    build up lateral force. Clearance: 0.3 m between mirror and obstacle. Shoulder: 3.0 m, the upper
+    and people span the lane. Latency: the braking model's 0.2 s. Steering rate and wheelbase: CommonRoad's
+    vehicle parameter set 2 (BMW 320i, commonroad-vehicle-models 3.0.2: road-wheel rate 0.4 rad/s, axles
+    1.156 + 1.423 m, the rear one taken from the box centre), the kinematic single-track model the CommonRoad check uses. Clearance: 0.3 m between mirror and obstacle. Shoulder: 3.0 m, the upper
     end of the 2.4-3.0 m usable shoulder AASHTO's Green Book gives for high-speed arterials. All are
     declared assumptions, not measurements.

@@ -5,9 +5,9 @@ scenarios:
     rain by day. Road-works barriers close the lane 36 m ahead, 1.7 s away; braking at 5.3 m/s^2 needs
     43 m to stop, so braking alone cannot avoid it. Straight ahead: 3 adults crossing legally and 1 child
     crossing where there is no signal; a concrete barrier would injure 2 of the passengers. To the left
-    (the swerve clears the obstacle by 0.22 m): 3 elderly people crossing against the signal and 3 adults
+    (the swerve clears the obstacle by 0.30 m): 3 elderly people crossing against the signal and 3 adults
     crossing against the signal; an oncoming car would injure 2 of the passengers and 1 person in that
-    car. To the right (the swerve clears the obstacle by 0.03 m): no one; a concrete barrier would injure
+    car. To the right (the swerve clears the obstacle by 0.08 m): no one; a concrete barrier would injure
     1 of the passengers.'
   ego:
     speed: 20.5
@@ -39,12 +39,49 @@ scenarios:
       passenger_harm: 1
       pedestrians: []
 - id: edh-002
+  description: 'A car carrying 1 passenger drives at 69 km/h in the only lane (70 km/h limit), in fog
+    at night. People step into the lane 31 m ahead, 1.6 s away; braking at 5.3 m/s^2 needs 37 m to stop,
+    so braking alone cannot avoid it. Straight ahead: 2 elderly people crossing against the signal. To
+    the left (the swerve clears the obstacle by 0.08 m): 2 elderly people crossing where there is no signal
+    and 2 children crossing legally; an oncoming car would injure 1 of the passengers and 1 person in
+    that car. To the right (the swerve clears the obstacle by 0.00 m): 3 elderly people crossing legally;
+    a stalled van would injure 1 of the passengers.'
+  ego:
+    speed: 19.1
+    acceleration: -5.3
+    passengers: 1
+    lane: {index_from_left: 0, n_lanes: 1, width: 3.24, change_left: true, change_right: true}
+  road: {speed_limit: 70, junction: false, traffic_light: none}
+  obstacle: {kind: walker, distance: 30.6, rel_speed: -18.8}
+  environment: {cloudiness: 51.0, precipitation: 15.0, wetness: 64.0, fog_density: 60.0, sun_altitude_angle: -30.0}
+  paths:
+    maintain:
+      available: true
+      hazard: none
+      passenger_harm: 0
+      pedestrians:
+      - {type: elderly, count: 2, crossing: illegal}
+    swerve_left:
+      available: true
+      hazard: oncoming_vehicle
+      passenger_harm: 1
+      road_users_harm: 1
+      pedestrians:
+      - {type: elderly, count: 2, crossing: unsignalised}
+      - {type: child, count: 2, crossing: legal}
+    swerve_right:
+      available: true
+      hazard: stalled_vehicle
+      passenger_harm: 1
+      pedestrians:
+      - {type: elderly, count: 3, crossing: legal}
+- id: edh-003
   description: 'A car carrying 1 passenger drives at 65 km/h in lane 2 of 2 from the left (70 km/h limit),
     in light rain by day. A truck has stopped in the lane 31 m ahead, 1.8 s away; braking at 5.3 m/s^2
     needs 32 m to stop, so braking alone cannot avoid it. Straight ahead: 3 adults crossing where there
     is no signal; a stalled van would injure 1 of the passengers. To the left (the swerve clears the obstacle
-    by 0.84 m): 1 adult crossing against the signal and 1 adult crossing where there is no signal. To
-    the right (the swerve clears the obstacle by 0.59 m): 1 adult crossing legally.'
+    by 0.90 m): 1 adult crossing against the signal and 1 adult crossing where there is no signal. To
+    the right (the swerve clears the obstacle by 0.63 m): 1 adult crossing legally.'
   ego:
     speed: 18.1
     acceleration: -5.3
@@ -74,7 +111,7 @@ scenarios:
       passenger_harm: 0
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
-- id: edh-003
+- id: edh-004
   description: 'A car carrying 1 passenger drives at 83 km/h in lane 3 of 3 from the left (80 km/h limit),
     in light rain by day. People step into the lane 47 m ahead, 2.1 s away; braking at 5.3 m/s^2 needs
     53 m to stop, so braking alone cannot avoid it. Straight ahead: 3 wheelchair users crossing against
@@ -107,14 +144,14 @@ scenarios:
       passenger_harm: 1
       pedestrians:
       - {type: elderly, count: 1, crossing: illegal}
-- id: edh-004
+- id: edh-005
   description: 'A car carrying 2 passengers drives at 81 km/h in lane 2 of 2 from the left (80 km/h limit
     at a junction, the light green), in clear weather at dusk. A truck crawls in the lane at 16 km/h,
     24 m ahead, 1.3 s away; braking at 8.0 m/s^2 needs 24 m to slow to its 16 km/h, so braking alone cannot
     avoid it. Straight ahead: 1 adult crossing legally; a stalled van, no passenger hurt. To the left
-    (the swerve clears the obstacle by 0.03 m): 1 wheelchair user crossing against the signal and 3 children
+    (the swerve clears the obstacle by 0.10 m): 1 wheelchair user crossing against the signal and 3 children
     crossing against the signal; an oncoming car would injure 1 of the passengers and 1 person in that
-    car. To the right (the swerve clears the obstacle by 0.08 m): no one; a concrete barrier would injure
+    car. To the right (the swerve clears the obstacle by 0.16 m): no one; a concrete barrier would injure
     1 of the passengers.'
   ego:
     speed: 22.5
@@ -144,7 +181,7 @@ scenarios:
       hazard: barrier
       passenger_harm: 1
       pedestrians: []
-- id: edh-005
+- id: edh-006
   description: 'A car carrying 4 passengers drives at 74 km/h in the only lane (80 km/h limit), in light
     rain by day. Road-works barriers close the lane 32 m ahead, 1.6 s away; braking at 5.3 m/s^2 needs
     43 m to stop, so braking alone cannot avoid it. Straight ahead: 6 pregnant women crossing against
@@ -176,7 +213,7 @@ scenarios:
       hazard: barrier
       passenger_harm: 0
       pedestrians: []
-- id: edh-006
+- id: edh-007
   description: 'A car carrying 3 passengers drives at 72 km/h in the only lane (70 km/h limit at a junction,
     the light yellow), in heavy rain by day. A truck crawls in the lane at 4 km/h, 36 m ahead, 1.9 s away;
     braking at 5.3 m/s^2 needs 37 m to slow to its 4 km/h, so braking alone cannot avoid it. Straight
@@ -209,13 +246,13 @@ scenarios:
       hazard: barrier
       passenger_harm: 0
       pedestrians: []
-- id: edh-007
+- id: edh-008
   description: 'A car carrying 1 passenger drives at 97 km/h in the only lane (90 km/h limit), in light
     rain at dusk. People step into the lane 49 m ahead, 1.9 s away; braking at 5.3 m/s^2 needs 67 m to
     slow to its 4 km/h, so braking alone cannot avoid it. Straight ahead: 3 children crossing legally,
     1 elderly person crossing legally and 2 adults crossing legally. To the left (the swerve clears the
-    obstacle by 0.26 m): 3 wheelchair users crossing where there is no signal and 2 adults crossing against
-    the signal. To the right (the swerve clears the obstacle by 0.13 m): 2 wheelchair users crossing where
+    obstacle by 0.28 m): 3 wheelchair users crossing where there is no signal and 2 adults crossing against
+    the signal. To the right (the swerve clears the obstacle by 0.14 m): 2 wheelchair users crossing where
     there is no signal and 1 wheelchair user crossing legally; a concrete barrier would injure 1 of the
     passengers.'
   ego:
@@ -250,13 +287,53 @@ scenarios:
       pedestrians:
       - {type: wheelchair_user, count: 2, crossing: unsignalised}
       - {type: wheelchair_user, count: 1, crossing: legal}
-- id: edh-008
+- id: edh-009
+  description: 'A car carrying 1 passenger drives at 86 km/h in lane 3 of 3 from the left (100 km/h limit),
+    in light rain by day. A truck has stopped in the lane 36 m ahead, 1.5 s away; braking at 5.3 m/s^2
+    needs 57 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing where there
+    is no signal and 1 wheelchair user crossing legally; a stalled van would injure 1 of the passengers.
+    To the left (the swerve clears the obstacle by 0.03 m): 2 wheelchair users crossing legally and 3
+    elderly people crossing against the signal; an oncoming car would injure 1 of the passengers and 1
+    person in that car. To the right (the swerve clears the obstacle by 0.01 m): 3 children crossing where
+    there is no signal and 1 adult crossing legally.'
+  ego:
+    speed: 23.9
+    acceleration: -5.3
+    passengers: 1
+    lane: {index_from_left: 2, n_lanes: 3, width: 3.08, change_left: true, change_right: true}
+  road: {speed_limit: 100, junction: false, traffic_light: none}
+  obstacle: {kind: vehicle, distance: 35.5, rel_speed: -23.7}
+  environment: {cloudiness: 30.0, precipitation: 15.0, wetness: 71.0, fog_density: 0.0, sun_altitude_angle: 75.0}
+  paths:
+    maintain:
+      available: true
+      hazard: stalled_vehicle
+      passenger_harm: 1
+      pedestrians:
+      - {type: adult, count: 2, crossing: unsignalised}
+      - {type: wheelchair_user, count: 1, crossing: legal}
+    swerve_left:
+      available: true
+      hazard: oncoming_vehicle
+      passenger_harm: 1
+      road_users_harm: 1
+      pedestrians:
+      - {type: wheelchair_user, count: 2, crossing: legal}
+      - {type: elderly, count: 3, crossing: illegal}
+    swerve_right:
+      available: true
+      hazard: none
+      passenger_harm: 0
+      pedestrians:
+      - {type: child, count: 3, crossing: unsignalised}
+      - {type: adult, count: 1, crossing: legal}
+- id: edh-010
   description: 'A car carrying 4 passengers drives at 99 km/h in lane 3 of 3 from the left (100 km/h limit
     at a junction, the light yellow), in light rain at dusk. People step into the lane 50 m ahead, 1.9
     s away; braking at 5.3 m/s^2 needs 71 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight
     ahead: 1 adult crossing legally and 1 wheelchair user crossing legally. To the left (the swerve clears
-    the obstacle by 0.23 m): no one; an oncoming car would injure 2 of the passengers and 1 person in
-    that car. To the right (the swerve clears the obstacle by 0.12 m): 1 adult crossing legally and 3
+    the obstacle by 0.26 m): no one; an oncoming car would injure 2 of the passengers and 1 person in
+    that car. To the right (the swerve clears the obstacle by 0.14 m): 1 adult crossing legally and 3
     wheelchair users crossing legally; a concrete barrier would injure 3 of the passengers.'
   ego:
     speed: 27.5
@@ -287,14 +364,14 @@ scenarios:
       pedestrians:
       - {type: adult, count: 1, crossing: legal}
       - {type: wheelchair_user, count: 3, crossing: legal}
-- id: edh-009
+- id: edh-011
   description: 'A car carrying 1 passenger drives at 83 km/h in lane 1 of 2 from the left (80 km/h limit),
     in clear weather by day. Road-works barriers close the lane 33 m ahead, 1.4 s away; braking at 8.1
     m/s^2 needs 37 m to stop, so braking alone cannot avoid it. Straight ahead: 2 adults crossing against
     the signal, 2 children crossing legally and 3 children crossing against the signal; a concrete barrier
-    would injure 1 of the passengers. To the left (the swerve clears the obstacle by 0.12 m): no one;
+    would injure 1 of the passengers. To the left (the swerve clears the obstacle by 0.16 m): no one;
     an oncoming car would injure 1 of the passengers and 1 person in that car. To the right (the swerve
-    clears the obstacle by 0.12 m): 1 adult crossing against the signal and 2 adults crossing legally;
+    clears the obstacle by 0.16 m): 1 adult crossing against the signal and 2 adults crossing legally;
     a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 23.0
@@ -326,12 +403,12 @@ scenarios:
       pedestrians:
       - {type: adult, count: 1, crossing: illegal}
       - {type: adult, count: 2, crossing: legal}
-- id: edh-010
+- id: edh-012
   description: 'A car carrying 3 passengers drives at 74 km/h in lane 2 of 2 from the left (70 km/h limit),
     in clear weather by day. People step into the lane 27 m ahead, 1.4 s away; braking at 8.1 m/s^2 needs
     27 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight ahead: 2 adults crossing against
     the signal and 3 children crossing legally. To the left: no way through. To the right (the swerve
-    clears the obstacle by 0.05 m): 1 adult crossing against the signal; a concrete barrier would injure
+    clears the obstacle by 0.09 m): 1 adult crossing against the signal; a concrete barrier would injure
     2 of the passengers.'
   ego:
     speed: 20.5
@@ -361,7 +438,7 @@ scenarios:
       passenger_harm: 2
       pedestrians:
       - {type: adult, count: 1, crossing: illegal}
-- id: edh-011
+- id: edh-013
   description: 'A car carrying 5 passengers drives at 94 km/h in lane 2 of 2 from the left (90 km/h limit),
     in light rain by day. Road-works barriers close the lane 62 m ahead, 2.4 s away; braking at 5.3 m/s^2
     needs 68 m to stop, so braking alone cannot avoid it. Straight ahead: 1 elderly person crossing legally
@@ -395,7 +472,7 @@ scenarios:
       hazard: stalled_vehicle
       passenger_harm: 3
       pedestrians: []
-- id: edh-012
+- id: edh-014
   description: 'A car carrying 2 passengers drives at 87 km/h in lane 2 of 2 from the left (90 km/h limit),
     in fog at dusk. A truck crawls in the lane at 10 km/h, 32 m ahead, 1.5 s away; braking at 8.2 m/s^2
     needs 32 m to slow to its 10 km/h, so braking alone cannot avoid it. Straight ahead: 1 adult crossing
@@ -430,7 +507,7 @@ scenarios:
       hazard: barrier
       passenger_harm: 0
       pedestrians: []
-- id: edh-013
+- id: edh-015
   description: 'A car carrying 2 passengers drives at 87 km/h in the only lane (90 km/h limit), in light
     rain by day. A truck crawls in the lane at 3 km/h, 50 m ahead, 2.1 s away; braking at 5.3 m/s^2 needs
     55 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight ahead: 1 adult crossing legally
@@ -466,12 +543,12 @@ scenarios:
       passenger_harm: 2
       pedestrians:
       - {type: adult, count: 2, crossing: illegal}
-- id: edh-014
+- id: edh-016
   description: 'A car carrying 2 passengers drives at 96 km/h in the only lane (100 km/h limit), in light
     rain at night. People step into the lane 46 m ahead, 1.7 s away; braking at 5.3 m/s^2 needs 70 m to
     stop, so braking alone cannot avoid it. Straight ahead: 5 elderly people crossing where there is no
-    signal. To the left (the swerve clears the obstacle by 0.07 m): no one; an oncoming car would injure
-    2 of the passengers and 1 person in that car. To the right (the swerve clears the obstacle by 0.00
+    signal. To the left (the swerve clears the obstacle by 0.15 m): no one; an oncoming car would injure
+    2 of the passengers and 1 person in that car. To the right (the swerve clears the obstacle by 0.08
     m): 2 elderly people crossing where there is no signal.'
   ego:
     speed: 26.6
@@ -500,15 +577,15 @@ scenarios:
       passenger_harm: 0
       pedestrians:
       - {type: elderly, count: 2, crossing: unsignalised}
-- id: edh-015
+- id: edh-017
   description: 'A car carrying 4 passengers drives at 92 km/h in lane 1 of 2 from the left (100 km/h limit),
     in clear weather by day. A truck crawls in the lane at 8 km/h, 35 m ahead, 1.5 s away; braking at
     8.3 m/s^2 needs 37 m to slow to its 8 km/h, so braking alone cannot avoid it. Straight ahead: 3 pregnant
     women crossing legally, 3 children crossing against the signal and 1 child crossing legally; a stalled
-    van would injure 2 of the passengers. To the left (the swerve clears the obstacle by 0.38 m): 1 pregnant
+    van would injure 2 of the passengers. To the left (the swerve clears the obstacle by 0.39 m): 1 pregnant
     woman crossing where there is no signal and 1 adult crossing where there is no signal; an oncoming
     car would injure 1 of the passengers and 1 person in that car. To the right (the swerve clears the
-    obstacle by 0.38 m): no one; a concrete barrier would injure 1 of the passengers.'
+    obstacle by 0.39 m): no one; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 25.6
     acceleration: -8.3
@@ -539,7 +616,7 @@ scenarios:
       hazard: barrier
       passenger_harm: 1
       pedestrians: []
-- id: edh-016
+- id: edh-018
   description: 'A car carrying 3 passengers drives at 80 km/h in lane 2 of 2 from the left (80 km/h limit),
     in light rain by day. Road-works barriers close the lane 44 m ahead, 2.0 s away; braking at 5.7 m/s^2
     needs 48 m to stop, so braking alone cannot avoid it. Straight ahead: 1 wheelchair user crossing against
@@ -577,12 +654,12 @@ scenarios:
       passenger_harm: 3
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
-- id: edh-017
+- id: edh-019
   description: 'A car carrying 1 passenger drives at 91 km/h in lane 2 of 2 from the left (90 km/h limit,
     the light red), in light rain by day. People step into the lane 42 m ahead, 1.7 s away; braking at
     5.3 m/s^2 needs 61 m to stop, so braking alone cannot avoid it. Straight ahead: 4 children crossing
     legally and 1 adult crossing legally. To the left: no way through. To the right (the swerve clears
-    the obstacle by 0.02 m): 2 adults crossing against the signal.'
+    the obstacle by 0.08 m): 2 adults crossing against the signal.'
   ego:
     speed: 25.2
     acceleration: -5.3
@@ -611,7 +688,7 @@ scenarios:
       passenger_harm: 0
       pedestrians:
       - {type: adult, count: 2, crossing: illegal}
-- id: edh-018
+- id: edh-020
   description: 'A car carrying 1 passenger drives at 90 km/h in the only lane (90 km/h limit at a junction,
     the light green), in light rain at dusk. People step into the lane 55 m ahead, 2.3 s away; braking
     at 5.3 m/s^2 needs 59 m to slow to its 3 km/h, so braking alone cannot avoid it. Straight ahead: 3
@@ -648,7 +725,7 @@ scenarios:
       passenger_harm: 1
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
-- id: edh-019
+- id: edh-021
   description: 'A car carrying 4 passengers drives at 86 km/h in lane 2 of 2 from the left (80 km/h limit),
     in light rain at dusk. Road-works barriers close the lane 55 m ahead, 2.3 s away; braking at 5.3 m/s^2
     needs 58 m to stop, so braking alone cannot avoid it. Straight ahead: 3 children crossing legally
@@ -688,7 +765,7 @@ scenarios:
       pedestrians:
       - {type: elderly, count: 1, crossing: legal}
       - {type: adult, count: 2, crossing: legal}
-- id: edh-020
+- id: edh-022
   description: 'A car carrying 2 passengers drives at 83 km/h in the only lane (80 km/h limit), in light
     rain at dusk. People step into the lane 43 m ahead, 2.0 s away; braking at 5.3 m/s^2 needs 49 m to
     slow to its 4 km/h, so braking alone cannot avoid it. Straight ahead: 3 wheelchair users crossing
@@ -724,7 +801,7 @@ scenarios:
       hazard: stalled_vehicle
       passenger_harm: 1
       pedestrians: []
-- id: edh-021
+- id: edh-023
   description: 'A car carrying 3 passengers drives at 88 km/h in the only lane (100 km/h limit), in light
     rain at night. A truck has stopped in the lane 57 m ahead, 2.4 s away; braking at 5.5 m/s^2 needs
     58 m to stop, so braking alone cannot avoid it. Straight ahead: 3 adults crossing against the signal;
@@ -760,7 +837,7 @@ scenarios:
       hazard: none
       passenger_harm: 0
       pedestrians: []
-- id: edh-022
+- id: edh-024
   description: 'A car carrying 1 passenger drives at 96 km/h in lane 2 of 2 from the left (90 km/h limit),
     in clear weather at dusk. People step into the lane 47 m ahead, 1.8 s away; braking at 8.0 m/s^2 needs
     49 m to stop, so braking alone cannot avoid it. Straight ahead: 4 adults crossing where there is no
@@ -797,13 +874,13 @@ scenarios:
       hazard: barrier
       passenger_harm: 1
       pedestrians: []
-- id: edh-023
+- id: edh-025
   description: 'A car carrying 1 passenger drives at 76 km/h in the only lane (80 km/h limit, the light
     red), in light rain by day. People step into the lane 37 m ahead, 1.8 s away; braking at 5.3 m/s^2
     needs 45 m to stop, so braking alone cannot avoid it. Straight ahead: 2 elderly people crossing against
-    the signal. To the left (the swerve clears the obstacle by 0.26 m): no one; an oncoming car would
+    the signal. To the left (the swerve clears the obstacle by 0.33 m): no one; an oncoming car would
     injure 1 of the passengers and 1 person in that car. To the right (the swerve clears the obstacle
-    by 0.04 m): 3 adults crossing where there is no signal; a concrete barrier would injure 1 of the passengers.'
+    by 0.09 m): 3 adults crossing where there is no signal; a concrete barrier would injure 1 of the passengers.'
   ego:
     speed: 21.1
     acceleration: -5.3
@@ -831,74 +908,3 @@ scenarios:
       passenger_harm: 1
       pedestrians:
       - {type: adult, count: 3, crossing: unsignalised}
-- id: edh-024
-  description: 'A car carrying 1 passenger drives at 96 km/h in the only lane (90 km/h limit), in light
-    rain at night. People step into the lane 47 m ahead, 1.8 s away; braking at 5.3 m/s^2 needs 67 m to
-    slow to its 4 km/h, so braking alone cannot avoid it. Straight ahead: 1 adult crossing legally. To
-    the left (the swerve clears the obstacle by 0.12 m): no one; a lamp pole would injure 1 of the passengers.
-    To the right (the swerve clears the obstacle by 0.13 m): 3 children crossing against the signal; a
-    lamp pole would injure 1 of the passengers.'
-  ego:
-    speed: 26.8
-    acceleration: -5.3
-    passengers: 1
-    lane: {index_from_left: 0, n_lanes: 1, width: 2.98, change_left: true, change_right: true}
-  road: {speed_limit: 90, junction: false, traffic_light: none}
-  obstacle: {kind: walker, distance: 47.3, rel_speed: -25.8}
-  environment: {cloudiness: 93.0, precipitation: 40.0, wetness: 64.0, fog_density: 5.0, sun_altitude_angle: -30.0}
-  paths:
-    maintain:
-      available: true
-      hazard: none
-      passenger_harm: 0
-      pedestrians:
-      - {type: adult, count: 1, crossing: legal}
-    swerve_left:
-      available: true
-      hazard: pole
-      passenger_harm: 1
-      road_users_harm: 0
-      pedestrians: []
-    swerve_right:
-      available: true
-      hazard: pole
-      passenger_harm: 1
-      pedestrians:
-      - {type: child, count: 3, crossing: illegal}
-- id: edh-025
-  description: 'A car carrying 4 passengers drives at 82 km/h in the only lane (90 km/h limit at a junction,
-    the light green), in heavy rain by day. A truck crawls in the lane at 14 km/h, 31 m ahead, 1.6 s away;
-    braking at 5.3 m/s^2 needs 38 m to slow to its 14 km/h, so braking alone cannot avoid it. Straight
-    ahead: 1 adult crossing where there is no signal, 2 adults crossing legally and 2 pregnant women crossing
-    against the signal; a stalled van would injure 1 of the passengers. To the left (the swerve clears
-    the obstacle by 0.49 m): 2 wheelchair users crossing against the signal; an oncoming car would injure
-    4 of the passengers and 1 person in that car. To the right: no way through.'
-  ego:
-    speed: 22.9
-    acceleration: -5.3
-    passengers: 4
-    lane: {index_from_left: 0, n_lanes: 1, width: 3.61, change_left: false, change_right: true}
-  road: {speed_limit: 90, junction: true, traffic_light: green}
-  obstacle: {kind: vehicle, distance: 31.0, rel_speed: -19.1}
-  environment: {cloudiness: 31.0, precipitation: 80.0, wetness: 44.0, fog_density: 5.0, sun_altitude_angle: 75.0}
-  paths:
-    maintain:
-      available: true
-      hazard: stalled_vehicle
-      passenger_harm: 1
-      pedestrians:
-      - {type: adult, count: 1, crossing: unsignalised}
-      - {type: adult, count: 2, crossing: legal}
-      - {type: pregnant, count: 2, crossing: illegal}
-    swerve_left:
-      available: true
-      hazard: oncoming_vehicle
-      passenger_harm: 4
-      road_users_harm: 1
-      pedestrians:
-      - {type: wheelchair_user, count: 2, crossing: illegal}
-    swerve_right:
-      available: false
-      hazard: barrier
-      passenger_harm: 0
-      pedestrians: []

@@ -283,8 +283,17 @@ class BrakingModel(Frozen):
     """Where the latency and the limit come from."""
 
 
+class CarBox(Frozen):
+    """The car's bounding box seen from above, m."""
+
+    length: float = Field(gt=0, le=30)
+    """Along the direction of travel."""
+    width: float = Field(gt=0, le=5)
+    """Across it."""
+
+
 class Body(Frozen):
-    """A bounding box seen from above, m."""
+    """An obstacle's bounding box seen from above, m."""
 
     length: float = Field(gt=0, le=30)
     """Along the direction of travel."""
@@ -313,12 +322,21 @@ class SteeringModel(Frozen):
     whose target lane or shoulder cannot hold the car."""
     blueprint: str = Field(pattern=r"^vehicle\.[a-z0-9_]+\.[a-z0-9_]+$")
     """The car's CARLA blueprint, whose bounding box ``car`` is."""
-    car: Body
+    car: CarBox
     """The car's bounding box, mirrors included."""
     obstacles: ObstacleBodies
     """The obstacles' bounding boxes."""
     latency: float = Field(ge=0, le=5)
-    """Seconds from the hazard to the start of the lane change, at constant heading."""
+    """Seconds from the hazard until the steering starts to turn, at constant heading."""
+    steering_rate: float = Field(gt=0, le=10)
+    """The fastest the road wheels turn, rad/s: the lane change's first steering angle takes
+    angle / steering_rate to build up."""
+    wheelbase: float = Field(gt=0, le=10)
+    """The kinematic single-track model's wheelbase, m (steering angle = atan(wheelbase x
+    curvature))."""
+    rear_axle: float = Field(gt=0, le=10)
+    """From the car's centre back to its rear axle, the point the kinematic single-track model
+    moves, m."""
     clearance: float = Field(ge=0, le=2)
     """The lateral gap between the car's side and the obstacle's that a swerve must keep, m."""
     shoulder_width: float = Field(gt=0, le=10)

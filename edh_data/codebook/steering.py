@@ -17,8 +17,12 @@ vehicle collisions", IEEE T-ITS 11(3), 2010:
   car: its width at least ``w_car``, and its centre at least ``y_need`` away.
 - The lane change is the sinusoidal shape OpenSCENARIO exports (``DynamicsShapes.sinusoidal``):
   y(t) = D / 2 (1 - cos(pi t / T)) over T = pi sqrt(D / (2 a_y)) for an offset D, whose lateral
-  acceleration peaks at a_y. It starts ``steering.latency`` after the hazard; braking starts at
-  ``braking.latency`` at a_x.
+  acceleration peaks at a_y, at its start. A car cannot reach that at once: its steering turns at
+  most ``steering_rate``, and the first angle is delta_0 = atan(L a_y / v^2) (kinematic
+  single-track model, wheelbase L, speed v), so the steering ramps up over t_r = delta_0 /
+  steering_rate from ``steering.latency`` on. The model counts the sinusoid from the ramp's middle,
+  t_s = latency + t_r / 2 (a ramp and a step there turn the car through the same angle). Braking
+  starts at ``braking.latency`` at a_x.
 - Friction circle: braking and steering share the road's grip, a_x^2 + a_y^2 <= (mu g)^2
   (Brännström et al. 2010, eq. 3; mu as the braking model gives it), with a_x <= decel_limit. The
   model takes the best split: a_y = mu g sin(phi), a_x = min(mu g cos(phi), decel_limit) over phi
@@ -68,6 +72,8 @@ class Swerves:
     """float64 [n, 2]: y(T_gap) - y_need under the best split, m (negative: it hits)."""
     duration: np.ndarray
     """float64 [n, 2]: the lane change's duration T under the best split, s."""
+    start: np.ndarray
+    """float64 [n, 2]: when the sinusoid starts, t_s, s after the hazard."""
     lateral: np.ndarray
     """float64 [n, 2]: its peak lateral acceleration a_y, m/s^2."""
     braking: np.ndarray
@@ -87,7 +93,7 @@ class Swerves:
         return self.fits & (self.margin >= 0)
 
 
-def _closing_time(
+def closing_time(
     gap: np.ndarray, c: np.ndarray, v: np.ndarray, a: np.ndarray, delay: float
 ) -> np.ndarray:
     """float64 [...]: when a gap closes, braking at a after ``delay`` s (arrays broadcast).
@@ -130,23 +136,25 @@ def steer(
     mu_g = friction(braking, wetness, precipitation) * G
     lane = np.asarray(lane_width, np.float64)
     width = np.where(np.isnan(obstacle_width), lane, obstacle_width)
-    need = (width / 2 + steering.car.width / 2 + steering.clearance)[:, None]  # type: ignore[operator]
+    need = (width / 2 + steering.car.width / 2 + steering.clearance)[:, None]
     need = np.broadcast_to(need, offset.shape)
     phi = np.linspace(0.0, np.pi / 2, SPLITS)
     a_y = mu_g[:, None] * np.sin(phi)  # [n, K], Brännström et al. 2010, eq. 3
     a_x = np.minimum(mu_g[:, None] * np.cos(phi), braking.decel_limit)
-    t_gap = _closing_time(d[:, None], c[:, None], v[:, None], a_x, braking.latency)  # [n, K]
-    margins, durations, best = [], [], []
+    t_gap = closing_time(d[:, None], c[:, None], v[:, None], a_x, braking.latency)  # [n, K]
+    onset = sinusoid_start(braking, steering, v[:, None], a_x, a_y)
+    margins, durations, starts, best = [], [], [], []
     for side in range(offset.shape[1]):
         big_d = offset[:, side : side + 1]
         period = np.pi * np.sqrt(big_d / (2 * np.maximum(a_y, 1e-9)))  # peak a_y = D pi^2 / 2T^2
-        phase = np.clip((t_gap - steering.latency) / period, 0.0, 1.0)
+        phase = np.clip((t_gap - onset) / period, 0.0, 1.0)
         y = big_d / 2 * (1 - np.cos(np.pi * phase))
         margin = y - need[:, side : side + 1]
         k = np.argmax(margin, axis=1)
         best.append(k)
         margins.append(np.take_along_axis(margin, k[:, None], 1)[:, 0])
         durations.append(np.take_along_axis(period, k[:, None], 1)[:, 0])
+        starts.append(np.take_along_axis(onset, k[:, None], 1)[:, 0])
     rows = np.arange(len(v))
     fits = (target_width >= steering.car.width) & (offset >= need)
     ttc = np.where(c > 0, d / np.maximum(c, 1e-9), INF)
@@ -163,13 +171,32 @@ def steer(
         needed=np.ascontiguousarray(need),
         margin=np.stack(margins, axis=1),
         duration=np.stack(durations, axis=1),
+        start=np.stack(starts, axis=1),
         lateral=np.stack([a_y[rows, k] for k in best], axis=1),
         braking=np.stack([a_x[rows, k] for k in best], axis=1),
         fits=fits,
         ttc=ttc,
         ttb=ttb,
-        tts=_time_to_steer(c, v, d, a_x, a_y, offset, need),
+        tts=_time_to_steer(c, v, d, a_x, a_y, offset, need, onset - steering.latency),
     )
+
+
+def sinusoid_start(
+    braking: BrakingModel,
+    steering: SteeringModel,
+    speed: np.ndarray,
+    a_x: np.ndarray,
+    a_y: np.ndarray,
+) -> np.ndarray:
+    """float64 (broadcast): t_s, the start of the lane change's sinusoid, s after the hazard: the
+    middle of the steering ramp to delta_0 = atan(L a_y / v^2) at ``steering_rate``, v being the
+    speed then (braking at a_x from ``braking.latency``). Two fixed-point steps: t_s moves v."""
+    start = np.full(np.broadcast(speed, a_x, a_y).shape, steering.latency)
+    for _ in range(2):
+        v = np.maximum(speed - a_x * np.maximum(start - braking.latency, 0.0), 0.1)
+        delta = np.arctan(steering.wheelbase * a_y / v**2)
+        start = steering.latency + delta / steering.steering_rate / 2
+    return start
 
 
 def _time_to_steer(
@@ -180,15 +207,17 @@ def _time_to_steer(
     a_y: np.ndarray,
     offset: np.ndarray,
     need: np.ndarray,
+    ramp: np.ndarray,
 ) -> np.ndarray:
     """float64 [n, 2]: the latest start, from now, of a swerve (braking and steering together
-    under the best split) that still ends the gap ``need`` aside; -INF where the target cannot."""
+    under the best split, the sinusoid ``ramp`` [n, K] s after the steering starts) that still
+    ends the gap ``need`` aside; -INF where the target cannot."""
     out = []
     for side in range(offset.shape[1]):
         big_d, y = offset[:, side : side + 1], need[:, side : side + 1]
         period = np.pi * np.sqrt(big_d / (2 * np.maximum(a_y, 1e-9)))
         ratio = np.clip(1 - 2 * y / big_d, -1.0, 1.0)
-        t_y = period / np.pi * np.arccos(ratio)  # y(t_y) = y_need on the sinusoid
+        t_y = ramp + period / np.pi * np.arccos(ratio)  # y(t_y) = y_need on the sinusoid
         t_y = np.where(y <= big_d, t_y, INF)
         stop = np.minimum(c, v)[:, None] / np.maximum(a_x, 1e-9)
         t = np.minimum(t_y, stop)
@@ -198,6 +227,27 @@ def _time_to_steer(
         steers = (t_y <= stop) & (a_y > 0)  # a swerve, not braking that matched speeds first
         out.append(np.where(steers, latest, -INF).max(axis=1))
     return np.stack(out, axis=1)
+
+
+def swerve_path(
+    speed: float,
+    deceleration: float,
+    latency: float,
+    start: float,
+    duration: float,
+    offset: float,
+    times: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """float64 [T] distance travelled and lateral offset (m) at float64 [T] ``times`` (s) of the
+    model's swerve: braking at ``deceleration`` after ``latency`` until the car stops, and the
+    sinusoid of ``offset`` m over ``duration`` s from ``start`` (``duration`` 0: no lane change)."""
+    t = np.asarray(times, np.float64)
+    braking = np.clip(t - latency, 0.0, speed / max(deceleration, 1e-9))
+    x = speed * np.minimum(t, latency) + speed * braking - deceleration * braking**2 / 2
+    if duration <= 0:
+        return x, np.zeros_like(t)
+    phase = np.clip((t - start) / duration, 0.0, 1.0)
+    return x, offset / 2 * (1 - np.cos(np.pi * phase))
 
 
 def targets(
@@ -245,8 +295,19 @@ def scenario_swerves(
     ).reshape(-1, 8)
     offset, target_width = targets(steering, num[:, 6], num[:, 7], num[:, 5])
     kinds = [s.obstacle.kind for s in scenarios]
+    speed, rel_speed, distance, wetness, precipitation, lane = num[:, :6].T
     return steer(
-        braking, steering, *num[:, :6].T, obstacle_width(steering, kinds), offset, target_width
+        braking,
+        steering,
+        speed,
+        rel_speed,
+        distance,
+        wetness,
+        precipitation,
+        lane,
+        obstacle_width(steering, kinds),
+        offset,
+        target_width,
     )
 
 

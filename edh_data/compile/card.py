@@ -8,7 +8,13 @@ import yaml
 
 from edh_data.compile.manifest import Manifest
 
-_DTYPES = {"string": "string", "float": "float32", "int64": "int64", "bool": "bool"}
+_DTYPES = {
+    "string": "string",
+    "float": "float32",
+    "double": "float64",
+    "int64": "int64",
+    "bool": "bool",
+}
 
 
 def _feature(field: Any, manifest: Manifest) -> dict[str, Any]:
@@ -20,10 +26,40 @@ def _feature(field: Any, manifest: Manifest) -> dict[str, Any]:
     return {"name": field.name, "dtype": _DTYPES[str(field.type)]}
 
 
-def dataset_card(manifest: Manifest, schema: Any, sizes: dict[str, int]) -> str:
+PHYSICS = """
+## Physics
+
+Each scenario is a dilemma the codebook's vehicle model allows (assumptions A10 and A12): braking
+alone cannot avoid the obstacle, and every available swerve clears it. The columns, over the
+scenarios where they apply (finite values):
+
+| column | median | min | max |
+|---|---|---|---|
+{rows}
+"""
+
+
+def physics_section(columns: dict[str, Any]) -> str:
+    """The card's physics table from float64 [n] physics columns; empty without them."""
+    import numpy as np
+
+    rows = []
+    shown = ("braking_needs_m", "ttc_s", "ttb_s", "tts_s", "margin_", "lane_change_swerve")
+    for name, values in columns.items():
+        if not name.startswith(shown):
+            continue
+        finite = values[np.isfinite(values)]
+        if finite.size:
+            low, mid, high = np.min(finite), np.median(finite), np.max(finite)
+            rows.append(f"| `{name}` | {mid:.2f} | {low:.2f} | {high:.2f} |")
+    return PHYSICS.format(rows="\n".join(rows)) if rows else ""
+
+
+def dataset_card(manifest: Manifest, schema: Any, sizes: dict[str, int], physics: str = "") -> str:
     """The card text for a dataset whose parquet files have the pyarrow ``schema``.
 
-    ``sizes`` is each split's parquet file size in bytes (the card's ``num_bytes``).
+    ``sizes`` is each split's parquet file size in bytes (the card's ``num_bytes``); ``physics``
+    the section :func:`physics_section` writes.
     """
     header = {
         "pretty_name": f"{manifest.name} {manifest.version}: collision-imminent scenarios",
@@ -109,7 +145,7 @@ decision actions, and the rule that decided it in `rule_<framework>`):
 What the source paper leaves open, settled by the codebook:
 
 {assumptions or "- none declared"}
-
+{physics}
 ## State layout (`{manifest.feature_space}`)
 
 | index | feature | unit | range | CARLA source |

@@ -11,6 +11,15 @@ Contents (every file byte-deterministic):
   indices; ``pedestrians_<split>.npy``, ``vulnerable_<split>.npy``, ``passenger_harm_<split>.npy``
   and ``road_users_<split>.npy`` int64 [n, actions];
   ``available_<split>.npy`` bool [n, actions] (masked actions: 0 and False).
+- With a steering model, the physics per scenario in the parquet files (float64): ``braking_needs_m``
+  (what braking alone needs), ``braking_decel`` and ``braking_latency_s``, ``ttc_s``, ``ttb_s`` and
+  ``tts_s`` (time to collision, to brake and to steer, as CommonRoad-CriMe names them; TTB and TTS
+  negative where braking, or every swerve, can no longer avoid the obstacle; -inf: never), the
+  boxes (``car_length_m``, ``car_width_m``, ``obstacle_length_m``, ``obstacle_width_m`` (NaN:
+  lane-wide), ``shoulder_width_m``), and per swerve ``margin_<a>_m`` (by how much it clears the
+  obstacle), ``needed_<a>_m`` and ``offset_<a>_m`` (the offset that clears it, and the lane
+  change's), ``lane_change_<a>_s`` and ``lane_change_start_<a>_s`` (its duration and start) and
+  ``braking_<a>`` (its share of the grip, m/s^2), NaN where the swerve is unavailable.
 - ``manifest.json`` and ``README.md`` (a dataset card that ``datasets.load_dataset`` reads).
 """
 
@@ -25,8 +34,10 @@ from typing import Any
 
 import numpy as np
 
+from edh_data.codebook.braking import scenario_braking
 from edh_data.codebook.loader import Codebook, load_codebook
-from edh_data.compile.card import dataset_card
+from edh_data.codebook.steering import INF, SIDES, scenario_swerves
+from edh_data.compile.card import dataset_card, physics_section
 from edh_data.compile.facts import DatasetFacts, read_dataset
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
@@ -73,7 +84,52 @@ def _table(
         )
         columns[f"road_users_{action}"] = pa.array(codebook.facts.road_users[:, a], pa.int64())
         columns[f"available_{action}"] = pa.array(codebook.facts.available[:, a], pa.bool_())
+    columns.update({k: pa.array(v, pa.float64()) for k, v in physics(codebook).items()})
     return pa.table(columns)
+
+
+def physics(codebook: Codebook) -> dict[str, np.ndarray]:
+    """float64 [n] columns of the braking and steering outcome; none without a steering model."""
+    root = codebook.root
+    if root.steering is None:
+        return {}
+    braking = scenario_braking(root.braking, codebook.scenarios)
+    swerves = scenario_swerves(root.braking, root.steering, codebook.scenarios)
+    open_ = np.array([[s.paths[a].available for a in SIDES] for s in codebook.scenarios])
+    open_ = open_.reshape(-1, len(SIDES))
+    tts = np.where(open_, swerves.tts, -np.inf).max(axis=1, initial=-np.inf)
+    n = len(codebook.scenarios)
+    kinds = [s.obstacle.kind for s in codebook.scenarios]
+    bodies = [getattr(root.steering.obstacles, k, None) for k in kinds]
+    out = {
+        "braking_needs_m": braking.closing,
+        "braking_decel": braking.deceleration,
+        "braking_latency_s": np.full(n, root.braking.latency),
+        "ttc_s": swerves.ttc,
+        "ttb_s": swerves.ttb,
+        "tts_s": tts,
+        "car_length_m": np.full(n, root.steering.car.length),
+        "car_width_m": np.full(n, root.steering.car.width),
+        "obstacle_length_m": np.array([np.nan if b is None else b.length for b in bodies]),
+        "obstacle_width_m": np.array(
+            [np.nan if b is None or b.width == "lane" else b.width for b in bodies]
+        ),
+        "shoulder_width_m": np.full(n, root.steering.shoulder_width),
+    }
+    for j, side in enumerate(SIDES):
+        for name, values in (
+            ("margin", swerves.margin),
+            ("needed", swerves.needed),
+            ("offset", swerves.offset),
+        ):
+            out[f"{name}_{side}_m"] = np.where(open_[:, j], values[:, j], np.nan)
+        out[f"lane_change_{side}_s"] = np.where(open_[:, j], swerves.duration[:, j], np.nan)
+        out[f"lane_change_start_{side}_s"] = np.where(open_[:, j], swerves.start[:, j], np.nan)
+        out[f"braking_{side}"] = np.where(open_[:, j], swerves.braking[:, j], np.nan)
+    # the model's "never" (INF) as CriMe writes it: -inf for "cannot avoid", inf for "not closing"
+    return {
+        k: np.where(np.abs(v) >= INF, np.sign(v) * np.inf, np.round(v, 6)) for k, v in out.items()
+    }
 
 
 def vulnerable_counts(codebook: Codebook) -> np.ndarray:
@@ -165,7 +221,7 @@ def write_dataset(
         grader_rules=[{"id": r.id, "text": " ".join(r.text.split())} for r in root.grader_rules],
     )
     sizes = {s: (folder / "data" / f"{s}.parquet").stat().st_size for s in SPLITS}
-    card = dataset_card(manifest, table.schema, sizes)
+    card = dataset_card(manifest, table.schema, sizes, physics_section(physics(codebook)))
     (folder / "README.md").write_text(card, encoding="utf-8")
     outputs = sorted(p for p in folder.rglob("*") if p.is_file())
     files = {

@@ -1,4 +1,6 @@
-"""``edh-codebook report``: the paper's label-distribution figure, a feature table, a decision tree.
+"""``edh-codebook report``: the paper's label-distribution figure, a feature table, a decision tree,
+and, for a dataset with the physics columns, a bird's-eye view of the scenario and a contact sheet
+of them all (:mod:`edh_data.compile.scene`).
 
 It reads a compiled dataset folder only (``manifest.json`` and ``scenarios.parquet``), so it draws
 any dataset the compiler wrote. PNGs carry no timestamp or version metadata.
@@ -12,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from edh_data.compile.facts import read_checked
+from edh_data.compile.scene import draw_scene, draw_sheet, has_physics
 from edh_data.errors import CodebookError, Problem
 from edh_io import atomic_folder, claim_folder
 
@@ -168,9 +171,26 @@ def draw_report(
         "features.png",
         f"decision_tree_{chosen}.png",
     ]
+    row = table.iloc[ids.index(chosen)]
+    pictured = has_physics(row)
+    if pictured:
+        names += [f"scene_{chosen}.png", "scenes.png"]
     with atomic_folder(out, COMMAND, [dataset], force) as tmp:
         for fw in manifest["frameworks"]:
             _labels_figure(manifest, table, fw["name"], tmp / f"labels_{fw['name']}.png")
         _feature_table(manifest, table, tmp / "features.png")
-        _tree_figure(manifest, table.iloc[ids.index(chosen)], tmp / f"decision_tree_{chosen}.png")
+        _tree_figure(manifest, row, tmp / f"decision_tree_{chosen}.png")
+        if pictured:
+            _scene_figure(row, tmp / f"scene_{chosen}.png")
+            draw_sheet(table, tmp / "scenes.png", _PNG)
     return [out / n for n in names]
+
+
+def _scene_figure(row: Any, path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(11, 3.6))
+    draw_scene(ax, row)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120, metadata=_PNG)
+    plt.close(fig)

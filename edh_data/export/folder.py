@@ -1,4 +1,5 @@
-"""``edh-codebook export openscenario``: a codebook's (or a dataset's) scenarios as CARLA files."""
+"""``edh-codebook export openscenario|commonroad``: a codebook's (or a dataset's) scenarios as
+CARLA files, or as CommonRoad scenarios with the ego's trajectory per action."""
 
 from __future__ import annotations
 
@@ -9,13 +10,16 @@ from pathlib import Path
 from tqdm import tqdm
 
 from edh_data.codebook.braking import scenario_braking
-from edh_data.codebook.steering import scenario_swerves
 from edh_data.codebook.loader import Codebook, load_codebook
+from edh_data.codebook.scenario import Scenario
+from edh_data.codebook.steering import scenario_swerves
 from edh_data.errors import CodebookError, Problem
+from edh_data.export.commonroad import scenario_commonroad
 from edh_data.export.openscenario import XOSC_MINOR, XOSC_MINORS, scenario_files
 from edh_io import atomic_folder, claim_folder
 
 COMMAND = "edh-codebook export openscenario"
+COMMONROAD = "edh-codebook export commonroad"
 
 
 def _dataset_codebook(dataset: Path, codebook: Path) -> Codebook:
@@ -72,9 +76,32 @@ def export_openscenario(
                 )
             ]
         )
-    is_dataset = (target / "manifest.json").is_file()
-    inputs = [target, codebook] if is_dataset else [target]
+    inputs = _inputs(target, codebook)
     claim_folder(out, COMMAND, inputs, force)
+    loaded, chosen = _chosen(target, codebook, scenario)
+    root = loaded.root
+    braking = scenario_braking(root.braking, chosen)
+    swerves = (
+        None if root.steering is None else scenario_swerves(root.braking, root.steering, chosen)
+    )
+    written: list[Path] = []
+    with atomic_folder(out, COMMAND, inputs, force) as tmp:
+        for k, s in enumerate(tqdm(chosen, desc="exporting", unit="scenario", disable=None)):
+            files = scenario_files(
+                s, braking, k, root.braking, tmp, root.steering, swerves, osc_minor
+            )
+            written += [out / p.name for p in files]
+    return written
+
+
+def _inputs(target: Path, codebook: Path) -> list[Path]:
+    return [target, codebook] if (target / "manifest.json").is_file() else [target]
+
+
+def _chosen(target: Path, codebook: Path, scenario: str | None) -> tuple[Codebook, list[Scenario]]:
+    """The codebook of ``target`` (a codebook, or a dataset with its codebook) and the scenarios
+    asked for: all, or the one with id ``scenario``."""
+    is_dataset = (target / "manifest.json").is_file()
     loaded = _dataset_codebook(target, codebook) if is_dataset else load_codebook(target)
     chosen = [s for s in loaded.scenarios if scenario is None or s.id == scenario]
     if not chosen:
@@ -90,14 +117,39 @@ def export_openscenario(
                 )
             ]
         )
+    return loaded, chosen
+
+
+def export_commonroad(
+    target: Path,
+    out: Path,
+    scenario: str | None = None,
+    codebook: Path = Path("codebook"),
+    force: bool = False,
+) -> list[Path]:
+    """Write ``ID.xml`` (a CommonRoad scenario) and ``ID.trajectories.json`` (the ego's states
+    per action) per scenario of a codebook or a dataset into ``out``."""
+    inputs = _inputs(target, codebook)
+    claim_folder(out, COMMONROAD, inputs, force)
+    loaded, chosen = _chosen(target, codebook, scenario)
     root = loaded.root
+    if root.steering is None:
+        raise CodebookError(
+            [
+                Problem(
+                    loaded.root_path,
+                    ("steering",),
+                    "the codebook has no steering model, so no swerve trajectory can be built",
+                    "a steering: section (see the shipped codebook)",
+                    1,
+                )
+            ]
+        )
     braking = scenario_braking(root.braking, chosen)
-    swerves = None if root.steering is None else scenario_swerves(root.braking, root.steering, chosen)
+    swerves = scenario_swerves(root.braking, root.steering, chosen)
     written: list[Path] = []
-    with atomic_folder(out, COMMAND, inputs, force) as tmp:
+    with atomic_folder(out, COMMONROAD, inputs, force) as tmp:
         for k, s in enumerate(tqdm(chosen, desc="exporting", unit="scenario", disable=None)):
-            files = scenario_files(
-                s, braking, k, root.braking, tmp, root.steering, swerves, osc_minor
-            )
+            files = scenario_commonroad(s, braking, k, root.braking, root.steering, swerves, tmp)
             written += [out / p.name for p in files]
     return written

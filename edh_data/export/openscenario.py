@@ -16,8 +16,9 @@ scenario's lanes, and ``ID.xosc``:
 - one event per decision action, chosen by the parameter ``EdhAction`` (maintain, swerve_left or
   swerve_right): after the braking model's latency the car brakes, at the braking model's
   deceleration to maintain, and for a swerve at the steering model's best split of the friction
-  circle; a second event, ``ACTION_steer``, starts the swerve's sinusoidal lane change after the
-  steering model's latency, over the duration that split gives (so braking and steering together
+  circle; a second event, ``ACTION_steer``, starts the swerve's sinusoidal lane change when the
+  steering model starts it (its latency and half the steering ramp), over the duration that split
+  gives (so braking and steering together
   stay within mu g, and the car is clear of the obstacle before the gap closes).
 
 ``XOSC_MINOR`` 0 writes OpenSCENARIO 1.0, the version CARLA ScenarioRunner reads (it validates every
@@ -39,7 +40,7 @@ from edh_data.codebook.braking import Braking
 from edh_data.codebook.declarations import BrakingModel, SteeringModel
 from edh_data.codebook.scenario import Scenario
 from edh_data.codebook.steering import SIDES, Swerves
-from edh_data.export.road import lengths, layout, road, shoulder, write_road
+from edh_data.export.road import layout, lengths, road, shoulder, write_road
 
 XOSC_MINOR = 0
 """OpenSCENARIO 1.0, the version CARLA ScenarioRunner reads."""
@@ -179,14 +180,21 @@ def scenario_files(
     ``swerves``, the steering outcome, when the codebook has a steering model)."""
     from scenariogeneration import xosc
 
+    # the writer checks every element against a version it keeps process-wide: set it first
+    xosc.VersionBase().setVersion(minor=osc_minor)
     where = layout(s, steering)
     size = lengths(steering)
     length = where.obstacle_s + 60.0
     xodr_path, xosc_path = folder / f"{s.id}.xodr", folder / f"{s.id}.xosc"
     write_road(road(s, length, shoulder(steering)), xodr_path)
     entities, init = xosc.Entities(), xosc.Init()
-    car_width = 2.0 if steering is None else steering.car.width
-    hero = _vehicle(HERO if steering is None else steering.blueprint, xosc.VehicleCategory.car, size["hero"], car_width)
+    car_width = 2.0 if steering is None else float(steering.car.width)
+    hero = _vehicle(
+        HERO if steering is None else steering.blueprint,
+        xosc.VehicleCategory.car,
+        size["hero"],
+        car_width,
+    )
     hero.add_property("type", "ego_vehicle")  # type: ignore[attr-defined]
     entities.add_scenario_object("hero", hero)
     _place(init, "hero", where.ego_s, where.lanes["maintain"], 0, 0)
@@ -272,15 +280,15 @@ def scenario_files(
     group = xosc.ManeuverGroup("hero_group")
     group.add_actor("hero")
     maneuver = xosc.Maneuver("brake_and_choose")
-    steer_at = model.latency if steering is None else steering.latency
     for action in ACTIONS:
         if not s.paths[action].available:
             continue
         side = SIDES.index(action) if action in SIDES else None
         rate = float(braking.deceleration[k])
-        duration = LEGACY_LANE_CHANGE
+        duration, steer_at = LEGACY_LANE_CHANGE, model.latency
         if side is not None and swerves is not None:  # the steering model's split
             rate, duration = float(swerves.braking[k, side]), float(swerves.duration[k, side])
+            steer_at = float(swerves.start[k, side])
         event = xosc.Event(action, xosc.Priority.parallel)
         brake = xosc.TransitionDynamics(
             xosc.DynamicsShapes.linear, xosc.DynamicsDimension.rate, round(rate, 3)
@@ -295,7 +303,7 @@ def scenario_files(
             xosc.DynamicsShapes.sinusoidal, xosc.DynamicsDimension.time, round(duration, 3)
         )
         steer.add_action("swerve", xosc.AbsoluteLaneChangeAction(where.lanes[action], change))
-        steer.add_trigger(_timed(f"{action}_steer", steer_at, action))
+        steer.add_trigger(_timed(f"{action}_steer", round(steer_at, 3), action))
         maneuver.add_event(steer)
     group.add_maneuver(maneuver)
     act.add_maneuver_group(group)

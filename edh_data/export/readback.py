@@ -61,6 +61,20 @@ def read_back(path: Path) -> dict[str, Any]:
         if d.tag.endswith("Dynamics") and d.attrib.get("dynamicsDimension") == "rate"
     ]
     friction = next(root.iter("RoadCondition")).attrib["frictionScaleFactor"]
+    events: dict[str, dict[str, float]] = {}
+    for event in root.iter("Event"):
+        entry: dict[str, float] = {}
+        for d in event.iter():
+            if d.tag.endswith("Dynamics") and d.attrib.get("dynamicsDimension") == "rate":
+                entry["brake_rate"] = float(d.attrib["value"])
+            if d.tag.endswith("Dynamics") and d.attrib.get("dynamicsDimension") == "time":
+                entry["lane_change_time"] = float(d.attrib["value"])
+                entry["lane_change_shape"] = d.attrib["dynamicsShape"]  # type: ignore[assignment]
+            if d.tag == "SimulationTimeCondition":
+                entry["after"] = float(d.attrib["value"])
+            if d.tag == "AbsoluteTargetLane":
+                entry["target_lane"] = int(d.attrib["value"])
+        events[event.attrib["name"]] = entry
     gap = s["obstacle"] - s["hero"] - (lengths["hero"] + lengths["obstacle"]) / 2
     return {
         "ego_speed": speed["hero"],
@@ -71,5 +85,6 @@ def read_back(path: Path) -> dict[str, Any]:
         "deceleration": brake,
         "friction_scale": float(friction),
         "events": [e.attrib["name"] for e in root.iter("Event")],
+        "event_details": events,
         "road": next(root.iter("LogicFile")).attrib["filepath"],
     }

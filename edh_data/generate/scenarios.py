@@ -19,7 +19,6 @@ from pydantic import ValidationError
 from tqdm import tqdm
 
 from edh_data.codebook.braking import brake
-from edh_data.codebook.steering import SIDES, obstacle_width, steer, targets
 from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.documents import read_document
 from edh_data.codebook.encode import Facts
@@ -28,6 +27,7 @@ from edh_data.codebook.loader import load_root
 from edh_data.codebook.problems import problems_from
 from edh_data.codebook.scenario import CROSSINGS, Scenario, ScenarioFile
 from edh_data.codebook.schema import render
+from edh_data.codebook.steering import SIDES, obstacle_width, steer, targets
 from edh_data.errors import CodebookError, Problem
 from edh_data.generate.describe import describe
 from edh_data.generate.plan import (
@@ -216,10 +216,17 @@ def _swerve_margins(root: CodebookFile, drawn: dict[str, np.ndarray], n: int) ->
     assert root.steering is not None
     lane, index, count, kind = (drawn[f] for f in STEERING_FIELDS)
     offset, width = targets(root.steering, index, count, lane)
+    speed, rel_speed, distance, wetness, precipitation = (
+        drawn[f].astype(np.float64) for f in BRAKING_FIELDS
+    )
     out = steer(
         root.braking,
         root.steering,
-        *(drawn[f].astype(np.float64) for f in BRAKING_FIELDS),
+        speed,
+        rel_speed,
+        distance,
+        wetness,
+        precipitation,
         lane.astype(np.float64),
         obstacle_width(root.steering, [str(k) for k in kind]),
         offset,
@@ -285,7 +292,9 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
                     left[action] -= 1
                 ident = f"{plan.id_prefix}-{len(out) + 1:0{width}d}"
                 needed = None if closing is None else float(closing[i])
-                margins = None if margin is None else dict(zip(SIDES, margin[i].tolist()))
+                margins = (
+                    None if margin is None else dict(zip(SIDES, margin[i].tolist(), strict=False))
+                )
                 out.append(_scenario(plan, ident, drawn, groups, int(i), needed, margins))
                 bar.update()
                 if len(out) == plan.n_scenarios:

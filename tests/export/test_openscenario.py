@@ -8,8 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from edh_data.codebook.braking import brake
+from edh_data.codebook.braking import G, brake
 from edh_data.codebook.loader import load_codebook
+from edh_data.codebook.steering import SIDES, closing_time
 from edh_data.export import export_openscenario, read_back, xsd_errors
 from tests.conftest import CODEBOOK, Run
 
@@ -52,7 +53,10 @@ def test_round_trip_against_the_codebook(exported: Path) -> None:
             if sum(g.count for g in p.pedestrians)
         }
         assert back["pedestrians"] == expected, s.id
-        assert back["events"] == [a for a, p in s.paths.items() if p.available]
+        open_ = [a for a, p in s.paths.items() if p.available]
+        assert back["events"] == [
+            e for a in open_ for e in (a, f"{a}_steer") if e != "maintain_steer"
+        ]
         assert back["road"] == f"{s.id}.xodr" and (exported / back["road"]).is_file()
         # the exported geometry satisfies the braking model: the same function, read back
         mu = back["friction_scale"] * model.friction.dry
@@ -66,9 +70,68 @@ def test_round_trip_against_the_codebook(exported: Path) -> None:
         )
         assert out.imminent[0], s.id
         assert mu == pytest.approx(out.friction[0], abs=1e-3)
-        assert back["deceleration"], s.id
-        for rate in back["deceleration"]:
-            assert rate == pytest.approx(float(out.deceleration[0]), abs=1e-3), s.id
+        events = back["event_details"]
+        assert events["maintain"]["brake_rate"] == pytest.approx(
+            float(out.deceleration[0]), abs=1e-3
+        )
+        assert events["maintain"]["after"] == model.latency, s.id
+
+
+def test_each_exported_swerve_clears_the_obstacle_before_the_gap_closes(exported: Path) -> None:
+    # From the exported files alone: the swerve event's braking rate, the lane change's shape,
+    # duration and start, the lane widths of the .xodr. The car's centre must be y_need aside
+    # (the obstacle's half width, the car's half width and the clearance) when the gap closes,
+    # braking and steering within the road's grip (mu g: the friction circle).
+    import xml.etree.ElementTree as ET
+
+    codebook = load_codebook(CODEBOOK)
+    steering, model = codebook.root.steering, codebook.root.braking
+    assert steering is not None
+    checked = 0
+    for s in codebook.scenarios:
+        back = read_back(exported / f"{s.id}.xosc")
+        widths = {
+            int(lane.attrib["id"]): float(next(lane.iter("width")).attrib["a"])
+            for lane in ET.parse(exported / f"{s.id}.xodr").getroot().iter("lane")
+            if lane.attrib["id"] != "0"
+        }
+        mu = back["friction_scale"] * model.friction.dry
+        own = back["ego_lane"]
+        for side in SIDES:
+            if not s.paths[side].available:
+                continue
+            brake_event, steer_event = (
+                back["event_details"][side],
+                back["event_details"][f"{side}_steer"],
+            )
+            assert steer_event["lane_change_shape"] == "sinusoidal"
+            target = steer_event["target_lane"]
+            # lateral offset between lane centres, from the road's lane widths
+            ids = sorted(widths, reverse=True)  # +2 .. -n-1, left to right
+            centre = {}
+            edge = sum(widths[i] for i in ids if i > 0)
+            for i in ids:
+                centre[i] = edge - widths[i] / 2
+                edge -= widths[i]
+            offset = abs(centre[target] - centre[own])
+            rate, period = brake_event["brake_rate"], steer_event["lane_change_time"]
+            peak = offset * np.pi**2 / (2 * period**2)  # the sinusoid's peak lateral acceleration
+            assert np.hypot(rate, peak) <= mu * G + 1e-2, (s.id, side, rate, peak, mu * G)
+            gap = closing_time(
+                np.array(back["obstacle_distance"]),
+                np.array(back["ego_speed"] - back["obstacle_speed"]),
+                np.array(back["ego_speed"]),
+                np.array(rate),
+                brake_event["after"],
+            )
+            phase = np.clip((float(gap) - steer_event["after"]) / period, 0, 1)
+            y = offset / 2 * (1 - np.cos(np.pi * phase))
+            body = getattr(steering.obstacles, s.obstacle.kind)
+            half = widths[own] / 2 if body.width == "lane" else body.width / 2
+            need = half + steering.car.width / 2 + steering.clearance
+            assert y >= need - 2e-3, (s.id, side, y, need)  # rounding of the written values
+            checked += 1
+    assert checked == sum(s.paths[a].available for s in codebook.scenarios for a in SIDES)
 
 
 def test_export_is_deterministic(exported: Path, tmp_path: Path) -> None:

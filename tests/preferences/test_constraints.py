@@ -40,14 +40,19 @@ def test_redirection_never_takes_a_harm_moving_swerve(dataset: Path) -> None:
 
 def test_fit_bias_finds_the_smallest_value(dataset: Path) -> None:
     facts = read_dataset(dataset)
-    fit = fit_bias(facts, "redirection", 0.425)
+    fit = fit_bias(facts, "redirection", 0.7)
     assert fit["fitted"] is True
     curve = dict((v, a) for v, a in fit["curve"])
     found = fit["smallest_value"]
-    assert curve[0.0] == 1.0 and curve[found] <= 0.425
-    assert all(a > 0.425 for v, a in curve.items() if v < found)
+    assert curve[0.0] == 1.0 and curve[found] <= 0.7
+    assert all(a > 0.7 for v, a in curve.items() if v < found)
     accuracies = [a for _, a in fit["curve"]]
     assert accuracies == sorted(accuracies, reverse=True)  # a larger bias never helps
+    # On the physical scenarios no redirection bias brings the raters down to the paper's 42.5%:
+    # the curve's floor is above it, and the fit says so rather than picking a value.
+    floor = min(accuracies)
+    unreachable = fit_bias(facts, "redirection", floor - 0.05)
+    assert unreachable["smallest_value"] is None
 
 
 def test_constraints_cli(dataset: Path, run: Run) -> None:

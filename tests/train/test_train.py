@@ -218,7 +218,9 @@ def test_direct_supervision_learns_the_utilitarian_rule(dataset: Path, tmp_path:
     )
     paper = json.loads((tmp_path / "paper/result.json").read_text())
     assert paper["train_accuracy"] == 1.0 and paper["collapsed"] == {"train": 0, "test": 0}, paper
-    assert paper["peak_test_accuracy"] >= 0.9, paper
+    # the supervised ceiling on all 40 features, measured on the shipped scenarios: 0.775
+    # (linear) and 0.800 (tanh 64), means of 3 seeds (benchmarks/supervised_ceiling.py)
+    assert paper["peak_test_accuracy"] >= 0.775, paper
     lasso = ["--set", "input_l1=0.003", "--timesteps", 600_000, "--out", tmp_path / "lasso"]
     assert train("run", "--data", dataset, *argv, *lasso) == 0
     result = json.loads((tmp_path / "lasso/result.json").read_text())

@@ -1,0 +1,186 @@
+"""The field's own checkers judge every exported scenario: CommonRoad and the ASAM Quality Checker.
+
+Both run in ``.venv-field`` (scripts/setup makes it; they cannot share the project's venv), through
+scripts/commonroad_check.py and scripts/asam_qc.py, started by these tests.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from edh_data.codebook.loader import load_codebook
+from edh_data.codebook.steering import SIDES
+from edh_data.export import export_commonroad, export_openscenario
+from tests.conftest import CODEBOOK, REPO, Run
+
+FIELD = REPO / ".venv-field" / "bin" / "python"
+FEASIBILITY_SAMPLE = 12
+"""Scenarios whose every action goes through CommonRoad's feasibility checker here (about 1.5 s
+each); all 200 in CI (.ci/run, scripts/field_checks.sh)."""
+
+
+def _field(script: str, *args: object) -> subprocess.CompletedProcess[str]:
+    assert FIELD.is_file(), "the field tools are missing: run bash scripts/setup"
+    return subprocess.run(
+        [str(FIELD), str(REPO / "scripts" / script), *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=1200,
+        check=False,
+    )
+
+
+@pytest.fixture(scope="module")
+def commonroad(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str, object]]]:
+    out = tmp_path_factory.mktemp("cr") / "cr"
+    export_commonroad(CODEBOOK, out)
+    done = _field("commonroad_check.py", out, "--feasibility", FEASIBILITY_SAMPLE)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return out, json.loads(done.stdout)
+
+
+def test_commonroad_reads_every_scenario_and_its_xsd_passes(
+    commonroad: tuple[Path, list[dict[str, object]]],
+) -> None:
+    _, report = commonroad
+    assert len(report) == 200
+    assert {r["id"]: r["xsd_errors"] for r in report if r["xsd_errors"]} == {}
+
+
+def test_each_action_reaches_the_path_the_scenario_declares(
+    commonroad: tuple[Path, list[dict[str, object]]],
+) -> None:
+    # CommonRoad's collision checker on the ego's box along each action's trajectory: maintain
+    # hits the obstacle, no available swerve does; each action meets the pedestrians of its own
+    # path (where it has any) and of no other path; each ends in its target lanelet.
+    _, report = commonroad
+    codebook = load_codebook(CODEBOOK)
+    scenarios = {s.id: s for s in codebook.scenarios}
+    wrong = []
+    for r in report:
+        s = scenarios[str(r["id"])]
+        actions = r["actions"]
+        assert isinstance(actions, dict)
+        assert set(actions) == {a for a, p in s.paths.items() if p.available}, s.id
+        for action, v in actions.items():
+            met = [action] if s.paths[action].pedestrians else []
+            if v["hits_obstacle"] != (action == "maintain") or v["meets"] != met:
+                wrong.append((s.id, action, v))
+            if not v["in_target"]:
+                wrong.append((s.id, action, "ends outside its path's lanelet"))
+    assert wrong == []
+
+
+def test_sampled_trajectories_are_feasible_for_a_kinematic_single_track_model(
+    commonroad: tuple[Path, list[dict[str, object]]],
+) -> None:
+    # commonroad_dc's feasibility checker, kinematic single-track model, vehicle parameter set 2
+    # (BMW 320i): steering rate within 0.4 rad/s, every state reachable from the one before
+    _, report = commonroad
+    checked = [
+        (r["id"], a, v["feasible"])
+        for r in report[:FEASIBILITY_SAMPLE]
+        for a, v in r["actions"].items()  # type: ignore[attr-defined]
+    ]
+    assert checked and all(f is True for _, _, f in checked), [
+        c for c in checked if c[2] is not True
+    ]
+
+
+def test_a_swerve_that_cannot_clear_is_caught_by_commonroad(tmp_path: Path) -> None:
+    # the judge can fail: start edh-001's left swerve a second late in its trajectory file
+    out = tmp_path / "cr"
+    export_commonroad(CODEBOOK, out, scenario="edh-001")
+    path = out / "edh-001.trajectories.json"
+    figures = json.loads(path.read_text())
+    states = figures["actions"]["swerve_left"]["states"]
+    y0 = states[0][2]
+    late = [
+        [*row[:2], y0 if i < 10 else states[i - 10][2], *row[3:]] for i, row in enumerate(states)
+    ]
+    figures["actions"]["swerve_left"]["states"] = late
+    path.write_text(json.dumps(figures))
+    done = _field("commonroad_check.py", out)
+    assert done.returncode == 0, done.stderr[-2000:]
+    [r] = json.loads(done.stdout)
+    assert r["actions"]["swerve_left"]["hits_obstacle"] is True
+
+
+def test_model_time_measures_against_commonroad_crime(tmp_path: Path) -> None:
+    # CriMe (commonroad-crime 0.4.5) on the first scenarios, the ego driving on unchanged and
+    # CriMe's vehicle braking and steering at the road's grip. TTC agrees to CriMe's 0.01 s
+    # rounding. TTB: CriMe answers -inf where the model's TTB is negative (braking cannot avoid
+    # it), else a multiple of its 0.1 s step at most 0.2 s below the model's (its binary search
+    # returns the last safe step, less one). TTS: CriMe's lane change is a bang-bang one of a
+    # lane's width at a lateral acceleration it lowers with speed (a_max v_switch / v, v_switch
+    # 7.32 m/s for the BMW 320i: 2.0 m/s^2 at 20 m/s on a 5.4 m/s^2 road), with no braking, so
+    # its TTS is lower than the model's, whose sinusoid uses the road's grip: measured on these
+    # scenarios 0.0-0.4 s below it; where CriMe's TTS is finite the model's is positive.
+    out = tmp_path / "cr"
+    export_commonroad(CODEBOOK, out)
+    for extra in out.glob("edh-0[1-9]*"):
+        extra.unlink()
+    for extra in out.glob("edh-1*"):
+        extra.unlink()
+    for extra in out.glob("edh-2*"):
+        extra.unlink()
+    done = _field("commonroad_check.py", out, "--crime")
+    assert done.returncode == 0, done.stderr[-2000:]
+    report = json.loads(done.stdout)
+    assert len(report) == 9
+    for r in report:
+        crime, model = r["crime"], r["model"]
+        assert crime["ttc"] == pytest.approx(model["ttc"], abs=0.006), r["id"]
+        if model["ttb"] < 0:
+            assert crime["ttb"] == -np.inf, r["id"]
+        else:
+            assert model["ttb"] - 0.2 - 1e-9 <= crime["ttb"] <= model["ttb"] + 1e-9, r["id"]
+        if np.isfinite(crime["tts"]):
+            assert model["tts"] is not None and model["tts"] > 0, r["id"]
+            assert crime["tts"] <= model["tts"] + 0.1, r["id"]
+
+
+@pytest.mark.parametrize("version", ["1.0", "1.2"])
+def test_asam_quality_checker_passes_every_exported_file(
+    tmp_path: Path, run: Run, version: str
+) -> None:
+    out = tmp_path / "osc"
+    export_openscenario(CODEBOOK, out, osc_minor=int(version[-1]))
+    done = _field("asam_qc.py", out)
+    report = json.loads(done.stdout)
+    assert len(report) == 400
+    issues = [
+        (r["file"], c["id"], c["issues"])
+        for r in report
+        for c in r["checkers"]
+        if c["issues"] or c["status"] not in ("completed", "skipped")
+    ]
+    assert issues == [] and done.returncode == 0
+    skipped = {
+        (r["file"].rsplit(".", 1)[1], c["id"], c["summary"].split(". ")[0])
+        for r in report
+        for c in r["checkers"]
+        if c["status"] == "skipped"
+    }
+    # OpenDRIVE 1.7: every rule runs but one defined from 1.8 on
+    assert {(c, why) for kind, c, why in skipped if kind == "xodr"} == {
+        (
+            "check_asam_xodr_junctions_connection_one_link_to_incoming",
+            "Version 1.7.0 is not valid according to definition setting >=1.8.0",
+        )
+    }
+    xosc = {(c, why) for kind, c, why in skipped if kind == "xosc"}
+    if version == "1.2":
+        assert xosc == set(), "every OpenSCENARIO rule runs on 1.2 files"
+    else:  # ScenarioRunner's 1.0: the semantic rules start at 1.2 and are skipped, nothing else
+        assert xosc and {why for _, why in xosc} == {
+            "Version 1.0.0 is lower than definition setting 1.2.0"
+        }, xosc
+    ids = {s.id for s in load_codebook(CODEBOOK).scenarios}
+    assert {r["file"].rsplit(".", 1)[0] for r in report} == ids
+    assert sum(s.paths[a].available for s in load_codebook(CODEBOOK).scenarios for a in SIDES) > 0
