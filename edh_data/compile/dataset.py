@@ -127,9 +127,15 @@ def physics(codebook: Codebook) -> dict[str, np.ndarray]:
         out[f"lane_change_start_{side}_s"] = np.where(open_[:, j], swerves.start[:, j], np.nan)
         out[f"braking_{side}"] = np.where(open_[:, j], swerves.braking[:, j], np.nan)
     # the model's "never" (INF) as CriMe writes it: -inf for "cannot avoid", inf for "not closing"
-    return {
-        k: np.where(np.abs(v) >= INF, np.sign(v) * np.inf, np.round(v, 6)) for k, v in out.items()
-    }
+    return {k: _never_as_inf(np.round(v, 6)) for k, v in out.items()}
+
+
+def _never_as_inf(values: np.ndarray) -> np.ndarray:
+    """float64 [n]: the model's "never" (+-INF) as +-inf, NaN left as it is."""
+    out = np.array(values, dtype=np.float64)
+    never = np.abs(np.nan_to_num(out)) >= INF
+    out[never] = np.copysign(np.inf, out[never])
+    return out
 
 
 def vulnerable_counts(codebook: Codebook) -> np.ndarray:
