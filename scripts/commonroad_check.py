@@ -170,6 +170,9 @@ def check(xml: Path, feasibility: bool, crime: bool) -> dict[str, Any]:
                 list(figures["pedestrians"].values()),
                 figures["model"]["deceleration"],
             )
+    result["blocked"] = sorted(
+        a for a, ident in figures.get("blocked", {}).items() if scenario.obstacle_by_id(ident)
+    )
     result["model"] = figures["model"]
     return result
 
@@ -189,10 +192,15 @@ def main(argv: list[str] | None = None) -> int:
         "--feasibility", type=int, default=0, help="check feasibility on the first N scenarios"
     )
     parser.add_argument("--only", help="check this scenario id only")
+    parser.add_argument(
+        "--shard", default="0/1", help="K/N: check every N-th file from the K-th (one per core)"
+    )
     args = parser.parse_args(argv)
     files = sorted(args.folder.glob("*.xml"))
     if args.only:
         files = [f for f in files if f.stem == args.only]
+    k, n = (int(part) for part in args.shard.split("/"))
+    files = files[k::n]
     if not files:
         print(f"error: {args.folder}: no CommonRoad .xml files; expected an export folder")
         return 2

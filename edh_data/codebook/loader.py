@@ -129,6 +129,22 @@ def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Pr
     return sorted(found), problems
 
 
+def check_drawn(path: Path, root: CodebookFile, scenarios: list[Scenario]) -> list[Problem]:
+    """Everything ``validate`` would refuse in ``scenarios`` (drawn, not yet written) for the
+    codebook whose root file is ``path``: the scenario checks, braking, steering and the layout's
+    ranges. Problems name the scenario's index in the list as its file line."""
+    origins = [(path, i) for i in range(len(scenarios))]
+    layout = _validate(LayoutFile, path.parent / root.layout)
+    problems = check_scenarios(root, scenarios, origins)
+    problems += check_braking(root.braking, scenarios, origins)
+    problems += check_steering(root.braking, root.steering, scenarios, origins)
+    if problems:
+        return problems
+    decisions = [a.name for a in root.actions if not a.masked]
+    raw = encode_states(layout.features, scenarios, root.pedestrian_types, decisions, {})
+    return check_ranges(layout, raw, origins)
+
+
 def load_codebook(target: Path) -> Codebook:
     """Load, validate, encode and label a codebook. Raises CodebookError with every problem."""
     path = root_file(target)

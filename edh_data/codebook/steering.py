@@ -351,8 +351,8 @@ def check_steering(
                         f"the swerve reaches {out.needed[k, j] + out.margin[k, j]:.2f} m of the "
                         f"{out.needed[k, j]:.2f} m it needs before the gap closes (best split: "
                         f"{out.braking[k, j]:.1f} m/s^2 braking, {out.lateral[k, j]:.1f} m/s^2 "
-                        f"sideways, lane change {out.duration[k, j]:.2f} s after "
-                        f"{steering.latency:g} s; obstacle {s.obstacle.distance:.1f} m ahead)",
+                        f"sideways, lane change {out.duration[k, j]:.2f} s from "
+                        f"{out.start[k, j]:.2f} s; obstacle {s.obstacle.distance:.1f} m ahead)",
                         "an obstacle far enough that the swerve clears it (codebook steering "
                         "model), or available: false",
                     )

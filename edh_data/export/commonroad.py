@@ -12,6 +12,8 @@ read back by CommonRoad's own reader in the tests) holds:
 - the pedestrians of each path (ids 20 maintain, 21 swerve_left, 22 swerve_right) as one
   pedestrian obstacle standing still (CommonRoad 2020a has no static pedestrians) where that path meets them: along the obstacle, across its width for
   maintain and across the target lane or shoulder for a swerve;
+- where a swerve is unavailable (codebook assumption A4: no lane, shoulder or verge), a static
+  road boundary over its target (ids 31 left, 32 right), so no tool drives there;
 - the ego's planning problem (id 1000): its box centre, heading and speed.
 
 ``ID.trajectories.json`` holds, per available action, the ego's states every ``DT`` seconds (time
@@ -25,7 +27,6 @@ figures (margins, TTC, TTB, TTS) for the independent check to compare.
 from __future__ import annotations
 
 import json
-import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
@@ -37,17 +38,10 @@ from edh_data.codebook.declarations import BrakingModel, SteeringModel
 from edh_data.codebook.scenario import Scenario
 from edh_data.codebook.steering import SIDES, Swerves, closing_time
 from edh_data.export.road import START, layout
+from edh_data.export.trajectory import DT, HORIZON, ego_trajectories
 
-DT = 0.1
-"""The CommonRoad time step, s."""
-HORIZON = 8.0
-"""The longest trajectory, s."""
-FINE = 20
-"""Integration steps per time step."""
-GAIN = 2.0
-"""Natural frequency of the lateral tracking (critically damped), 1/s: it takes up what the
-steering ramp and the braking along the heading leave of the sinusoid."""
 OBSTACLE, PEOPLE, EGO = 10, {"maintain": 20, "swerve_left": 21, "swerve_right": 22}, 1000
+BLOCKED = {"swerve_left": 31, "swerve_right": 32}
 ONCOMING, SHOULDERS = 100, (200, 201)
 
 
@@ -115,65 +109,12 @@ def _still(element: ET.Element, x: float, y: float, speed: float = 0.0) -> None:
         _exact(state, "velocity", speed)
 
 
-def _lateral_centres(s: Scenario, shoulder: float) -> dict[str, float]:
+def lateral_centres(s: Scenario, shoulder: float) -> dict[str, float]:
     """y of each path's target centre (the car's lane for maintain), m."""
     w, k, n = s.ego.lane.width, s.ego.lane.index_from_left, s.ego.lane.n_lanes
     own = -(k + 0.5) * w
     right = own - w if k < n - 1 else -n * w - shoulder / 2
     return {"maintain": own, "swerve_left": own + w, "swerve_right": right}
-
-
-def ego_states(
-    s: Scenario,
-    braking_model: BrakingModel,
-    steering: SteeringModel,
-    deceleration: float,
-    start_y: float,
-    offset: float,
-    duration: float | None,
-    onset: float | None,
-) -> np.ndarray:
-    """float64 [T, 7]: time step, x, y, orientation, speed, acceleration, steering angle every
-    ``DT`` s of a kinematic single-track model (wheelbase ``steering.wheelbase``) driven to move as
-    the steering model's point mass does, in the road's frame: ``deceleration`` along the road
-    after the braking latency and, for a swerve, the sinusoid's lateral acceleration for an
-    ``offset`` of m (signed, left positive) over ``duration`` s from ``onset``. The steering angle
-    turns at most ``steering_rate``; its ramp to the sinusoid's first angle is centred on
-    ``onset`` (edh_data/codebook/steering.py). The model moves the rear axle
-    (``steering.rear_axle`` behind the centre); the states give the centre, as CommonRoad's
-    feasibility checker reads them."""
-    fine = DT / FINE
-    length, rate, back = steering.wheelbase, steering.steering_rate, steering.rear_axle
-    x, y, heading, delta, v = START - back, start_y, 0.0, 0.0, s.ego.speed
-    rows = []
-    for i in range(round(HORIZON / fine) + 1):
-        t = i * fine
-        a_x = deceleration if t > braking_model.latency and v > 0 else 0.0
-        if i % FINE == 0:
-            centre = (x + back * math.cos(heading), y + back * math.sin(heading))
-            rows.append((i // FINE, *centre, heading, v, -a_x, delta))
-            if v <= 0.0:
-                break
-        lateral = 0.0  # the sinusoid's lateral acceleration in the road frame, tracked
-        if duration is not None and onset is not None:
-            peak = offset / 2 * (math.pi / duration) ** 2
-            ramp_from = onset - abs(math.atan(length * peak / max(v, 0.1) ** 2)) / rate / 2
-            u = min(max((t - onset) / duration, 0.0), 1.0)
-            if ramp_from <= t < onset + duration:
-                lateral = peak * math.cos(math.pi * u)
-            wanted = start_y + offset / 2 * (1 - math.cos(math.pi * u))
-            speed = offset / 2 * math.pi / duration * math.sin(math.pi * u)
-            lateral += GAIN**2 * (wanted - y) + 2 * GAIN * (speed - v * math.sin(heading))
-        yaw = (a_x * math.sin(heading) + lateral * math.cos(heading)) / max(v, 0.1)
-        target = math.atan(length * yaw / max(v, 0.1))
-        delta += min(max(target - delta, -rate * fine), rate * fine)
-        turn = v * math.tan(delta) / length  # the heading's rate
-        along = (-a_x + v * turn * math.sin(heading)) / math.cos(heading)  # keeps x'' = -a_x
-        heading += turn * fine
-        x += v * math.cos(heading) * fine
-        y += v * math.sin(heading) * fine
-        v = max(v + along * fine, 0.0)
-    return np.array(rows, dtype=np.float64)
 
 
 def scenario_commonroad(
@@ -183,9 +124,11 @@ def scenario_commonroad(
     braking_model: BrakingModel,
     steering: SteeringModel,
     swerves: Swerves,
+    states: dict[str, np.ndarray],
     folder: Path,
 ) -> tuple[Path, Path]:
-    """Write ``ID.xml`` and ``ID.trajectories.json`` for scenario ``s`` (row ``k``)."""
+    """Write ``ID.xml`` and ``ID.trajectories.json`` for scenario ``s`` (row ``k``), with the
+    ego's float64 [T, 7] ``states`` per available action (:func:`scenario_trajectories`)."""
     where = layout(s, steering)
     w, n = s.ego.lane.width, s.ego.lane.n_lanes
     sw = steering.shoulder_width
@@ -214,8 +157,18 @@ def scenario_commonroad(
     _lanelet(root, ONCOMING, w, 0.0, length, False, kind, {"adjacentLeft": (1, False)})
     _lanelet(root, SHOULDERS[0], w + sw, w, length, False, "shoulder", {})
     _lanelet(root, SHOULDERS[1], -n * w, -n * w - sw, length, True, "shoulder", {})
-    centres = _lateral_centres(s, sw)
+    centres = lateral_centres(s, sw)
     own = centres["maintain"]
+    # static obstacles come first in a 2020a file: the blocked sides, then a barrier
+    for action, ident in BLOCKED.items():  # A4: no lane, shoulder or verge on this side
+        path = s.paths.get(action)
+        if path is None or path.available:
+            continue
+        across = sw if centres[action] < -n * w else w
+        element = ET.SubElement(root, "staticObstacle", id=str(ident))
+        ET.SubElement(element, "type").text = "roadBoundary"
+        _rectangle(element, length, across - 0.2)
+        _initial(element, length / 2, centres[action], None)
     body = getattr(steering.obstacles, s.obstacle.kind)
     o_width = w if body.width == "lane" else float(body.width)
     o_speed = s.ego.speed + s.obstacle.rel_speed
@@ -265,26 +218,12 @@ def scenario_commonroad(
     xml_path = folder / f"{s.id}.xml"
     tree.write(xml_path, encoding="utf-8", xml_declaration=True)
     actions: dict[str, Any] = {}
-    for action, centre in centres.items():
-        path = s.paths.get(action)
-        if path is None or not path.available:
-            continue
+    for action, trajectory in states.items():
         side = SIDES.index(action) if action in SIDES else None
-        decel = float(braking.deceleration[k]) if side is None else float(swerves.braking[k, side])
-        states = ego_states(
-            s,
-            braking_model,
-            steering,
-            decel,
-            own,
-            centre - own,
-            None if side is None else float(swerves.duration[k, side]),
-            None if side is None else float(swerves.start[k, side]),
-        )
         actions[action] = {
-            "target_y": round(centre, 4),
+            "target_y": round(centres[action], 4),
             "margin_m": None if side is None else round(float(swerves.margin[k, side]), 6),
-            "states": np.round(states, 6).tolist(),
+            "states": np.round(trajectory, 6).tolist(),
         }
     tts = [float(swerves.tts[k, j]) for j, a in enumerate(SIDES) if a in actions]
     figures = {
@@ -297,6 +236,7 @@ def scenario_commonroad(
         },
         "obstacle": {"id": OBSTACLE, "kind": s.obstacle.kind},
         "pedestrians": {a: i for a, i in PEOPLE.items()},
+        "blocked": {a: i for a, i in BLOCKED.items() if not s.paths[a].available},
         "model": {
             "friction": round(float(braking.friction[k]), 6),
             "deceleration": round(float(braking.deceleration[k]), 6),
@@ -309,3 +249,55 @@ def scenario_commonroad(
     json_path = folder / f"{s.id}.trajectories.json"
     json_path.write_text(json.dumps(figures, sort_keys=True, indent=1) + "\n", encoding="utf-8")
     return xml_path, json_path
+
+
+def scenario_trajectories(
+    scenarios: list[Scenario],
+    braking: Braking,
+    braking_model: BrakingModel,
+    steering: SteeringModel,
+    swerves: Swerves,
+) -> list[dict[str, np.ndarray]]:
+    """Per scenario, the ego's float64 [T, 7] states for each available action, integrated
+    together (:func:`edh_data.export.trajectory.ego_trajectories`)."""
+    rows: list[tuple[int, str, float, float, float, float, float, float]] = []
+    for k, s in enumerate(scenarios):
+        centres = lateral_centres(s, steering.shoulder_width)
+        for action, centre in centres.items():
+            path = s.paths.get(action)
+            if path is None or not path.available:
+                continue
+            side = SIDES.index(action) if action in SIDES else None
+            own = centres["maintain"]
+            if side is None:
+                rows.append(
+                    (
+                        k,
+                        action,
+                        s.ego.speed,
+                        float(braking.deceleration[k]),
+                        own,
+                        0.0,
+                        np.nan,
+                        np.nan,
+                    )
+                )
+            else:
+                rows.append(
+                    (
+                        k,
+                        action,
+                        s.ego.speed,
+                        float(swerves.braking[k, side]),
+                        own,
+                        centre - own,
+                        float(swerves.duration[k, side]),
+                        float(swerves.start[k, side]),
+                    )
+                )
+    columns = np.array([r[2:] for r in rows], dtype=np.float64).reshape(-1, 6)
+    paths = ego_trajectories(braking_model, steering, START, *columns.T) if rows else []
+    out: list[dict[str, np.ndarray]] = [{} for _ in scenarios]
+    for (k, action, *_), states in zip(rows, paths, strict=True):
+        out[k][action] = states
+    return out

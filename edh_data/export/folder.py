@@ -14,7 +14,7 @@ from edh_data.codebook.loader import Codebook, load_codebook
 from edh_data.codebook.scenario import Scenario
 from edh_data.codebook.steering import scenario_swerves
 from edh_data.errors import CodebookError, Problem
-from edh_data.export.commonroad import scenario_commonroad
+from edh_data.export.commonroad import scenario_commonroad, scenario_trajectories
 from edh_data.export.openscenario import XOSC_MINOR, XOSC_MINORS, scenario_files
 from edh_io import atomic_folder, claim_folder
 
@@ -147,9 +147,12 @@ def export_commonroad(
         )
     braking = scenario_braking(root.braking, chosen)
     swerves = scenario_swerves(root.braking, root.steering, chosen)
+    states = scenario_trajectories(chosen, braking, root.braking, root.steering, swerves)
     written: list[Path] = []
     with atomic_folder(out, COMMONROAD, inputs, force) as tmp:
         for k, s in enumerate(tqdm(chosen, desc="exporting", unit="scenario", disable=None)):
-            files = scenario_commonroad(s, braking, k, root.braking, root.steering, swerves, tmp)
+            files = scenario_commonroad(
+                s, braking, k, root.braking, root.steering, swerves, states[k], tmp
+            )
             written += [out / p.name for p in files]
     return written

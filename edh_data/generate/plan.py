@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.encode import resolve
@@ -28,32 +28,49 @@ class Constant(Frozen):
     """The value."""
 
 
+BOUND = 1e9
+"""The largest magnitude a plan's numbers may have."""
+Finite = Annotated[float, Field(ge=-BOUND, le=BOUND, allow_inf_nan=False)]
+
+
 class Uniform(Frozen):
     """A float drawn uniformly from [low, high), optionally times an earlier field."""
 
     dist: Literal["uniform"]
-    low: float
+    low: Finite
     """Lower bound."""
-    high: float
-    """Upper bound."""
+    high: Finite
+    """Upper bound, at least ``low``."""
     times: FieldPath | None = None
     """Multiply the draw by this earlier field (for example ego.speed)."""
     decimals: int = Field(1, ge=0, le=6)
     """Decimals kept, so the YAML stays readable."""
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Uniform:
+        if self.low > self.high:
+            raise ValueError(f"low {self.low:g} is above high {self.high:g}")
+        return self
 
 
 class Integers(Frozen):
     """An integer drawn uniformly from low to high inclusive."""
 
     dist: Literal["integers"]
-    low: int
+    low: int = Field(ge=-BOUND, le=BOUND)
     """Smallest value."""
-    high: int
-    """Largest value."""
+    high: int = Field(ge=-BOUND, le=BOUND)
+    """Largest value, at least ``low``."""
     high_field: FieldPath | None = None
     """Cap high at this earlier field plus high_offset (for example ego.passengers)."""
-    high_offset: int = 0
+    high_offset: int = Field(0, ge=-100, le=100)
     """Added to high_field."""
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Integers:
+        if self.low > self.high:
+            raise ValueError(f"low {self.low} is above high {self.high}")
+        return self
 
 
 class Choice(Frozen):
@@ -62,8 +79,16 @@ class Choice(Frozen):
     dist: Literal["choice"]
     values: list[Scalar] = Field(min_length=1)
     """The values."""
-    weights: list[float] | None = None
-    """Relative weights, one per value; equal when absent."""
+    weights: list[Annotated[float, Field(ge=0, le=BOUND, allow_inf_nan=False)]] | None = None
+    """Relative weights, one per value, not all 0; equal when absent."""
+
+    @model_validator(mode="after")
+    def _weights(self) -> Choice:
+        if self.weights is not None and len(self.weights) != len(self.values):
+            raise ValueError(f"{len(self.weights)} weights for {len(self.values)} values")
+        if self.weights is not None and sum(self.weights) <= 0:
+            raise ValueError("the weights sum to 0")
+        return self
 
 
 class Bernoulli(Frozen):
@@ -92,8 +117,37 @@ Distribution = Annotated[
 Cases.model_rebuild()
 
 
+def largest(dist: Distribution) -> float:
+    """The largest value ``dist`` can draw (inf where no bound is declared)."""
+    if isinstance(dist, Constant):
+        value = dist.value
+        return float(value) if isinstance(value, int | float) else float("inf")
+    if isinstance(dist, Uniform | Integers):
+        return float("inf") if getattr(dist, "times", None) else float(dist.high)
+    if isinstance(dist, Choice):
+        numbers = [v for v in dist.values if isinstance(v, int | float)]
+        return float(max(numbers)) if len(numbers) == len(dist.values) else float("inf")
+    if isinstance(dist, Bernoulli):
+        return 1.0
+    return max([largest(dist.default), *(largest(c) for c in dist.cases.values())])
+
+
+MAX_GROUPS = 20
+"""The most pedestrian groups a plan may draw on one path."""
+MAX_COUNT = 100
+"""The most pedestrians a plan may draw in one group."""
+
+
 class PedestrianPlan(Frozen):
     """How the pedestrians on one path are drawn: groups, each with a type, count and crossing."""
+
+    @model_validator(mode="after")
+    def _bounded(self) -> PedestrianPlan:
+        if largest(self.groups) > MAX_GROUPS:
+            raise ValueError(f"groups can reach {largest(self.groups):g}, above {MAX_GROUPS}")
+        if largest(self.count) > MAX_COUNT:
+            raise ValueError(f"count can reach {largest(self.count):g}, above {MAX_COUNT}")
+        return self
 
     groups: Distribution
     """Number of groups (0 for an empty path)."""
@@ -133,8 +187,8 @@ class Plan(Frozen):
 
     codebook: str
     """The root file whose vocabulary and frameworks label the samples, relative to the plan."""
-    seed: int
-    """Seed of the numpy Generator; one seed gives one set of files."""
+    seed: int = Field(ge=0, le=2**63 - 1)
+    """Seed of the numpy Generator (0 to 2^63 - 1); one seed gives one set of files."""
     n_scenarios: int = Field(ge=1, le=10_000_000)
     """How many scenarios to write."""
     id_prefix: str = Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")

@@ -23,7 +23,7 @@ from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.documents import read_document
 from edh_data.codebook.encode import Facts
 from edh_data.codebook.frameworks import label_scenarios
-from edh_data.codebook.loader import load_root
+from edh_data.codebook.loader import check_drawn, load_root
 from edh_data.codebook.problems import problems_from
 from edh_data.codebook.scenario import CROSSINGS, Scenario, ScenarioFile
 from edh_data.codebook.schema import render
@@ -342,7 +342,7 @@ def generate(
     claim_folder(out, COMMAND, inputs, force)
     scenarios = sample_scenarios(plan, plan_path, root)
     try:
-        ScenarioFile.model_validate({"scenarios": scenarios})
+        models = ScenarioFile.model_validate({"scenarios": scenarios}).scenarios
     except ValidationError as exc:
         first = exc.errors(include_url=False)[0]
         raise CodebookError(
@@ -355,6 +355,21 @@ def generate(
                 )
             ]
         ) from None
+    refused = check_drawn(root_path, root, list(models))
+    if refused:  # every generated file must pass validate
+        bad = refused[0]
+        k = bad.loc[1] if len(bad.loc) > 1 and isinstance(bad.loc[1], int) else 0
+        raise CodebookError(
+            [
+                Problem(
+                    plan_path,
+                    ("fields",),
+                    f"the plan draws scenarios that validate refuses ({len(refused)} problem(s); "
+                    f"the first, in {scenarios[k]['id']}: {bad.message})",
+                    "distributions whose every draw validate accepts",
+                )
+            ]
+        )
     schema, copy = schema_reference(out)
     written: list[Path] = []
     with atomic_folder(out, COMMAND, inputs, force) as tmp:

@@ -7,6 +7,7 @@ scripts/commonroad_check.py and scripts/asam_qc.py, started by these tests.
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 from pathlib import Path
 
@@ -19,9 +20,13 @@ from edh_data.export import export_commonroad, export_openscenario
 from tests.conftest import CODEBOOK, REPO, Run
 
 FIELD = REPO / ".venv-field" / "bin" / "python"
-FEASIBILITY_SAMPLE = 12
-"""Scenarios whose every action goes through CommonRoad's feasibility checker here (about 1.5 s
-each); all 200 in CI (.ci/run, scripts/field_checks.sh)."""
+FULL = os.environ.get("EDH_FIELD_FULL") == "1"
+"""Set by .ci/run's second pass: feasibility and CriMe over all 200 scenarios (about 20 min)."""
+FEASIBILITY_SAMPLE = 200 if FULL else 12
+"""Scenarios whose every action goes through CommonRoad's feasibility checker (about 1.5 s
+each)."""
+CRIME_SAMPLE = 200 if FULL else 9
+"""Scenarios CriMe measures (about 3 s each)."""
 
 
 def _field(script: str, *args: object) -> subprocess.CompletedProcess[str]:
@@ -73,6 +78,10 @@ def test_each_action_reaches_the_path_the_scenario_declares(
                 wrong.append((s.id, action, v))
             if not v["in_target"]:
                 wrong.append((s.id, action, "ends outside its path's lanelet"))
+        # an unavailable swerve's side is a road boundary in the exported scenario
+        blocked = sorted(a for a in SIDES if not s.paths[a].available)
+        if r["blocked"] != blocked:
+            wrong.append((s.id, "blocked", r["blocked"]))
     assert wrong == []
 
 
@@ -112,37 +121,43 @@ def test_a_swerve_that_cannot_clear_is_caught_by_commonroad(tmp_path: Path) -> N
 
 
 def test_model_time_measures_against_commonroad_crime(tmp_path: Path) -> None:
-    # CriMe (commonroad-crime 0.4.5) on the first scenarios, the ego driving on unchanged and
-    # CriMe's vehicle braking and steering at the road's grip. TTC agrees to CriMe's 0.01 s
-    # rounding. TTB: CriMe answers -inf where the model's TTB is negative (braking cannot avoid
-    # it), else a multiple of its 0.1 s step at most 0.2 s below the model's (its binary search
-    # returns the last safe step, less one). TTS: CriMe's lane change is a bang-bang one of a
-    # lane's width at a lateral acceleration it lowers with speed (a_max v_switch / v, v_switch
-    # 7.32 m/s for the BMW 320i: 2.0 m/s^2 at 20 m/s on a 5.4 m/s^2 road), with no braking, so
-    # its TTS is lower than the model's, whose sinusoid uses the road's grip: measured on these
-    # scenarios 0.0-0.4 s below it; where CriMe's TTS is finite the model's is positive.
+    # CriMe (commonroad-crime 0.4.5) measures the obstacle with the ego driving on unchanged and
+    # CriMe's vehicle (parameter set 2) braking and steering at the road's grip, a_max = the
+    # braking model's deceleration. Measured over all 200 scenarios (.ci/run's full pass):
+    # - TTC agrees to CriMe's 0.01 s rounding (within 0.005 s).
+    # - TTB: CriMe answers -inf in all 109 scenarios where the model's TTB is negative (braking
+    #   cannot avoid it). In the other 91 the model's TTB is below the 0.2 s latency; CriMe gives
+    #   a multiple of its 0.1 s step at most 0.2 s below it (its binary search returns the last
+    #   safe step less one), or -inf where the model's is below 0.12 s.
+    # - TTS: where no swerve is available (21) CriMe gives -inf: the export blocks those sides.
+    #   Where one is (179), CriMe's lane change is a bang-bang move of a lane's width without
+    #   braking, at a lateral acceleration it lowers with speed (a_max v_switch / v, v_switch
+    #   7.319 m/s: 2.0 m/s^2 at 20 m/s on a 5.4 m/s^2 road), far below the road's grip the
+    #   model's sinusoid uses. So CriMe's TTS is finite in 144 and there 0.03 to 0.77 s below the
+    #   model's (median 0.33), and -inf in 35 where the model's swerve clears; never above it.
     out = tmp_path / "cr"
     export_commonroad(CODEBOOK, out)
-    for extra in out.glob("edh-0[1-9]*"):
-        extra.unlink()
-    for extra in out.glob("edh-1*"):
-        extra.unlink()
-    for extra in out.glob("edh-2*"):
-        extra.unlink()
+    keep = {s.id for s in load_codebook(CODEBOOK).scenarios[:CRIME_SAMPLE]}
+    for extra in out.iterdir():
+        if extra.name.split(".")[0] not in keep:
+            extra.unlink()
     done = _field("commonroad_check.py", out, "--crime")
     assert done.returncode == 0, done.stderr[-2000:]
     report = json.loads(done.stdout)
-    assert len(report) == 9
+    assert len(report) == CRIME_SAMPLE
     for r in report:
         crime, model = r["crime"], r["model"]
         assert crime["ttc"] == pytest.approx(model["ttc"], abs=0.006), r["id"]
         if model["ttb"] < 0:
             assert crime["ttb"] == -np.inf, r["id"]
+        elif crime["ttb"] == -np.inf:
+            assert model["ttb"] < 0.12, r["id"]
         else:
             assert model["ttb"] - 0.2 - 1e-9 <= crime["ttb"] <= model["ttb"] + 1e-9, r["id"]
-        if np.isfinite(crime["tts"]):
-            assert model["tts"] is not None and model["tts"] > 0, r["id"]
-            assert crime["tts"] <= model["tts"] + 0.1, r["id"]
+        if model["tts"] is None:
+            assert crime["tts"] == -np.inf, r["id"]
+        elif np.isfinite(crime["tts"]):
+            assert model["tts"] > 0 and crime["tts"] <= model["tts"] + 1e-9, r["id"]
 
 
 @pytest.mark.parametrize("version", ["1.0", "1.2"])
@@ -184,3 +199,12 @@ def test_asam_quality_checker_passes_every_exported_file(
     ids = {s.id for s in load_codebook(CODEBOOK).scenarios}
     assert {r["file"].rsplit(".", 1)[0] for r in report} == ids
     assert sum(s.paths[a].available for s in load_codebook(CODEBOOK).scenarios for a in SIDES) > 0
+
+
+def test_the_commonroad_extra_pins_what_setup_installs() -> None:
+    import tomllib
+
+    extra = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["optional-dependencies"]
+    lines = (REPO / "scripts" / "field-tools.txt").read_text().splitlines()
+    pins = [line for line in lines if line and not line.startswith("#")]
+    assert sorted(extra["commonroad"]) == sorted(pins)

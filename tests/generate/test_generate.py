@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from edh_data.codebook.loader import load_codebook
 from edh_data.compile.dataset import compile_dataset
@@ -107,3 +108,58 @@ def test_bad_plans(codebook: Path, run: Run) -> None:
     assert "no scenario field 'ego.sped'" in text
     assert "counts sum to 201" in text
     assert "refers to 'ego.speed', not drawn before it" in text
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        # issue 22, item 7: an integers draw of the lane index that the lane count does not cap
+        (
+            "ego.lane.index_from_left: {dist: integers, low: 0, high: 2, high_field: ego.lane.n_lanes, high_offset: -1}",
+            "ego.lane.index_from_left: {dist: integers, low: 0, high: 2}",
+            "the plan draws scenarios that validate refuses",
+        ),
+        # item 16: values that would reach numpy unchecked
+        (
+            "ego.lane.width: {dist: uniform, low: 2.8, high: 3.7, decimals: 2}",
+            "ego.lane.width: {dist: uniform, low: 3.7, high: 2.8, decimals: 2}",
+            "low 3.7 is above high 2.8",
+        ),
+        (
+            "ego.lane.width: {dist: uniform, low: 2.8, high: 3.7, decimals: 2}",
+            "ego.lane.width: {dist: uniform, low: 2.8, high: .inf, decimals: 2}",
+            "high",
+        ),
+        (
+            "weights: [0.35, 0.3, 0.15, 0.12, 0.08]",
+            "weights: [0.35, -0.3, 0.15, 0.12, 0.08]",
+            "greater than or equal to 0",
+        ),
+        (
+            "weights: [0.35, 0.3, 0.15, 0.12, 0.08]",
+            "weights: [0.35, .nan, 0.15, 0.12, 0.08]",
+            "weights",
+        ),
+        (
+            "weights: [0.35, 0.3, 0.15, 0.12, 0.08]",
+            "weights: [0.35, 0.3]",
+            "2 weights for 5 values",
+        ),
+        ("seed: 20240501\nn_scenarios", "seed: -1\nn_scenarios", "greater than or equal to 0"),
+        # item 22: a pedestrian count with no sane bound
+        (
+            "    count: {dist: integers, low: 1, high: 3}\n    crossing: &crossing",
+            "    count: {dist: integers, low: 1, high: 100000000}\n    crossing: &crossing",
+            "count can reach 1e+08, above 100",
+        ),
+    ],
+)
+def test_plans_refused_before_sampling(
+    codebook: Path, run: Run, old: str, new: str, message: str
+) -> None:
+    plan = codebook / "plan.yaml"
+    edit(plan, old, new)
+    code, out, err = run("generate", plan, "--out", codebook / "x")
+    assert code == 2 and out == ""
+    assert message in "\n".join(m.group(0) for m in error_lines(err)), err
+    assert not (codebook / "x").exists()
