@@ -15,6 +15,7 @@ from pathlib import Path
 from edh_data import __version__
 from edh_data.errors import CodebookError, Problem
 from edh_io import InputError, OutputError, atomic_file, claim_file, claim_folder
+from edh_io.streams import exit_with
 
 DEFAULT_CODEBOOK = Path("codebook")
 
@@ -495,4 +496,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def main_entry() -> None:
-    sys.exit(main())
+    exit_with(main)

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 import yaml
 
 from edh_io import InputError, OutputError, atomic_file, claim_folder, prepare_folder
+from edh_io.streams import exit_with
 from edh_train.config import ConfigError, TrainConfig, load_config
 from edh_train.data import DataError
 
@@ -375,4 +376,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def main_entry() -> None:
-    sys.exit(main())
+    exit_with(main)

@@ -6,11 +6,16 @@ as ``config.yaml``. Weights alpha, beta and lambda default to the dataset's decl
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+MAX_THREADS = os.cpu_count() or 1
+"""The most torch threads a run may ask for: this machine's cores (more crash libgomp or run
+hundreds of times slower)."""
 
 
 class TrainConfig(BaseModel):
@@ -107,8 +112,9 @@ class TrainConfig(BaseModel):
     """PPO iterations between evaluations (one metrics.csv row each)."""
     checkpoint_every: int = Field(50, ge=1)
     """PPO iterations between checkpoints (and one at the end)."""
-    threads: int = Field(1, ge=1)
-    """torch intra-op threads; 1 is fastest at small minibatches on CPU."""
+    threads: int = Field(1, ge=1, le=MAX_THREADS)
+    """torch intra-op threads, at most the machine's cores; 1 is fastest at small minibatches on
+    CPU."""
     device: Literal["cpu", "cuda"] = "cpu"
     """Where to train."""
 
