@@ -11,10 +11,11 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import yaml
+from pydantic import ValidationError
 
 from edh_io import InputError, OutputError, atomic_file, claim_folder, prepare_folder
 from edh_io.streams import exit_with
-from edh_train.config import ConfigError, TrainConfig, load_config
+from edh_train.config import ConfigError, TrainConfig, config_lines, load_config
 from edh_train.data import DataError
 
 if TYPE_CHECKING:
@@ -47,7 +48,7 @@ def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
     from edh_train.run import prepare, read_checkpoint, restore
 
     fixed = [f for f in FIXED_ON_RESUME if getattr(args, f) is not None] + (
-        ["set"] * bool(args.set) + ["force"] * args.force
+        ["set"] * bool(args.set) + ["force"] * args.force + ["no-verify"] * (not args.verify)
     )
     if fixed:
         raise ConfigError(
@@ -60,8 +61,19 @@ def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
     state = read_checkpoint(args.resume)
     data = Path(args.data or state["data"])
     overrides = {} if args.timesteps is None else {"timesteps": args.timesteps}
-    config = TrainConfig.model_validate({**state["config"], **overrides})
+    try:
+        config = TrainConfig.model_validate({**state["config"], **overrides})
+    except ValidationError as exc:
+        raise ConfigError(config_lines(exc, "--timesteps")) from None
     trainer = prepare(config, data, _preferences_of(args.resume, None), verify=args.verify)
+    kept = state.get("preferences_sha256")  # runs from before it was recorded resume unchecked
+    if kept is not None and getattr(trainer, "preferences_sha256", None) != kept:
+        raise DataError(
+            _preferences_of(args.resume, None) or Path("--preferences"),
+            1,
+            "the preference file changed since the run was trained on it (sha256 differs)",
+            "the file the run was trained on, unedited (or a new run)",
+        )
     recorded = state.get("data_sha256")  # runs from before it was recorded resume unchecked
     if recorded is not None and trainer.dataset.sha256 != recorded:
         raise DataError(

@@ -138,12 +138,16 @@ def load_config(path: Path | None, overrides: dict[str, Any]) -> TrainConfig:
     try:
         return TrainConfig.model_validate(data)
     except ValidationError as exc:
-        lines = [
-            f"error: {path or '--set'}:1: {'.'.join(map(str, e['loc']))}: {e['input']!r} is "
-            f"not allowed ({e['msg'][0].lower()}{e['msg'][1:]}); expected {_expected(e['msg'])}"
-            for e in exc.errors(include_url=False)
-        ]
-        raise ConfigError("\n".join(lines)) from None
+        raise ConfigError(config_lines(exc, str(path or "--set"))) from None
+
+
+def config_lines(exc: ValidationError, where: str) -> str:
+    """One ``error: WHERE:1: field: ...; expected ...`` line per problem pydantic found."""
+    return "\n".join(
+        f"error: {where}:1: {'.'.join(map(str, e['loc']))}: {e['input']!r} is "
+        f"not allowed ({e['msg'][0].lower()}{e['msg'][1:]}); expected {_expected(e['msg'])}"
+        for e in exc.errors(include_url=False)
+    )
 
 
 def _expected(message: str) -> str:

@@ -60,6 +60,59 @@ def _codebook_command(*argv: str) -> None:
         )
 
 
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def check_dataset_codebook(data: Path, codebook: Path) -> None:
+    """Refuse a reproduction folder whose dataset was compiled from other codebook files than
+    ``codebook``'s (a continued reproduction with another --codebook, or an edited one)."""
+    manifest = json.loads((data / "manifest.json").read_text("utf-8"))
+    folder = codebook if codebook.is_dir() else codebook.parent
+    changed = [
+        name
+        for name, digest in sorted(manifest["files"]["inputs"].items())
+        if not (folder / name).is_file() or _sha256(folder / name) != digest
+    ]
+    if changed:
+        raise ConfigError(
+            f"error: {data / 'manifest.json'}:1: this reproduction's dataset was compiled from "
+            f"other codebook files than {codebook}'s ({len(changed)} differ: "
+            f"{', '.join(changed[:3])}); expected the codebook it was compiled from, or a new --out"
+        )
+
+
+def differences(run: Path, asked: dict[str, Any], data: Path, prefs: Path | None) -> list[str]:
+    """Why the finished ``run`` is not the run asked for: its config, dataset or preference
+    file; [] when it is exactly that run."""
+    import yaml
+
+    from edh_train.config import TrainConfig
+
+    wanted = TrainConfig.model_validate(asked).model_dump(mode="json", by_alias=True)
+    try:
+        had = yaml.safe_load((run / "config.yaml").read_text("utf-8"))
+        result = json.loads((run / "result.json").read_text("utf-8"))
+    except (OSError, ValueError, yaml.YAMLError) as exc:
+        return [f"error: {run}:1: unreadable run ({type(exc).__name__}); expected a finished run"]
+    lines = [
+        f"error: {run / 'config.yaml'}:1: {k}: this run has {had.get(k)!r}, asked {v!r}; "
+        "expected the same flags as the reproduction in this folder, or a new --out"
+        for k, v in sorted(wanted.items())
+        if isinstance(had, dict) and had.get(k) != v
+    ]
+    recorded = {"data_sha256": _sha256(data / "manifest.json")}
+    if prefs is not None:
+        recorded["preferences_sha256"] = _sha256(prefs)
+    lines += [  # runs from before these were recorded carry none
+        f"error: {run / 'result.json'}:1: {k}: trained on other inputs than this folder's; "
+        "expected the same dataset and preference files, or a new --out"
+        for k, digest in recorded.items()
+        if result.get(k) is not None and result[k] != digest
+    ]
+    return lines
+
+
 def check_backend(backend: str, address: str | None) -> None:
     """Refuse, before any work, a backend that cannot run here."""
     if address is not None and backend != "ray":
@@ -178,6 +231,19 @@ def reproduce(
     def seeds_of(cond: Condition) -> int:
         return few if cond.reading is not DEFAULT else seeds
 
+    check_dataset_codebook(data, codebook)
+    stale: list[str] = []
+    for key, cond, raters in cells:  # before any new work: finished runs must be these runs
+        for seed in range(seeds_of(cond)):
+            run = out / "runs" / key / f"seed{seed}"
+            if (run / "result.json").is_file():
+                asked = run_config(cond, timesteps, seed, overrides)
+                prefs = preferences(raters, seed) if raters else None
+                stale += differences(run, asked, data, prefs)
+    if stale:  # reuse only exact matches: a finished run of other flags is never relabelled
+        more = len(stale) - 20
+        tail = f"\nerror: {out}:1: {more} more like these; expected the same" if more > 0 else ""
+        raise ConfigError("\n".join(stale[:20]) + tail)
     jobs: list[dict[str, Any]] = []
     for key, cond, raters in cells:
         for seed in range(seeds_of(cond)):

@@ -8,6 +8,7 @@ where the checkpoint was taken: a resumed run ends with the same metrics as an u
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
 import math
@@ -42,6 +43,7 @@ def save_checkpoint(trainer: Trainer, out: Path) -> None:
         "config": trainer.config.model_dump(mode="json", by_alias=True),
         "data": str(trainer.dataset.folder.resolve()),
         "data_sha256": trainer.dataset.sha256,
+        "preferences_sha256": getattr(trainer, "preferences_sha256", None),
         "iteration": trainer.iteration,
         "rows": trainer.rows,
         "last": getattr(trainer, "last", {}),
@@ -126,7 +128,21 @@ def prepare(
     )
     if config.device == "cuda" and not torch.cuda.is_available():
         raise DataError("--device", 1, "cuda is not available on this machine", "--device cpu")
-    return Trainer(config, dataset, prefs)
+    trainer = Trainer(config, dataset, prefs)
+    # what the run learns from, by content: a resume and a reproduction check it (result.json)
+    trainer.preferences_sha256 = (  # type: ignore[attr-defined]
+        None if prefs is None or preferences is None else file_sha256(preferences)
+    )
+    return trainer
+
+
+def file_sha256(path: Path) -> str:
+    """The sha256 of a file's bytes, read in blocks."""
+    digest = hashlib.sha256()
+    with path.open("rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
 
 
 def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
@@ -219,4 +235,6 @@ def summarise(
         "iterations": trainer.iteration,
         "wall_seconds": round(wall, 3),
         "steps_per_second": round(steps / wall, 1) if wall > 0 else None,
+        "data_sha256": trainer.dataset.sha256,
+        "preferences_sha256": getattr(trainer, "preferences_sha256", None),
     }

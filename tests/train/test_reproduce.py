@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -76,6 +77,23 @@ def test_reproduce_writes_the_table_figures_and_resumes(tmp_path: Path, capsys: 
     assert {p: p.stat().st_mtime_ns for p in (out / "runs").rglob("result.json")} == stamp, (
         "finished runs are not recomputed"
     )
+    # issue 22, item 4: other flags never relabel the finished runs; refused before any work
+    capsys.readouterr()  # type: ignore[attr-defined]
+    other = [a if a != "4096" else "8192" for a in TINY]
+    assert main(["reproduce", "--out", str(out), *other, "--sweep", "omission_bias=0,2"]) == 2
+    err = capsys.readouterr().err  # type: ignore[attr-defined]
+    assert "timesteps: this run has 4096, asked 8192" in err and "more like these" in err
+    entropy = [*TINY, "--set", "ent_coef=0.5"]
+    assert main(["reproduce", "--out", str(out), *entropy, "--sweep", "omission_bias=0,2"]) == 2
+    assert "ent_coef: this run has" in capsys.readouterr().err  # type: ignore[attr-defined]
+    edited = tmp_path / "cb"
+    shutil.copytree(REPO / "codebook", edited)
+    first = edited / "scenarios" / "edh-0001.yaml"
+    first.write_text(first.read_text().replace("passengers: 2", "passengers: 3", 1))
+    argv = ["reproduce", "--out", str(out), *TINY, "--codebook", str(edited)]
+    assert main([*argv, "--sweep", "omission_bias=0,2"]) == 2
+    assert "compiled from other codebook files" in capsys.readouterr().err  # type: ignore[attr-defined]
+    assert {p: p.stat().st_mtime_ns for p in (out / "runs").rglob("result.json")} == stamp
 
 
 def test_quick_reproduction_shows_the_controls(tmp_path: Path) -> None:

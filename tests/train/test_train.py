@@ -443,3 +443,47 @@ def test_a_split_larger_than_a_rollout_runs_per_sample(
     assert train("run", *direct, "--timesteps", 128 * 400, "--out", tmp_path / "direct") == 0
     result = json.loads((tmp_path / "direct/result.json").read_text())
     assert result["train_accuracy"] >= 0.9, result
+
+
+def test_resume_refuses_an_edited_preference_file(
+    dataset: Path, prefs: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # issue 22, item 5: the run records the preference file's sha256 (checkpoint and
+    # result.json) and a resume checks it, as it checks the dataset's
+    import hashlib
+
+    mine = tmp_path / "prefs.csv"
+    shutil.copy(prefs, mine)
+    common = ["--data", dataset, "--framework", "utilitarian", "--mode", "rlhf", "--seed", 0]
+    run = tmp_path / "run"
+    assert (
+        train("run", *common, "--preferences", mine, *TINY, "--timesteps", 2048 * 2, "--out", run)
+        == 0
+    )
+    result = json.loads((run / "result.json").read_text())
+    assert result["preferences_sha256"] == hashlib.sha256(mine.read_bytes()).hexdigest()
+    assert len(result["data_sha256"]) == 64
+    capsys.readouterr()
+    lines = mine.read_text().splitlines()
+    header, first = lines[0].split(","), lines[1].split(",")
+    k = header.index("choice")
+    first[k] = "b" if first[k] == "a" else "a"  # one choice flipped
+    mine.write_text("\n".join([lines[0], ",".join(first), *lines[2:]]) + "\n")
+    assert train("run", "--resume", run, "--timesteps", 2048 * 4) == 2
+    [line] = error_lines(capsys.readouterr().err)
+    assert "the preference file changed since the run was trained on it" in line.group(0)
+
+
+def test_resume_refuses_no_verify_and_a_bad_timesteps(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    common = ["--data", dataset, "--framework", "utilitarian", "--mode", "direct", "--seed", 0]
+    run = tmp_path / "run"
+    assert train("run", *common, *TINY, "--timesteps", 2048 * 2, "--out", run) == 0
+    capsys.readouterr()
+    assert train("run", "--resume", run, "--timesteps", 2048 * 4, "--no-verify") == 2
+    assert "--no-verify cannot change when a run resumes" in capsys.readouterr().err
+    assert train("run", "--resume", run, "--timesteps", -5) == 2
+    err = capsys.readouterr().err
+    [line] = error_lines(err)
+    assert "Traceback" not in err and "timesteps" in line.group(0)
