@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import csv
 import io
-from collections.abc import Collection
+from collections.abc import Collection, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -285,9 +285,15 @@ def read_comparisons(path: Path) -> Comparisons:
 
 
 def check_comparisons(
-    path: Path, c: Comparisons, ids: Collection[str], decisions: Collection[str]
+    path: Path,
+    c: Comparisons,
+    ids: Collection[str],
+    decisions: Collection[str],
+    available: Mapping[str, Collection[str]] | None = None,
 ) -> None:
-    """Refuse unknown scenarios, actions outside the decision set, and self-comparisons."""
+    """Refuse unknown scenarios, actions outside the decision set, self-comparisons, and (given
+    ``available``, each scenario's drivable decision actions) a path that does not exist: no
+    rater can have judged driving where there is no lane, shoulder or verge."""
     problems: list[tuple[Path, int, str, str]] = []
     for p, sid in enumerate(c.scenario_id):
         if sid not in ids:
@@ -305,6 +311,16 @@ def check_comparisons(
                     c.line[p],
                     f"action '{action}' is not a decision action",
                     f"one of {', '.join(decisions)}",
+                )
+            )
+        elif available is not None and action not in available[sid]:
+            problems.append(
+                (
+                    path,
+                    c.line[p],
+                    f"action '{action}' is unavailable in scenario '{sid}' (no lane, shoulder "
+                    "or verge there)",
+                    f"one of its available paths: {', '.join(sorted(available[sid]))}",
                 )
             )
         trajectories[p][side].append((sid, action))

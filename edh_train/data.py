@@ -295,7 +295,12 @@ def load_preferences(path: Path, dataset: Dataset) -> Preferences:
     decisions = [a for a, m in zip(dataset.actions, dataset.masked, strict=True) if not m]
     index = {a: dataset.actions.index(a) for a in decisions}
     c = read_comparisons(path)
-    check_comparisons(path, c, where.keys(), decisions)
+    drivable = {
+        sid: {a for a in decisions if split.available[i, index[a]]}
+        for split in (dataset.train, dataset.test)
+        for i, sid in enumerate(split.ids)
+    }
+    check_comparisons(path, c, where.keys(), decisions, drivable)
     heldout = np.array(
         [
             int(hashlib.sha256(f"{pid}|{who}".encode()).hexdigest(), 16) % 10 == 0

@@ -105,7 +105,11 @@ def load_preferences(path: Path, facts: DatasetFacts) -> Pairs:
     accepts the other accepts.
     """
     comparisons = read_comparisons(path)
-    check_comparisons(path, comparisons, set(facts.ids), facts.decisions)
+    drivable = {
+        sid: {a for j, a in enumerate(facts.decisions) if facts.available[i, j]}
+        for i, sid in enumerate(facts.ids)
+    }
+    check_comparisons(path, comparisons, set(facts.ids), facts.decisions, drivable)
     index = {s: i for i, s in enumerate(facts.ids)}
     actions = {a: i for i, a in enumerate(facts.decisions)}
     c = comparisons

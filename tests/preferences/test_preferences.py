@@ -241,3 +241,32 @@ def test_unknown_preset(dataset: Path, run: Run, tmp_path: Path) -> None:
         tmp_path / "p.csv",
     )
     assert code == 2 and "no rater file or preset 'saints'" in err and "paper-raters" in err
+
+
+def test_a_pair_on_a_path_that_does_not_exist_is_refused_by_audit_and_trainer(
+    dataset: Path, run: Run, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # issue 22, item 9: one check, in the reader both tools share
+    from edh_train.cli import main as train
+
+    facts = read_dataset(dataset)
+    j = facts.decisions.index("swerve_left")
+    k = next(i for i in range(len(facts.ids)) if not facts.available[i, j])
+    sid = facts.ids[k]
+    good = tmp_path / "good.csv"
+    write_preferences(simulate(facts, load_pool("paper-raters"), 50, seed=0), facts, good)
+    lines = good.read_text().splitlines()
+    bad = tmp_path / "bad.csv"
+    row = f"p-bad,{sid},maintain,swerve_left,a,r1,1,human"
+    bad.write_text("\n".join([lines[0], *lines[1:], row + "," * (lines[0].count(",") - 7)]) + "\n")
+    code, _, err = run("preferences", "audit", bad, "--dataset", dataset)
+    assert code == 2
+    [line] = error_lines(err)
+    assert f"action 'swerve_left' is unavailable in scenario '{sid}'" in line.group(0)
+    assert line["line"] == str(len(lines) + 1)
+    capsys.readouterr()
+    argv = ["run", "--data", str(dataset), "--framework", "utilitarian", "--mode", "rlhf"]
+    argv += ["--preferences", str(bad), "--timesteps", "2048", "--seed", "0"]
+    assert train([*argv, "--out", str(tmp_path / "run")]) == 2
+    assert "is unavailable in scenario" in capsys.readouterr().err
+    assert not (tmp_path / "run").exists()
