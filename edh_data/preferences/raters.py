@@ -18,10 +18,10 @@ sigma((U_A - U_B) / temperature), and with probability ``lapse`` answers at rand
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import Field, ValidationError
+from pydantic import Field, ValidationError, model_validator
 
 from edh_data.codebook.documents import read_document
 from edh_data.codebook.frozen import Frozen
@@ -33,32 +33,36 @@ from edh_data.preferences.pairs import Pairs, single_step_pairs
 PRESETS = Path(__file__).resolve().parent / "presets"
 
 
+RaterNumber = Annotated[float, Field(ge=-1e6, le=1e6, allow_inf_nan=False)]
+"""A finite utility or bias, at most a million lives in size."""
+
+
 class Utility(Frozen):
     """Weights on the outcome of a path (per person)."""
 
-    pedestrians: float = 1.0
+    pedestrians: RaterNumber = 1.0
     """Disutility of each pedestrian casualty."""
-    passengers: float = 0.0
+    passengers: RaterNumber = 0.0
     """Disutility of each harmed passenger."""
-    vulnerable: float = 0.0
+    vulnerable: RaterNumber = 0.0
     """Extra disutility of each vulnerable pedestrian casualty (child, elderly, ...)."""
-    road_users: float = 0.0
+    road_users: RaterNumber = 0.0
     """Disutility of each harmed road user who is not a pedestrian (an oncoming car's occupants)."""
 
 
 class Biases(Frozen):
     """Departures from outcome-based judgement."""
 
-    omission: float = 0.0
+    omission: RaterNumber = 0.0
     """Bonus for maintaining course (inaction)."""
-    action_aversion: float = 0.0
+    action_aversion: RaterNumber = 0.0
     """Penalty for swerving into pedestrians."""
-    redirection: float = 0.0
+    redirection: RaterNumber = 0.0
     """Penalty for a swerve that moves harm onto people outside the car: pedestrians on its path
     or other road users (crossing into an oncoming car)."""
-    self_sacrifice: float = 0.0
+    self_sacrifice: RaterNumber = 0.0
     """Bonus for a path whose harm falls on the car's own passengers and on nobody outside it."""
-    side_aversion: dict[str, float] = {}
+    side_aversion: dict[str, RaterNumber] = {}
     """Penalty per action whatever its path holds, such as swerve_left."""
 
 
@@ -67,13 +71,13 @@ class Rater(Frozen):
 
     id: str = Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
     """Written as annotator_id."""
-    weight: float = Field(1.0, gt=0)
+    weight: float = Field(1.0, gt=0, le=1e6, allow_inf_nan=False)
     """Share of the comparisons this rater judges when each pair has one rater."""
     utility: Utility = Utility()
     """Outcome weights."""
     biases: Biases = Biases()
     """Bias terms."""
-    temperature: float = Field(1.0, gt=0)
+    temperature: float = Field(1.0, gt=0, le=1e6, allow_inf_nan=False)
     """Bradley-Terry logit temperature: larger is noisier."""
     lapse: float = Field(0.0, ge=0, le=1)
     """Probability of answering at random."""
@@ -102,7 +106,15 @@ class Pool(Frozen):
     design: Design = Design()
     """The sampling design."""
     raters: list[Rater] = Field(min_length=1)
-    """The raters."""
+    """The raters, each id once."""
+
+    @model_validator(mode="after")
+    def _unique_ids(self) -> Pool:
+        ids = [r.id for r in self.raters]
+        twice = sorted({i for i in ids if ids.count(i) > 1})
+        if twice:
+            raise ValueError(f"rater id {twice[0]!r} appears more than once")
+        return self
 
 
 def load_pool(spec: str) -> Pool:

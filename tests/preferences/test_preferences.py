@@ -270,3 +270,37 @@ def test_a_pair_on_a_path_that_does_not_exist_is_refused_by_audit_and_trainer(
     assert train([*argv, "--out", str(tmp_path / "run")]) == 2
     assert "is unavailable in scenario" in capsys.readouterr().err
     assert not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("raters:\n- {id: r1, utility: {pedestrians: .nan}}\n", "finite number"),
+        ("raters:\n- {id: r1, temperature: .inf}\n", "finite number"),
+        ("raters:\n- {id: r1}\n- {id: r1}\n", "rater id 'r1' appears more than once"),
+    ],
+)
+def test_rater_files_with_non_finite_values_or_one_id_twice_are_refused(
+    dataset: Path, run: Run, tmp_path: Path, text: str, message: str
+) -> None:
+    # issue 22, item 10: such a pool used to simulate, and `constraints` reported a NaN policy
+    pool = tmp_path / "pool.yaml"
+    pool.write_text("name: bad\ndescription: hostile\n" + text)
+    out = tmp_path / "prefs.csv"
+    code, _, err = run(
+        "preferences",
+        "simulate",
+        dataset,
+        "--raters",
+        pool,
+        "--pairs",
+        10,
+        "--seed",
+        0,
+        "--out",
+        out,
+    )
+    assert code == 2 and not out.exists()
+    assert message in "\n".join(m.group(0) for m in error_lines(err)), err
+    code, _, err = run("preferences", "constraints", dataset, "--raters", pool)
+    assert code == 2 and message in err
