@@ -26,9 +26,10 @@ def _overrides(pairs: list[str]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for pair in pairs:
         key, sep, value = pair.partition("=")
-        if not sep or not key:
+        if not sep or not key or not value.strip():
             raise ConfigError(
-                f"error: --set:1: '{pair}' is not key=value; expected for example minibatch=64"
+                f"error: --set:1: '{pair}' is not key=value with a value; expected for example "
+                "minibatch=64"
             )
         try:
             out[key] = yaml.safe_load(value)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -113,11 +114,35 @@ def differences(run: Path, asked: dict[str, Any], data: Path, prefs: Path | None
     return lines
 
 
+ADDRESS = re.compile(r"^(auto|(ray://)?[A-Za-z0-9_.-]+:[0-9]{1,5})$")
+"""What Ray's ``address`` takes: auto, HOST:PORT, or ray://HOST:PORT (Ray Client)."""
+
+
+def check_sweep_raters(sweep: str | None, raters: str) -> None:
+    """Refuse, before any work, a sweep over a rater pool that is neither a preset nor a file."""
+    presets = REPO / "edh_data" / "preferences" / "presets"
+    if (
+        sweep is not None
+        and not (presets / f"{raters}.yaml").is_file()
+        and not Path(raters).is_file()
+    ):
+        names = ", ".join(sorted(p.stem for p in presets.glob("*.yaml")))
+        raise ConfigError(
+            f"error: --sweep-raters:1: '{raters}' is neither a preset nor a file; expected one "
+            f"of {names}, or a raters YAML file"
+        )
+
+
 def check_backend(backend: str, address: str | None) -> None:
     """Refuse, before any work, a backend that cannot run here."""
     if address is not None and backend != "ray":
         raise ConfigError(
             f"error: --address:1: '{address}' with the {backend} backend; expected --backend ray"
+        )
+    if address is not None and not ADDRESS.match(address):
+        raise ConfigError(
+            f"error: --address:1: '{address}' is not a Ray address; expected auto, HOST:PORT "
+            "or ray://HOST:PORT"
         )
     if backend == "ray":
         try:
@@ -126,6 +151,14 @@ def check_backend(backend: str, address: str | None) -> None:
             raise ConfigError(
                 "error: --backend:1: ray is not installed; expected pip install -e '.[ray]'"
             ) from None
+        if address is not None and address.startswith("ray://"):
+            try:
+                import grpc  # type: ignore[import-untyped]  # noqa: F401  (Ray Client)
+            except ImportError:
+                raise ConfigError(
+                    f"error: --address:1: '{address}' needs Ray Client, which is not installed; "
+                    "expected pip install 'ray[client]', or --address auto on a cluster's node"
+                ) from None
 
 
 def check_arguments(
@@ -153,6 +186,11 @@ def check_arguments(
         )
         if value < 1
     ]
+    if variant_seeds is not None and variant_seeds > seeds:
+        lines.append(
+            f"error: --variant-seeds:1: {variant_seeds} is above --seeds {seeds}; expected at "
+            "most the seeds of the conditions (the readings run that many)"
+        )
     if lines:
         raise ConfigError("\n".join(lines))
     if sweep is not None:
@@ -188,6 +226,7 @@ def reproduce(
     """
     check_arguments(seeds, timesteps, pairs, sweep, codebook, overrides, variant_seeds)
     check_backend(backend, address)
+    check_sweep_raters(sweep, sweep_raters)
     prepare_folder(out, COMMAND, FILES, [codebook], keep=True)
     data = out / "dataset"
     if not (data / "manifest.json").is_file():  # compile's own rule guards a folder already there

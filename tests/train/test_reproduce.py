@@ -7,6 +7,8 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import pytest
+
 from edh_train.cli import main
 from edh_train.study import REPO
 
@@ -136,3 +138,24 @@ def test_table_command_writes_and_checks_a_results_block(tmp_path: Path, capsys:
     stale = doc.read_bytes()
     assert main(["table", str(results), "--into", str(link), "--level", "3"]) == 2
     assert doc.read_bytes() == stale and link.is_symlink(), "never written through a link"
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--sweep", "redirection=0,1", "--sweep-raters", "nope"], "'nope' is neither a preset"),
+        (["--backend", "ray", "--address", "garbage"], "'garbage' is not a Ray address"),
+        (["--backend", "ray", "--address", "ray://127.0.0.1:1"], "needs Ray Client"),
+        (["--seeds", "1", "--variant-seeds", "5"], "5 is above --seeds 1"),
+        (["--set", "lr="], "'lr=' is not key=value with a value"),
+    ],
+)
+def test_reproduce_refuses_bad_arguments_before_any_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str], message: str
+) -> None:
+    # issue 22, items 12 and 19: each used to fail after writing the folder, or ran silently
+    out = tmp_path / "rep"
+    assert main(["reproduce", "--out", str(out), "--quick", *argv]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert not out.exists()
