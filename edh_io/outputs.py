@@ -41,8 +41,25 @@ def _inside(child: Path, parent: Path) -> bool:
     return child == parent or parent in child.parents
 
 
+def _writable_parent(out: Path) -> None:
+    """Refuse an output whose nearest existing parent is a file, or a folder this process cannot
+    write in (issue 22, item 13: these ended in a traceback)."""
+    parent = out.absolute().parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise OutputError(
+            out, f"{parent} is a file, so nothing can be written under it", "a path inside a folder"
+        )
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise OutputError(
+            out, f"cannot write in {parent} (permission denied)", "a folder you can write in"
+        )
+
+
 def _refuse_protected(out: Path, inputs: Iterable[Path]) -> Path:
     """The checks that hold with or without ``force``; returns the resolved path."""
+    _writable_parent(out)
     if out.is_symlink():
         raise OutputError(
             out, "the output is a symbolic link", "a real path (the link is never replaced)"

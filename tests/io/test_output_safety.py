@@ -285,3 +285,43 @@ def test_the_project_folder_by_its_absolute_path(
         _refused(
             capsys, project, codebook_main, ["compile", "codebook", "--out", out, "--force"], needle
         )
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["edh-codebook", "compile", "codebook", "--out", "{out}"],
+        ["edh-codebook", "grading", "export-labelstudio", "codebook", "--out", "{out}.json"],
+        [
+            "edh-train",
+            "run",
+            "--data",
+            "{data}",
+            "--framework",
+            "utilitarian",
+            "--mode",
+            "direct",
+            "--timesteps",
+            "100",
+            "--seed",
+            "0",
+            "--out",
+            "{out}",
+        ],
+    ],
+)
+def test_an_output_under_a_regular_file_is_one_error_line(
+    tmp_path: Path, dataset: Path, command: list[str]
+) -> None:
+    # issue 22, item 13: `--out afile/sub` used to end in a traceback
+    import subprocess
+    import sys
+
+    afile = tmp_path / "afile"
+    afile.write_text("mine\n")
+    argv = [c.format(out=afile / "sub", data=dataset) for c in command]
+    argv[0] = str(Path(sys.executable).parent / argv[0])
+    done = subprocess.run(argv, cwd=REPO, capture_output=True, text=True, check=False)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert f"{afile} is a file, so nothing can be written under it" in done.stderr
+    assert afile.read_text() == "mine\n"
