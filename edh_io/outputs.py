@@ -101,13 +101,31 @@ def write_marker(folder: Path, command: str, files: Iterable[str]) -> None:
 
 
 def entries(folder: Path) -> list[str]:
-    """Every file and empty folder below ``folder``, as sorted posix paths relative to it."""
+    """Every file, empty folder and symbolic link (to a folder too, never followed) below
+    ``folder``, as sorted posix paths relative to it."""
     out = []
     for root, dirs, files in os.walk(folder):
         rel = Path(root).relative_to(folder)
         out += [(rel / f).as_posix() for f in files]
-        out += [(rel / d).as_posix() for d in dirs if not os.listdir(Path(root) / d)]
+        for d in dirs:
+            path = Path(root) / d
+            if path.is_symlink() or not os.listdir(path):
+                out.append((rel / d).as_posix())
     return sorted(out)
+
+
+def _our_leftover(entry: str, allowed: set[str]) -> bool:
+    """Whether ``entry`` lies in a temporary entry of a write this tool makes there: a part named
+    ``.NAME.edh-tmp-PID-...`` beside the listed ``NAME``, from a process that is gone."""
+    parts = entry.split("/")
+    for k, part in enumerate(parts):
+        match = _LEFTOVER_OF.match(part)
+        if match is None:
+            continue
+        target = "/".join([*parts[:k], match["name"]])
+        listed = target in allowed or any(a.startswith(f"{target}/") for a in allowed)
+        return listed and not _alive(int(match["pid"]))
+    return False
 
 
 def _foreign(folder: Path, listed: list[str]) -> list[str]:
@@ -118,7 +136,7 @@ def _foreign(folder: Path, listed: list[str]) -> list[str]:
         for e in entries(folder)
         if e not in allowed
         and not any(e.startswith(f"{a}/") for a in allowed)
-        and not _LEFTOVER.match(Path(e).name)
+        and not _our_leftover(e, allowed)
     ]
 
 
@@ -204,6 +222,7 @@ def claim_file(out: Path, inputs: Iterable[Path] = (), force: bool = False) -> N
 
 
 _LEFTOVER = re.compile(r"^\..+\.edh-tmp-(?P<pid>\d+)-")
+_LEFTOVER_OF = re.compile(r"^\.(?P<name>.+)\.edh-tmp-(?P<pid>\d+)-")
 
 
 def leftover_prefix(out: Path) -> str:

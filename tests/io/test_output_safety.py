@@ -325,3 +325,26 @@ def test_an_output_under_a_regular_file_is_one_error_line(
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert f"{afile} is a file, so nothing can be written under it" in done.stderr
     assert afile.read_text() == "mine\n"
+
+
+def test_force_never_deletes_a_link_or_a_file_named_like_a_leftover(tmp_path: Path) -> None:
+    # issue 22, items 1 and 2: a symlink to a non-empty folder inside the output was invisible to
+    # the foreign-file check, and any name shaped like a leftover was taken for one
+    out = tmp_path / "ds"
+    assert codebook_main(["compile", str(CODEBOOK), "--out", str(out)]) == 0
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("keep me\n")
+    (out / "link").symlink_to(mine, target_is_directory=True)
+    assert codebook_main(["compile", str(CODEBOOK), "--out", str(out), "--force"]) == 2
+    assert (out / "link").is_symlink() and (mine / "notes.txt").read_text() == "keep me\n"
+    (out / "link").unlink()
+    fake = out / ".foo.edh-tmp-999999-x"
+    fake.write_text("not a leftover\n")
+    assert codebook_main(["compile", str(CODEBOOK), "--out", str(out), "--force"]) == 2
+    assert fake.read_text() == "not a leftover\n"
+    fake.unlink()
+    # a real leftover of a listed file, from a process that is gone, is ours to replace
+    (out / ".manifest.json.edh-tmp-999999-x").write_text("torn\n")
+    assert codebook_main(["compile", str(CODEBOOK), "--out", str(out), "--force"]) == 0
+    assert not (out / ".manifest.json.edh-tmp-999999-x").exists()

@@ -32,12 +32,16 @@ TEXT = st.text(
 @st.composite
 def pairs(draw: st.DrawFn, facts: DatasetFacts) -> object:
     n = draw(st.integers(1, 12))
-    k = len(facts.decisions)
-    scenario = np.array(draw(st.lists(st.integers(0, len(facts.ids) - 1), min_size=n, max_size=n)))
-    a = np.array(draw(st.lists(st.integers(0, k - 2), min_size=n, max_size=n)))
-    b = a + np.array(draw(st.lists(st.integers(1, k - 1), min_size=n, max_size=n)))
-    b = np.where(b >= k, k - 1, b)
-    b = np.where(b == a, (a + 1) % k, b)
+    # pairs of two available paths (the readers refuse a path that does not exist)
+    cells = [
+        (r, i, j)
+        for r in range(len(facts.ids))
+        for i in range(len(facts.decisions))
+        for j in range(len(facts.decisions))
+        if i != j and facts.available[r, i] and facts.available[r, j]
+    ]
+    chosen = draw(st.lists(st.sampled_from(cells), min_size=n, max_size=n))
+    scenario, a, b = (np.array([c[m] for c in chosen]) for m in range(3))
     return single_step_pairs(
         scenario.astype(np.int64),
         a.astype(np.int64),
