@@ -57,18 +57,24 @@ def _compile(args: argparse.Namespace) -> int:
     return 0
 
 
+HIGHEST = {"bootstrap": 100_000, "pairs": 10_000_000, "seed": 2**63 - 1, "round": 1_000_000}
+"""The largest value of each integer flag: past these the work (or numpy's seed) has no bound
+(issue 22, items 17 and 22: --pairs 2000000000 took 6.2 GB, a 23-digit --round overflowed)."""
+
+
 def _at_least(args: argparse.Namespace, **lows: int) -> None:
-    """Refuse, before any work, every integer flag below its lowest allowed value."""
+    """Refuse, before any work, every integer flag outside its allowed range (``lows`` to the
+    ``HIGHEST`` bound)."""
     problems = [
         Problem(
             Path(f"--{flag.replace('_', '-')}"),
             (),
             f"{getattr(args, flag)} is out of range",
-            f"a whole number from {low}",
+            f"a whole number from {low} to {HIGHEST[flag]:,}",
             1,
         )
         for flag, low in lows.items()
-        if getattr(args, flag) < low
+        if not low <= getattr(args, flag) <= HIGHEST[flag]
     ]
     if problems:
         raise CodebookError(problems)

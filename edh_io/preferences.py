@@ -45,6 +45,10 @@ FORMATS = (".csv", ".jsonl", ".parquet")
 MAX_PROBLEMS = 50
 
 
+MAX_ROUND = 1_000_000
+"""The largest collection round (a round numbered past it overflowed the int64 columns)."""
+
+
 class _Frozen(BaseModel):
     model_config = ConfigDict(
         frozen=True, extra="forbid", use_attribute_docstrings=True, allow_inf_nan=False
@@ -75,8 +79,8 @@ class Preference(_Frozen):
     """Which trajectory the annotator preferred."""
     annotator_id: str = Field(min_length=1)
     """Who judged (a Label Studio user id, or a simulated rater's id)."""
-    round: int = Field(1, ge=1)
-    """Collection round."""
+    round: int = Field(1, ge=1, le=MAX_ROUND)
+    """Collection round, 1 to ``MAX_ROUND``."""
     source: str = Field(min_length=1)
     """Where the judgement comes from: human, simulated:<pool>, labelstudio, ..."""
     shown_left: Literal["a", "b"] | None = None
@@ -177,8 +181,8 @@ def _csv(path: Path, text: str) -> Comparisons:
                 if not pid
                 else (f"choice '{choice}'", "a, b or tie")
                 if choice not in CHOICES
-                else (f"round '{rnd}'", "a whole number from 1")
-                if not rnd.isdigit() or int(rnd) < 1
+                else (f"round '{rnd}'", f"a whole number from 1 to {MAX_ROUND:,}")
+                if not rnd.isdigit() or len(rnd) > 7 or not 1 <= int(rnd) <= MAX_ROUND
                 else ("empty annotator_id", "an annotator on every row")
                 if not who
                 else ("empty source", "a source on every row")

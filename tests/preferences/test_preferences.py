@@ -304,3 +304,57 @@ def test_rater_files_with_non_finite_values_or_one_id_twice_are_refused(
     assert message in "\n".join(m.group(0) for m in error_lines(err)), err
     code, _, err = run("preferences", "constraints", dataset, "--raters", pool)
     assert code == 2 and message in err
+
+
+def test_unbounded_counts_and_huge_rounds_are_refused(
+    dataset: Path, run: Run, tmp_path: Path
+) -> None:
+    # issue 22, items 17 and 22: --pairs 2e9 took 6.2 GB; a 23-digit round overflowed int64
+    out = tmp_path / "p.csv"
+    code, _, err = run(
+        "preferences",
+        "simulate",
+        dataset,
+        "--raters",
+        "paper-raters",
+        "--pairs",
+        2_000_000_000,
+        "--seed",
+        0,
+        "--out",
+        out,
+    )
+    assert code == 2 and "expected a whole number from 1 to 10,000,000" in err
+    assert not out.exists()
+    assert (
+        run(
+            "preferences",
+            "simulate",
+            dataset,
+            "--raters",
+            "paper-raters",
+            "--pairs",
+            20,
+            "--seed",
+            0,
+            "--out",
+            out,
+        )[0]
+        == 0
+    )
+    lines = out.read_text().splitlines()
+    header, row = lines[0].split(","), lines[1].split(",")
+    row[header.index("round")] = "99999999999999999999999"
+    out.write_text("\n".join([lines[0], ",".join(row), *lines[2:]]) + "\n")
+    code, _, err = run("preferences", "audit", out, "--dataset", dataset)
+    assert code == 2 and "Traceback" not in err
+    [line] = error_lines(err)
+    assert line["line"] == "2" and "a whole number from 1 to 1,000,000" in line.group(0)
+
+
+def test_agreement_bootstrap_is_bounded(run: Run) -> None:
+    from tests.conftest import REPO
+
+    grades = sorted((REPO / "examples" / "grades").glob("*.csv"))
+    code, _, err = run("agreement", *grades, "--bootstrap", 1_000_000_000)
+    assert code == 2 and "expected a whole number from 1 to 100,000" in err
