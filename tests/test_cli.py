@@ -46,6 +46,8 @@ def test_report_draws_every_figure(run: Run, dataset: Path, tmp_path: Path) -> N
             "labels_minimax.png",
             "features.png",
             "decision_tree_edh-002.png",
+            "scene_edh-002.png",
+            "scenes.png",
         ]
     )
     assert all((out / n).read_bytes().startswith(b"\x89PNG") for n in names if n.endswith(".png"))

@@ -400,7 +400,12 @@ def test_online_raters_label_the_policys_rollouts(dataset: Path, tmp_path: Path)
     assert trainer.bt is not None
     trainer.bt.update()
     rows, a, b, y = trainer.bt.asked
-    assert len(y) == 2 * 16, "both paper raters judge every new pair"
+    # at most rm_batch new pairs (a rollout pair needs two different available actions, so a
+    # batch may hold fewer), each judged by both paper raters
+    from collections import Counter
+
+    judged = Counter(zip(rows.tolist(), a.tolist(), b.tolist(), strict=True))
+    assert 0 < len(judged) <= 16 and set(judged.values()) == {2}, judged
     assert bool((a != b).all()) and bool(
         trainer.bt.online is not None and trainer.bt.online.available[rows, b].all()
     )
