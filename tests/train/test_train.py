@@ -399,7 +399,7 @@ def test_online_raters_label_the_policys_rollouts(dataset: Path, tmp_path: Path)
     )
     assert trainer.bt is not None
     trainer.bt.update()
-    rows, a, b, y = trainer.bt.asked
+    rows, a, b, _ = trainer.bt.asked
     # at most rm_batch new pairs (a rollout pair needs two different available actions, so a
     # batch may hold fewer), each judged by both paper raters
     from collections import Counter
