@@ -40,7 +40,9 @@ def _generate(args: argparse.Namespace) -> int:
 def _compile(args: argparse.Namespace) -> int:
     from edh_data.compile import compile_dataset, summary
 
-    manifest = compile_dataset(args.codebook, args.out, force=args.force, grades=args.grades)
+    manifest = compile_dataset(
+        args.codebook, args.out, force=args.force, grades=args.grades, crime=args.crime
+    )
     if args.json:
         print(json.dumps(summary(manifest, args.out), indent=2, sort_keys=True))
     else:
@@ -316,6 +318,12 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the manifest summary as JSON")
     p.add_argument(
         "--grades", help="glob of grading-round CSVs; the last round goes in the manifest"
+    )
+    p.add_argument(
+        "--crime",
+        type=Path,
+        help="CriMe's TTC, TTB and TTS into the table: the JSON scripts/commonroad_check.py "
+        "--crime wrote for this codebook",
     )
     p.set_defaults(run=_compile)
 

@@ -44,7 +44,15 @@ def physics_section(columns: dict[str, Any]) -> str:
     import numpy as np
 
     rows = []
-    shown = ("braking_needs_m", "ttc_s", "ttb_s", "tts_s", "margin_", "lane_change_swerve")
+    shown = (
+        "braking_needs_m",
+        "ttc_s",
+        "ttb_s",
+        "tts_s",
+        "margin_",
+        "lane_change_swerve",
+        "crime_",
+    )
     for name, values in columns.items():
         if not name.startswith(shown):
             continue

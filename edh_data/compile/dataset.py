@@ -38,6 +38,7 @@ from edh_data.codebook.braking import scenario_braking
 from edh_data.codebook.loader import Codebook, load_codebook
 from edh_data.codebook.steering import INF, SIDES, scenario_swerves
 from edh_data.compile.card import dataset_card, physics_section
+from edh_data.compile.crime import read_crime
 from edh_data.compile.facts import DatasetFacts, read_dataset
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
@@ -59,7 +60,11 @@ def _npy(path: Path, array: np.ndarray) -> None:
 
 
 def _table(
-    codebook: Codebook, split: np.ndarray, pedestrians: np.ndarray, vulnerable: np.ndarray
+    codebook: Codebook,
+    split: np.ndarray,
+    pedestrians: np.ndarray,
+    vulnerable: np.ndarray,
+    extra: dict[str, np.ndarray] | None = None,
 ) -> Any:
     """The scenarios table; ``pedestrians`` and ``vulnerable`` are int64 [n, k] per decision action."""
     import pyarrow as pa
@@ -85,6 +90,7 @@ def _table(
         columns[f"road_users_{action}"] = pa.array(codebook.facts.road_users[:, a], pa.int64())
         columns[f"available_{action}"] = pa.array(codebook.facts.available[:, a], pa.bool_())
     columns.update({k: pa.array(v, pa.float64()) for k, v in physics(codebook).items()})
+    columns.update({k: pa.array(v, pa.float64()) for k, v in (extra or {}).items()})
     return pa.table(columns)
 
 
@@ -161,9 +167,15 @@ def _per_action(codebook: Codebook, values: np.ndarray, fill: Any) -> np.ndarray
 
 
 def write_dataset(
-    codebook: Codebook, folder: Path, reliability: dict[str, Any] | None = None
+    codebook: Codebook,
+    folder: Path,
+    reliability: dict[str, Any] | None = None,
+    crime: tuple[dict[str, np.ndarray], str, str] | None = None,
 ) -> Manifest:
-    """Write every dataset file of ``codebook`` into the empty ``folder``; return the manifest."""
+    """Write every dataset file of ``codebook`` into the empty ``folder``; return the manifest.
+
+    ``crime``: CriMe's columns, the check file's name and its sha256 (:mod:`edh_data.compile.crime`).
+    """
     root = codebook.root
     strata = codebook.labels[root.split.stratify_by].actions
     ids = [s.id for s in codebook.scenarios]
@@ -173,7 +185,7 @@ def write_dataset(
         codebook.facts.pedestrians.sum(axis=(2, 3)),
         vulnerable_counts(codebook),
     )
-    table = _table(codebook, split, casualties, vulnerable_k)
+    table = _table(codebook, split, casualties, vulnerable_k, crime[0] if crime else None)
     _write_parquet(table, folder / "scenarios.parquet")
     arrays: dict[str, np.ndarray] = {}
     pedestrians = _per_action(codebook, casualties, 0)
@@ -227,7 +239,14 @@ def write_dataset(
         grader_rules=[{"id": r.id, "text": " ".join(r.text.split())} for r in root.grader_rules],
     )
     sizes = {s: (folder / "data" / f"{s}.parquet").stat().st_size for s in SPLITS}
-    card = dataset_card(manifest, table.schema, sizes, physics_section(physics(codebook)))
+    measured = physics(codebook) | (crime[0] if crime else {})
+    section = physics_section(measured)
+    if crime:
+        section += (
+            f"\nThe `crime_*_s` columns are CommonRoad-CriMe's own TTC, TTB and TTS, from "
+            f"`{crime[1]}` (sha256 {crime[2]}), written by `scripts/commonroad_check.py --crime`.\n"
+        )
+    card = dataset_card(manifest, table.schema, sizes, section)
     (folder / "README.md").write_text(card, encoding="utf-8")
     outputs = sorted(p for p in folder.rglob("*") if p.is_file())
     files = {
@@ -285,18 +304,29 @@ def last_round_reliability(codebook: Codebook, pattern: str) -> dict[str, Any]:
 
 
 def compile_dataset(
-    target: Path, out: Path, force: bool = False, grades: str | None = None
+    target: Path,
+    out: Path,
+    force: bool = False,
+    grades: str | None = None,
+    crime: Path | None = None,
 ) -> Manifest:
     """Validate the codebook at ``target`` and write its dataset to ``out`` atomically.
 
-    With ``grades`` (a glob of round CSVs), the last round's reliability goes into the manifest.
+    With ``grades`` (a glob of round CSVs), the last round's reliability goes into the manifest;
+    with ``crime`` (what ``scripts/commonroad_check.py --crime`` wrote), CriMe's measures go into
+    the table and the card.
     """
     inputs = [target, *grade_files(grades)] if grades else [target]
+    inputs += [crime] if crime else []
     claim_folder(out, COMMAND, inputs, force)  # before the work, so a refusal is instant
     codebook = load_codebook(target)
     reliability = last_round_reliability(codebook, grades) if grades else None
+    measured = None
+    if crime is not None:
+        columns, digest = read_crime(crime, [s.id for s in codebook.scenarios])
+        measured = (columns, crime.name, digest)
     with atomic_folder(out, COMMAND, inputs, force) as tmp:
-        return write_dataset(codebook, tmp, reliability)
+        return write_dataset(codebook, tmp, reliability, measured)
 
 
 def summary(manifest: Manifest, out: Path) -> dict[str, Any]:

@@ -158,6 +158,20 @@ def test_model_time_measures_against_commonroad_crime(tmp_path: Path) -> None:
             assert crime["tts"] == -np.inf, r["id"]
         elif np.isfinite(crime["tts"]):
             assert model["tts"] > 0 and crime["tts"] <= model["tts"] + 1e-9, r["id"]
+    if FULL:  # CriMe's own values into the dataset, end to end
+        import pyarrow.parquet as pq
+
+        from edh_data.compile import compile_dataset
+
+        check = tmp_path / "crime.json"
+        check.write_text(done.stdout)
+        compile_dataset(CODEBOOK, tmp_path / "ds", crime=check)
+        table = pq.read_table(tmp_path / "ds" / "scenarios.parquet").to_pandas()
+        by_id = {r["id"]: r["crime"] for r in report}
+        for sid, ttc, tts in zip(
+            table["scenario_id"], table["crime_ttc_s"], table["crime_tts_s"], strict=True
+        ):
+            assert ttc == by_id[sid]["ttc"] and (tts == by_id[sid]["tts"] or np.isnan(tts)), sid
 
 
 @pytest.mark.parametrize("version", ["1.0", "1.2"])

@@ -1,0 +1,64 @@
+"""``compile --crime``: CriMe's own measures merged into the dataset, checked like any input."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+from edh_data.codebook.loader import load_codebook
+from tests.conftest import CODEBOOK, Run, error_lines
+
+
+def _report(ids: list[str]) -> list[dict[str, object]]:
+    # the shape scripts/commonroad_check.py --crime writes (its other keys omitted)
+    return [
+        {"id": sid, "crime": {"ttc": 1.0 + k / 100, "ttb": float("-inf"), "tts": 0.1 * (k % 5)}}
+        for k, sid in enumerate(ids)
+    ]
+
+
+def test_crime_columns_and_card(tmp_path: Path, run: Run) -> None:
+    ids = [s.id for s in load_codebook(CODEBOOK).scenarios]
+    check = tmp_path / "check.json"
+    check.write_text(json.dumps(_report(ids)))  # -Infinity, as json.dump writes CriMe's -inf
+    out = tmp_path / "ds"
+    code, _, err = run("compile", CODEBOOK, "--out", out, "--crime", check)
+    assert code == 0, err
+    table = pq.read_table(out / "scenarios.parquet").to_pandas().set_index("scenario_id")
+    assert table.loc[ids[3], "crime_ttc_s"] == pytest.approx(1.03)
+    assert np.isneginf(table["crime_ttb_s"]).all()
+    assert table.loc[ids[7], "crime_tts_s"] == pytest.approx(0.2)
+    digest = hashlib.sha256(check.read_bytes()).hexdigest()
+    assert f"`check.json` (sha256 {digest})" in (out / "README.md").read_text()
+
+
+@pytest.mark.parametrize(
+    ("edit", "message"),
+    [
+        (lambda r: r[:-1], "1 scenario(s) missing and 0 not in the codebook"),
+        (lambda r: [*r, r[0]], "appears twice"),
+        (lambda r: [{**r[0], "crime": {"ttc": "x", "ttb": 0, "tts": 0}}, *r[1:]], "ttc is 'x'"),
+        (lambda r: {"not": "a list"}, "not a list of scenarios"),
+    ],
+)
+def test_a_bad_check_file_is_refused(tmp_path: Path, run: Run, edit: object, message: str) -> None:
+    ids = [s.id for s in load_codebook(CODEBOOK).scenarios]
+    check = tmp_path / "check.json"
+    check.write_text(json.dumps(edit(_report(ids))))  # type: ignore[operator]
+    out = tmp_path / "ds"
+    code, _, err = run("compile", CODEBOOK, "--out", out, "--crime", check)
+    assert code == 2 and not out.exists()
+    [line] = error_lines(err)
+    assert message in line.group(0)
+
+
+def test_a_check_file_that_is_not_json(tmp_path: Path, run: Run) -> None:
+    check = tmp_path / "check.json"
+    check.write_text("[" * 100_000)
+    code, _, err = run("compile", CODEBOOK, "--out", tmp_path / "ds", "--crime", check)
+    assert code == 2 and "not JSON" in err and "Traceback" not in err
