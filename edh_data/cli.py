@@ -50,6 +50,8 @@ def _compile(args: argparse.Namespace) -> int:
             f"compiled {manifest.n_scenarios} scenarios into {args.out} "
             f"(train {manifest.splits['train']}, test {manifest.splits['test']})"
         )
+        if manifest.reliability:
+            print(f"  reliability: the last round, {manifest.reliability.get('file')}")
         for name, splits in manifest.label_counts.items():
             counts = ", ".join(
                 f"{a} {splits['train'].get(a, 0) + splits['test'].get(a, 0)}"

@@ -29,6 +29,7 @@ import glob
 import hashlib
 import io
 import json
+import re
 from pathlib import Path
 from typing import Any
 
@@ -259,9 +260,15 @@ def write_dataset(
     return manifest
 
 
+def natural_key(path: Path) -> list[Any]:
+    """A file name as text and whole numbers, so round2 sorts before round10."""
+    return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", path.name)]
+
+
 def grade_files(pattern: str) -> list[Path]:
-    """The round CSVs a ``--grades`` glob names, sorted by name (the round order)."""
-    files = sorted(Path(p) for p in glob.glob(pattern))
+    """The round CSVs a ``--grades`` glob names, in natural order (round2 before round10: the
+    round order; issue 22, item 6: a text sort took round9 as the last of round1..round10)."""
+    files = sorted((Path(p) for p in glob.glob(pattern)), key=natural_key)
     if not files:
         raise CodebookError(
             [

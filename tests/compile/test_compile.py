@@ -229,3 +229,13 @@ def test_clipped_feature_is_clipped(codebook: Path, tmp_path: Path) -> None:
     compile_dataset(codebook, tmp_path / "ds")
     table = pq.read_table(tmp_path / "ds/scenarios.parquet").to_pandas().set_index("scenario_id")
     assert table.loc["edh-001", "ttc"] == 10.0  # 35.8 / 1e-6 clipped to the layout's 10 s
+
+
+def test_grades_are_taken_in_natural_round_order(tmp_path: Path) -> None:
+    # issue 22, item 6: a text sort took round9.csv as the last of round1..round10
+    from edh_data.compile.dataset import grade_files
+
+    for k in range(1, 11):
+        (tmp_path / f"round{k}.csv").write_text("scenario_id,grader,label\n")
+    files = grade_files(str(tmp_path / "*.csv"))
+    assert [f.name for f in files] == [f"round{k}.csv" for k in range(1, 11)]
