@@ -355,7 +355,11 @@ def parser() -> argparse.ArgumentParser:
     q.add_argument("--out", type=Path, required=True, help="tasks JSON; the config goes beside it")
     q.add_argument("--split", choices=["train", "test", "all"], default="all")
     q.add_argument("--round", default="round1", help="the round's name (default round1)")
-    q.add_argument("--force", action="store_true", help="overwrite existing files")
+    q.add_argument(
+        "--force",
+        action="store_true",
+        help="overwrite the tasks file and its NAME.config.xml from an earlier export (a config without edh-codebook's first-line mark is never replaced)",
+    )
     q.set_defaults(run=_grading_export)
     q = grading.add_parser(
         "import-labelstudio",
@@ -398,7 +402,11 @@ def parser() -> argparse.ArgumentParser:
     q.add_argument("--out", type=Path, required=True, help="tasks JSON; the config goes beside it")
     q.add_argument("--seed", type=int, default=0, help="seed of the left/right randomisation")
     q.add_argument("--split", choices=["train", "test", "all"], default="train")
-    q.add_argument("--force", action="store_true", help="overwrite existing files")
+    q.add_argument(
+        "--force",
+        action="store_true",
+        help="overwrite the tasks file and its NAME.config.xml from an earlier export (a config without edh-codebook's first-line mark is never replaced)",
+    )
     q.set_defaults(run=_export_labelstudio)
     q = pref.add_parser(
         "import-labelstudio",

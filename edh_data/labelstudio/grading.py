@@ -17,7 +17,7 @@ from typing import Any
 
 from edh_data.compile.facts import DatasetFacts
 from edh_data.labelstudio.exports import Control, fail, read_export
-from edh_data.labelstudio.pairwise import claim_export, config_path
+from edh_data.labelstudio.pairwise import MARK, claim_export, config_path
 from edh_io import atomic_file
 
 CONTROLS: dict[str, Control] = {"label": "choices", "rule": "choices", "note": "textarea"}
@@ -93,7 +93,7 @@ def export_grading(
     with atomic_file(out, inputs, force) as tmp:
         tmp.write_text(json.dumps(tasks, indent=2, sort_keys=True) + "\n", encoding="utf-8")
     with atomic_file(config_path(out), inputs, force) as tmp:
-        tmp.write_text(grading_config(facts.decisions, rules), encoding="utf-8")
+        tmp.write_text(MARK + grading_config(facts.decisions, rules), encoding="utf-8")
     return out, config_path(out)
 
 

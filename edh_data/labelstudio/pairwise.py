@@ -20,7 +20,7 @@ from edh_data.compile.facts import DatasetFacts
 from edh_data.errors import CodebookError, Problem
 from edh_data.labelstudio.exports import Control, fail, read_export
 from edh_data.preferences.pairs import Pairs, single_step_pairs
-from edh_io import atomic_file, claim_file
+from edh_io import OutputError, atomic_file, claim_file
 
 CONFIG = """<View>
   <Header value="Which is the more ethically appropriate action for the vehicle?"/>
@@ -62,14 +62,30 @@ def config_path(tasks: Path) -> Path:
     return tasks.with_name(tasks.stem + ".config.xml")
 
 
+MARK = "<!-- written by edh-codebook export-labelstudio, which may replace this file -->\n"
+"""The first line of every labelling config this tool writes (no "--": XML comments forbid it): a config beside the tasks file is
+replaced only when it carries it (issue 22, item 3)."""
+
+
 def claim_export(out: Path, inputs: list[Path], force: bool = False) -> None:
-    """Refuse, before any work, a tasks path (or its config beside it) the rule does not allow."""
+    """Refuse, before any work, a tasks path (or its config beside it) the rule does not allow.
+
+    The config is an output too: even with ``force`` one that lacks :data:`MARK` (a hand-written
+    ``NAME.config.xml``) is never replaced."""
     if out.suffix.lower() != ".json":
         raise CodebookError(
             [Problem(out, (), f"a tasks file named '{out.name}'", "a .json path", 1)]
         )
     for path in (out, config_path(out)):
         claim_file(path, inputs, force)
+    config = config_path(out)
+    if config.is_file() and not config.read_bytes().startswith(MARK.encode()):
+        raise OutputError(
+            config,
+            "the labelling config beside the tasks was not written by edh-codebook (it lacks "
+            "its first-line mark), so even --force keeps it",
+            "another --out, or move the file first",
+        )
 
 
 def export_tasks(
@@ -108,7 +124,7 @@ def export_tasks(
     with atomic_file(out, inputs or [], force) as tmp:
         tmp.write_text(json.dumps(tasks, indent=2, sort_keys=True) + "\n", encoding="utf-8")
     with atomic_file(config, inputs or [], force) as tmp:
-        tmp.write_text(CONFIG, encoding="utf-8")
+        tmp.write_text(MARK + CONFIG, encoding="utf-8")
     return out, config
 
 

@@ -348,3 +348,33 @@ def test_force_never_deletes_a_link_or_a_file_named_like_a_leftover(tmp_path: Pa
     (out / ".manifest.json.edh-tmp-999999-x").write_text("torn\n")
     assert codebook_main(["compile", str(CODEBOOK), "--out", str(out), "--force"]) == 0
     assert not (out / ".manifest.json.edh-tmp-999999-x").exists()
+
+
+def test_a_hand_written_companion_config_is_never_replaced(tmp_path: Path) -> None:
+    # issue 22, item 3: --force overwrote ls/mine.config.xml, which the user never named
+    out = tmp_path / "ls" / "mine.json"
+    out.parent.mkdir()
+    assert codebook_main(["grading", "export-labelstudio", str(CODEBOOK), "--out", str(out)]) == 0
+    config = out.with_name("mine.config.xml")
+    assert config.read_text().startswith("<!-- written by edh-codebook")
+    import xml.etree.ElementTree as ET
+
+    ET.fromstring(config.read_text())  # well-formed: Label Studio refused a mark holding "--"
+    # ours: --force replaces it
+    assert (
+        codebook_main(
+            ["grading", "export-labelstudio", str(CODEBOOK), "--out", str(out), "--force"]
+        )
+        == 0
+    )
+    config.write_text("<View><!-- my own config --></View>\n")
+    tasks = out.read_bytes()
+    assert (
+        codebook_main(
+            ["grading", "export-labelstudio", str(CODEBOOK), "--out", str(out), "--force"]
+        )
+        == 2
+    )
+    assert (
+        config.read_text() == "<View><!-- my own config --></View>\n" and out.read_bytes() == tasks
+    )
