@@ -74,7 +74,7 @@ def _refuse_protected(out: Path, inputs: Iterable[Path]) -> Path:
     for given in inputs:
         source = _resolved(given)
         if _inside(source, real):
-            what = "an input of this command" if source == real else f"holds the input {given}"
+            what = "is an input of this command" if source == real else f"holds the input {given}"
             raise OutputError(out, f"the output {what}", "an output path apart from the inputs")
         if _inside(real, source):
             raise OutputError(

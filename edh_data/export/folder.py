@@ -33,6 +33,18 @@ def _dataset_codebook(dataset: Path, codebook: Path) -> Codebook:
             [Problem(manifest_path, (), f"unreadable manifest ({exc})", "a compiled dataset", 1)]
         ) from None
     folder = codebook if codebook.is_dir() else codebook.parent
+    if not codebook.exists() or not folder.is_dir():  # issue 22, item 24: "10 input(s) differ"
+        raise CodebookError(
+            [
+                Problem(
+                    codebook,
+                    (),
+                    "cannot read the codebook: no such file or folder",
+                    "the codebook the dataset was compiled from (--codebook)",
+                    1,
+                )
+            ]
+        )
     changed = []
     for name, digest in sorted(inputs.items()):
         path = folder / name

@@ -378,3 +378,15 @@ def test_a_hand_written_companion_config_is_never_replaced(tmp_path: Path) -> No
     assert (
         config.read_text() == "<View><!-- my own config --></View>\n" and out.read_bytes() == tasks
     )
+
+
+def test_messages_say_what_is_wrong(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # issue 22, item 24
+    ds = tmp_path / "ds"
+    assert codebook_main(["compile", str(CODEBOOK), "--out", str(ds)]) == 0
+    capsys.readouterr()
+    argv = ["export", "openscenario", str(ds), "--codebook", str(tmp_path / "nowhere")]
+    assert codebook_main([*argv, "--out", str(tmp_path / "osc")]) == 2
+    assert "cannot read the codebook: no such file or folder" in capsys.readouterr().err
+    assert codebook_main(["compile", str(CODEBOOK), "--out", str(CODEBOOK)]) == 2
+    assert "the output is an input of this command" in capsys.readouterr().err
