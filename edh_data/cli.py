@@ -276,6 +276,19 @@ def _export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _export_arguments(q: argparse.ArgumentParser, files: str) -> None:
+    """What every export takes: the codebook or dataset, the folder, one scenario, its codebook."""
+    q.add_argument("target", type=Path, help="a codebook folder or root file, or a dataset folder")
+    q.add_argument("--out", type=Path, required=True, help=f"folder for {files}")
+    q.add_argument("--scenario", help="export this scenario only")
+    q.add_argument(
+        "--codebook",
+        type=Path,
+        default=DEFAULT_CODEBOOK,
+        help="for a dataset: the codebook it was compiled from (checked against its manifest)",
+    )
+
+
 def _codebook_argument(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "codebook",
@@ -456,15 +469,7 @@ def parser() -> argparse.ArgumentParser:
     q = formats.add_parser(
         "openscenario", help="OpenSCENARIO and OpenDRIVE files for CARLA ScenarioRunner"
     )
-    q.add_argument("target", type=Path, help="a codebook folder or root file, or a dataset folder")
-    q.add_argument("--out", type=Path, required=True, help="folder for ID.xosc and ID.xodr")
-    q.add_argument("--scenario", help="export this scenario only")
-    q.add_argument(
-        "--codebook",
-        type=Path,
-        default=DEFAULT_CODEBOOK,
-        help="for a dataset: the codebook it was compiled from (checked against its manifest)",
-    )
+    _export_arguments(q, "ID.xosc and ID.xodr")
     q.add_argument(
         "--osc-version",
         choices=["1.0", "1.2"],
@@ -477,17 +482,7 @@ def parser() -> argparse.ArgumentParser:
         "commonroad",
         help="CommonRoad 2020a scenarios (ID.xml) and the ego's trajectory per action (ID.trajectories.json)",
     )
-    q.add_argument("target", type=Path, help="a codebook folder or root file, or a dataset folder")
-    q.add_argument(
-        "--out", type=Path, required=True, help="folder for ID.xml and ID.trajectories.json"
-    )
-    q.add_argument("--scenario", help="export this scenario only")
-    q.add_argument(
-        "--codebook",
-        type=Path,
-        default=DEFAULT_CODEBOOK,
-        help="for a dataset: the codebook it was compiled from (checked against its manifest)",
-    )
+    _export_arguments(q, "ID.xml and ID.trajectories.json")
     q.add_argument("--force", action="store_true", help="replace a folder an earlier export wrote")
     q.set_defaults(run=_export)
 
