@@ -35,7 +35,7 @@ def _field(script: str, *args: object) -> subprocess.CompletedProcess[str]:
         [str(FIELD), str(REPO / "scripts" / script), *map(str, args)],
         capture_output=True,
         text=True,
-        timeout=1200,
+        timeout=3600,  # the full pass (200 scenarios with CriMe) took about 11 min here
         check=False,
     )
 
