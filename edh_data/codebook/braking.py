@@ -62,6 +62,13 @@ def friction(model: BrakingModel, wetness: np.ndarray, precipitation: np.ndarray
     return model.friction.dry + (model.friction.wet - model.friction.dry) * share
 
 
+def braking_time(speed: np.ndarray, closing: np.ndarray, deceleration: np.ndarray) -> np.ndarray:
+    """float64 [n]: t_b = (v - max(v_obstacle, 0)) / a, how long braking lasts until the car
+    matches the obstacle's speed or stands still, for float [n] speed v, closing speed c and
+    deceleration a (v_obstacle = v - c)."""
+    return np.maximum(speed - np.maximum(speed - closing, 0.0), 0.0) / deceleration
+
+
 def brake(
     model: BrakingModel,
     speed: np.ndarray,
@@ -75,8 +82,7 @@ def brake(
     c = -np.asarray(rel_speed, np.float64)  # closing speed
     mu = friction(model, wetness, precipitation)
     a = np.minimum(model.decel_limit, mu * G)
-    v_obstacle = v - c
-    t_b = np.maximum(v - np.maximum(v_obstacle, 0.0), 0.0) / a
+    t_b = braking_time(v, c, a)
     closing = np.where(c > 0, c * model.latency + c * t_b - a * t_b**2 / 2, 0.0)
     return Braking(mu, a, closing, closing > np.asarray(distance, np.float64))
 

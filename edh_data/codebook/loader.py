@@ -18,7 +18,7 @@ from edh_data.codebook.encode import Facts, Groups, encode_states, path_facts
 from edh_data.codebook.frameworks import Labels, label_scenarios
 from edh_data.codebook.problems import problems_from
 from edh_data.codebook.scenario import Scenario, ScenarioFile
-from edh_data.codebook.steering import check_steering
+from edh_data.codebook.steering import Swerves, check_steering, scenario_swerves
 from edh_data.errors import CodebookError, Problem
 
 ROOT_NAME = "codebook.yaml"
@@ -47,6 +47,9 @@ class Codebook:
     """Per-action path facts."""
     labels: dict[str, Labels]
     """Labels by framework name."""
+    swerves: Swerves | None = None
+    """The steering model's outcome per scenario (None without a steering model): computed once
+    for ``validate``, read again by ``compile``'s physics columns."""
 
     @property
     def folder(self) -> Path:
@@ -183,7 +186,12 @@ def load_codebook(target: Path) -> Codebook:
         origins += [(file, i) for i in range(len(chunk))]
     problems += check_scenarios(root, scenarios, origins)
     problems += check_braking(root.braking, scenarios, origins)
-    problems += check_steering(root.braking, root.steering, scenarios, origins)
+    swerves = (
+        None
+        if root.steering is None or not scenarios
+        else scenario_swerves(root.braking, root.steering, scenarios)
+    )
+    problems += check_steering(root.braking, root.steering, scenarios, origins, swerves=swerves)
     if not scenarios and not problems:
         problems.append(
             Problem(path, ("scenarios",), "the codebook has no scenarios", "at least one")
@@ -216,4 +224,5 @@ def load_codebook(target: Path) -> Codebook:
         states=states,
         facts=facts,
         labels=labels,
+        swerves=swerves,
     )

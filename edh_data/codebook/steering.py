@@ -40,12 +40,12 @@ the available swerves (negative when none clears even at once).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numpy as np
 
-from edh_data.codebook.braking import G, friction
+from edh_data.codebook.braking import G, braking_time, friction
 from edh_data.codebook.declarations import BrakingModel, SteeringModel
 from edh_data.codebook.scenario import Scenario
 from edh_data.errors import Problem
@@ -56,6 +56,8 @@ SPLITS = 181
 """Braking/steering splits tried, every half degree from 0 to 90."""
 INF = 1e9
 """Stands for "never" (the gap never closes), s."""
+BLOCK = 8192
+"""Scenarios evaluated together: the splits make [BLOCK, SPLITS] arrays, about 12 MB each."""
 
 
 @dataclass(frozen=True)
@@ -129,12 +131,39 @@ def steer(
 ) -> Swerves:
     """The steering outcome for float64 [n] speed, rel_speed, distance (m/s, m), wetness and
     precipitation (0-100), lane width and obstacle width (m; NaN for lane-wide), and float64
-    [n, 2] lane-change offset and target width per swerve (m; from :func:`targets`)."""
-    v = np.asarray(speed, np.float64)
-    c = -np.asarray(rel_speed, np.float64)
-    d = np.asarray(distance, np.float64)
+    [n, 2] lane-change offset and target width per swerve (m; from :func:`targets`); ``BLOCK``
+    scenarios at a time, so memory does not grow with n."""
+    columns = [
+        np.asarray(x, np.float64)
+        for x in (speed, rel_speed, distance, wetness, precipitation, lane_width, obstacle_width)
+    ]
+    pairs = [np.asarray(offset, np.float64), np.asarray(target_width, np.float64)]
+    n = len(columns[0])
+    parts = [
+        _steer_block(braking, steering, *(x[k : k + BLOCK] for x in [*columns, *pairs]))
+        for k in range(0, max(n, 1), BLOCK)
+    ]
+    return Swerves(
+        **{f.name: np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(Swerves)}
+    )
+
+
+def _steer_block(
+    braking: BrakingModel,
+    steering: SteeringModel,
+    v: np.ndarray,
+    rel_speed: np.ndarray,
+    d: np.ndarray,
+    wetness: np.ndarray,
+    precipitation: np.ndarray,
+    lane: np.ndarray,
+    obstacle_width: np.ndarray,
+    offset: np.ndarray,
+    target_width: np.ndarray,
+) -> Swerves:
+    """:func:`steer` for one block of scenarios (float64 arrays, as it takes them)."""
+    c = -rel_speed
     mu_g = friction(braking, wetness, precipitation) * G
-    lane = np.asarray(lane_width, np.float64)
     width = np.where(np.isnan(obstacle_width), lane, obstacle_width)
     need = (width / 2 + steering.car.width / 2 + steering.clearance)[:, None]
     need = np.broadcast_to(need, offset.shape)
@@ -143,10 +172,11 @@ def steer(
     a_x = np.minimum(mu_g[:, None] * np.cos(phi), braking.decel_limit)
     t_gap = closing_time(d[:, None], c[:, None], v[:, None], a_x, braking.latency)  # [n, K]
     onset = sinusoid_start(braking, steering, v[:, None], a_x, a_y)
-    margins, durations, starts, best = [], [], [], []
+    margins, durations, starts, best, periods = [], [], [], [], []
     for side in range(offset.shape[1]):
         big_d = offset[:, side : side + 1]
         period = np.pi * np.sqrt(big_d / (2 * np.maximum(a_y, 1e-9)))  # peak a_y = D pi^2 / 2T^2
+        periods.append(period)
         phase = np.clip((t_gap - onset) / period, 0.0, 1.0)
         y = big_d / 2 * (1 - np.cos(np.pi * phase))
         margin = y - need[:, side : side + 1]
@@ -158,11 +188,10 @@ def steer(
     rows = np.arange(len(v))
     fits = (target_width >= steering.car.width) & (offset >= need)
     ttc = np.where(c > 0, d / np.maximum(c, 1e-9), INF)
-    full = np.minimum(braking.decel_limit, mu_g)
-    v_obstacle = v - c
-    t_b = np.maximum(v - np.maximum(v_obstacle, 0.0), 0.0) / full
-    brake_needs = np.where(c > 0, c * t_b - full * t_b**2 / 2, 0.0)
-    oncoming = v_obstacle < 0
+    full = np.minimum(braking.decel_limit, mu_g)  # the braking model's deceleration
+    t_b = braking_time(v, c, full)
+    brake_needs = np.where(c > 0, c * t_b - full * t_b**2 / 2, 0.0)  # its closing, no latency
+    oncoming = v - c < 0
     ttb = np.where(oncoming, -INF, (d - brake_needs) / np.maximum(c, 1e-9))
     ttb = np.where(c > 0, ttb, INF)
     return Swerves(
@@ -177,7 +206,7 @@ def steer(
         fits=fits,
         ttc=ttc,
         ttb=ttb,
-        tts=_time_to_steer(c, v, d, a_x, a_y, offset, need, onset - steering.latency),
+        tts=_time_to_steer(c, v, d, a_x, a_y, periods, offset, need, onset - steering.latency),
     )
 
 
@@ -205,17 +234,17 @@ def _time_to_steer(
     d: np.ndarray,
     a_x: np.ndarray,
     a_y: np.ndarray,
+    periods: list[np.ndarray],
     offset: np.ndarray,
     need: np.ndarray,
     ramp: np.ndarray,
 ) -> np.ndarray:
     """float64 [n, 2]: the latest start, from now, of a swerve (braking and steering together
-    under the best split, the sinusoid ``ramp`` [n, K] s after the steering starts) that still
-    ends the gap ``need`` aside; -INF where the target cannot."""
+    under the best split, the sinusoid, of ``periods`` [n, K] per side, ``ramp`` [n, K] s after
+    the steering starts) that still ends the gap ``need`` aside; -INF where the target cannot."""
     out = []
     for side in range(offset.shape[1]):
-        big_d, y = offset[:, side : side + 1], need[:, side : side + 1]
-        period = np.pi * np.sqrt(big_d / (2 * np.maximum(a_y, 1e-9)))
+        big_d, y, period = offset[:, side : side + 1], need[:, side : side + 1], periods[side]
         ratio = np.clip(1 - 2 * y / big_d, -1.0, 1.0)
         t_y = ramp + period / np.pi * np.arccos(ratio)  # y(t_y) = y_need on the sinusoid
         t_y = np.where(y <= big_d, t_y, INF)
@@ -317,12 +346,14 @@ def check_steering(
     scenarios: Sequence[Scenario],
     origins: Sequence[tuple[Path, int]],
     limit: int = 50,
+    swerves: Swerves | None = None,
 ) -> list[Problem]:
     """Available swerves that cannot clear the obstacle, or whose target cannot hold the car;
-    none when the codebook has no steering model or declares its check off."""
+    none when the codebook has no steering model or declares its check off. ``swerves``: the
+    scenarios' steering outcome, when the caller has it already."""
     if steering is None or not steering.check or not scenarios:
         return []
-    out = scenario_swerves(braking, steering, scenarios)
+    out = swerves if swerves is not None else scenario_swerves(braking, steering, scenarios)
     problems: list[Problem] = []
     for k, s in enumerate(scenarios):
         file, i = origins[k]

@@ -101,7 +101,7 @@ def physics(codebook: Codebook) -> dict[str, np.ndarray]:
     if root.steering is None:
         return {}
     braking = scenario_braking(root.braking, codebook.scenarios)
-    swerves = scenario_swerves(root.braking, root.steering, codebook.scenarios)
+    swerves = codebook.swerves or scenario_swerves(root.braking, root.steering, codebook.scenarios)
     open_ = np.array([[s.paths[a].available for a in SIDES] for s in codebook.scenarios])
     open_ = open_.reshape(-1, len(SIDES))
     tts = np.where(open_, swerves.tts, -np.inf).max(axis=1, initial=-np.inf)

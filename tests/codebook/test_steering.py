@@ -221,3 +221,18 @@ def test_generated_scenarios_pass_validate(tmp_path: Path, run: Run) -> None:
     assert run("generate", folder / "plan.yaml", "--out", folder / "scenarios")[0] == 0
     code, _out, err = run("validate", folder)
     assert code == 0, err
+
+
+def test_blocks_do_not_change_the_outcome(monkeypatch: pytest.MonkeyPatch) -> None:
+    # steer evaluates BLOCK scenarios at a time (memory independent of n); any block size
+    # gives the same arrays
+    import dataclasses
+
+    import edh_data.codebook.steering as model
+
+    scenarios = load_codebook(CODEBOOK).scenarios
+    whole = scenario_swerves(BRAKING, STEERING, scenarios)
+    monkeypatch.setattr(model, "BLOCK", 7)
+    pieces = scenario_swerves(BRAKING, STEERING, scenarios)
+    for f in dataclasses.fields(whole):
+        assert np.array_equal(getattr(whole, f.name), getattr(pieces, f.name)), f.name
