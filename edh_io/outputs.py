@@ -119,7 +119,7 @@ def _our_leftover(entry: str, allowed: set[str]) -> bool:
     ``.NAME.edh-tmp-PID-...`` beside the listed ``NAME``, from a process that is gone."""
     parts = entry.split("/")
     for k, part in enumerate(parts):
-        match = _LEFTOVER_OF.match(part)
+        match = _LEFTOVER.match(part)
         if match is None:
             continue
         target = "/".join([*parts[:k], match["name"]])
@@ -221,8 +221,8 @@ def claim_file(out: Path, inputs: Iterable[Path] = (), force: bool = False) -> N
         raise OutputError(out.parent, "a dangling symbolic link", "an existing folder")
 
 
-_LEFTOVER = re.compile(r"^\..+\.edh-tmp-(?P<pid>\d+)-")
-_LEFTOVER_OF = re.compile(r"^\.(?P<name>.+)\.edh-tmp-(?P<pid>\d+)-")
+_LEFTOVER = re.compile(r"^\.(?P<name>.+)\.edh-tmp-(?P<pid>\d+)-")
+"""A temporary entry of a write of ``name`` by process ``pid``."""
 
 
 def leftover_prefix(out: Path) -> str:

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import json
 import logging
 import sys
@@ -35,6 +36,7 @@ from typing import Any
 import numpy as np
 
 
+@functools.cache
 def _xsd() -> Any:
     import commonroad
     from lxml import etree

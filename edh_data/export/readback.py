@@ -54,17 +54,12 @@ def read_back(path: Path) -> dict[str, Any]:
         o.attrib["name"]: float(next(o.iter("Dimensions")).attrib["length"])
         for o in root.iter("ScenarioObject")
     }
-    brake = [  # SpeedActionDynamics in 1.0, TransitionDynamics later
-        float(d.attrib["value"])
-        for e in root.iter("Event")
-        for d in e.iter()
-        if d.tag.endswith("Dynamics") and d.attrib.get("dynamicsDimension") == "rate"
-    ]
     friction = next(root.iter("RoadCondition")).attrib["frictionScaleFactor"]
     events: dict[str, dict[str, float]] = {}
     for event in root.iter("Event"):
         entry: dict[str, float] = {}
         for d in event.iter():
+            # SpeedActionDynamics in 1.0, TransitionDynamics later
             if d.tag.endswith("Dynamics") and d.attrib.get("dynamicsDimension") == "rate":
                 entry["brake_rate"] = float(d.attrib["value"])
             if d.tag.endswith("Dynamics") and d.attrib.get("dynamicsDimension") == "time":
@@ -82,7 +77,6 @@ def read_back(path: Path) -> dict[str, Any]:
         "obstacle_distance": round(gap, 3),
         "obstacle_speed": speed.get("obstacle", 0.0),
         "pedestrians": people,
-        "deceleration": brake,
         "friction_scale": float(friction),
         "events": [e.attrib["name"] for e in root.iter("Event")],
         "event_details": events,
