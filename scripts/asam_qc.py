@@ -77,11 +77,27 @@ def check(path: Path, results: Path) -> dict[str, object]:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("folder", type=Path, help="a folder of exported .xosc and .xodr files")
-    parser.add_argument("--results", type=Path, help="keep the XQAR results here")
+    parser.add_argument(
+        "--results", type=Path, help="keep the XQAR results here (a new or empty folder)"
+    )
     args = parser.parse_args(argv)
     files = sorted([*args.folder.glob("*.xosc"), *args.folder.glob("*.xodr")])
     if not files:
-        print(f"error: {args.folder}: no .xosc or .xodr files; expected an export folder")
+        print(
+            f"error: {args.folder}:1: no .xosc or .xodr files; expected an export folder",
+            file=sys.stderr,
+        )
+        return 2
+    if (
+        args.results is not None
+        and args.results.exists()
+        and (not args.results.is_dir() or any(args.results.iterdir()))
+    ):  # it writes NAME.xqar and NAME.config.xml there: never over files it did not write
+        print(
+            f"error: {args.results}:1: the --results folder exists and is not empty; "
+            "expected a new or empty folder",
+            file=sys.stderr,
+        )
         return 2
     logging.disable(logging.CRITICAL)  # the bundles log every step at INFO
     with tempfile.TemporaryDirectory() as scratch:

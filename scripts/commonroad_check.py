@@ -204,7 +204,10 @@ def main(argv: list[str] | None = None) -> int:
     k, n = (int(part) for part in args.shard.split("/"))
     files = files[k::n]
     if not files:
-        print(f"error: {args.folder}: no CommonRoad .xml files; expected an export folder")
+        print(
+            f"error: {args.folder}:1: no CommonRoad .xml files; expected an export folder",
+            file=sys.stderr,
+        )
         return 2
     logging.disable(logging.CRITICAL)
     warnings.simplefilter("ignore")

@@ -222,3 +222,14 @@ def test_the_commonroad_extra_pins_what_setup_installs() -> None:
     lines = (REPO / "scripts" / "field-tools.txt").read_text().splitlines()
     pins = [line for line in lines if line and not line.startswith("#")]
     assert sorted(extra["commonroad"]) == sorted(pins)
+
+
+def test_asam_qc_never_writes_over_a_results_folder_it_did_not_make(tmp_path: Path) -> None:
+    out = tmp_path / "osc"
+    export_openscenario(CODEBOOK, out, scenario="edh-001")
+    results = tmp_path / "results"
+    results.mkdir()
+    (results / "edh-001.xosc.xqar").write_text("mine\n")
+    done = _field("asam_qc.py", out, "--results", results)
+    assert done.returncode == 2 and "is not empty" in done.stderr
+    assert (results / "edh-001.xosc.xqar").read_text() == "mine\n"
