@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import threading
+import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
@@ -31,6 +33,21 @@ from edh_io import claim_folder, prepare_folder
 Backend = Literal["local", "ray"]
 RETRIES = 3
 """How often Ray re-runs a run whose worker died."""
+ORPHAN_POLL_S = 0.5
+"""How often a local pool worker checks that ``reproduce`` is still alive."""
+
+
+def _watch(parent: int) -> None:
+    while os.getppid() == parent:
+        time.sleep(ORPHAN_POLL_S)
+    os._exit(1)  # the parent died (kill -9): its folders resume from their checkpoints
+
+
+def _exit_with_parent(parent: int) -> None:
+    """A pool worker's initializer: the worker ends itself within ``ORPHAN_POLL_S`` of its parent
+    dying, even by SIGKILL, which runs no handler (a thread polls ``getppid``, which changes when
+    the orphan is re-parented). The resource tracker then sees its last writer go and exits."""
+    threading.Thread(target=_watch, args=(parent,), daemon=True, name="parent-watch").start()
 
 
 def train_one(job: dict[str, Any]) -> dict[str, Any]:
@@ -70,7 +87,10 @@ def train_one(job: dict[str, Any]) -> dict[str, Any]:
 def _local(jobs: list[dict[str, Any]], bar: Callable[[], None]) -> list[dict[str, Any]]:
     workers = max(1, min(len(jobs), os.cpu_count() or 1))
     with ProcessPoolExecutor(
-        max_workers=workers, mp_context=multiprocessing.get_context("spawn")
+        max_workers=workers,
+        mp_context=multiprocessing.get_context("spawn"),
+        initializer=_exit_with_parent,
+        initargs=(os.getpid(),),
     ) as pool:
         futures = [pool.submit(train_one, job) for job in jobs]
         for _ in as_completed(futures):

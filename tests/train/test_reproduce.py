@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -159,3 +160,48 @@ def test_reproduce_refuses_bad_arguments_before_any_work(
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def _group(pgid: int) -> list[int]:
+    """The live (non-zombie) processes of process group ``pgid``."""
+    pids = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if fields[0] != "Z" and int(fields[2]) == pgid:
+            pids.append(int(stat.parent.name))
+    return pids
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
+def test_no_worker_outlives_a_killed_reproduce(tmp_path: Path) -> None:
+    # issue 22, item 23: kill -9 of reproduce left its pool workers training and idling
+    import signal
+    import sys
+    import time
+
+    parent = subprocess.Popen(
+        [
+            str(Path(sys.executable).parent / "edh-train"),
+            *("reproduce", "--out", str(tmp_path / "r"), "--seeds", "2"),
+            *("--timesteps", "400000", "--pairs", "150", "--no-variants"),
+        ],
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    deadline = time.monotonic() + 120
+    while len(_group(parent.pid)) < 3 and time.monotonic() < deadline:  # parent, tracker, worker
+        time.sleep(0.2)
+    assert len(_group(parent.pid)) >= 3, "the pool never started"
+    os.kill(parent.pid, signal.SIGKILL)
+    parent.wait()
+    deadline = time.monotonic() + 20
+    while _group(parent.pid) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    left = _group(parent.pid)
+    for pid in left:
+        os.kill(pid, signal.SIGKILL)
+    assert left == [], "processes outlived their parent"
