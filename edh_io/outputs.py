@@ -87,7 +87,7 @@ def read_marker(folder: Path) -> dict[str, object] | None:
     """The folder's marker as written, or None when it has none or it is not ours."""
     try:
         marker = json.loads((folder / MARKER).read_text("utf-8"))
-    except (OSError, ValueError):
+    except (OSError, ValueError, RecursionError):
         return None
     if not isinstance(marker, dict) or marker.get("format") != FORMAT:
         return None

@@ -158,10 +158,13 @@ def load_dataset(
         raise DataError(
             path, 1, "not found", "a dataset folder written by edh-codebook compile"
         ) from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+    except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
         line = exc.lineno if isinstance(exc, json.JSONDecodeError) else 1
         raise DataError(
-            path, line, f"malformed JSON ({exc})", "the manifest edh-codebook writes"
+            path,
+            line,
+            f"malformed JSON ({type(exc).__name__}: {exc})",
+            "the manifest edh-codebook writes",
         ) from None
     if not isinstance(manifest, dict):
         raise DataError(path, 1, "the manifest is not a JSON object", "an edh-dataset/1 manifest")

@@ -43,7 +43,7 @@ def _result(run: Path) -> dict[str, Any]:
     try:
         result: dict[str, Any] = json.loads(path.read_text("utf-8"))
         result["action_distribution"]["train"].items()
-    except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
+    except (OSError, ValueError, KeyError, TypeError, AttributeError, RecursionError) as exc:
         raise DataError(path, 1, f"unreadable result ({exc})", "a finished run folder") from None
     return result
 

@@ -94,7 +94,7 @@ def differences(run: Path, asked: dict[str, Any], data: Path, prefs: Path | None
     try:
         had = yaml.safe_load((run / "config.yaml").read_text("utf-8"))
         result = json.loads((run / "result.json").read_text("utf-8"))
-    except (OSError, ValueError, yaml.YAMLError) as exc:
+    except (OSError, ValueError, yaml.YAMLError, RecursionError) as exc:
         return [f"error: {run}:1: unreadable run ({type(exc).__name__}); expected a finished run"]
     lines = [
         f"error: {run / 'config.yaml'}:1: {k}: this run has {had.get(k)!r}, asked {v!r}; "

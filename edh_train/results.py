@@ -103,7 +103,7 @@ def read_results(path: Path) -> dict[str, Any]:
         results = json.loads(path.read_text("utf-8"))
         for key in ("seeds", "timesteps", "conditions"):
             results[key]
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+    except (OSError, ValueError, KeyError, TypeError, RecursionError) as exc:
         line = exc.lineno if isinstance(exc, json.JSONDecodeError) else 1
         raise DataError(
             path,

@@ -84,7 +84,7 @@ def read_checked(folder: Path) -> tuple[dict[str, Any], Any]:
             raise TypeError("files.outputs is not an object")
         for key in ("actions", "frameworks", "features"):
             iter(manifest[key])
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+    except (OSError, ValueError, KeyError, TypeError, RecursionError) as exc:
         line = exc.lineno if isinstance(exc, json.JSONDecodeError) else 1
         raise CodebookError(
             [

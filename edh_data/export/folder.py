@@ -28,7 +28,7 @@ def _dataset_codebook(dataset: Path, codebook: Path) -> Codebook:
     try:
         manifest = json.loads(manifest_path.read_text("utf-8"))
         inputs: dict[str, str] = manifest["files"]["inputs"]
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+    except (OSError, ValueError, KeyError, TypeError, RecursionError) as exc:
         raise CodebookError(
             [Problem(manifest_path, (), f"unreadable manifest ({exc})", "a compiled dataset", 1)]
         ) from None

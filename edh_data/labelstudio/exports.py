@@ -83,14 +83,21 @@ def fail(path: Path, loc: Loc, message: str, expected: str, line: int | None = N
 
 
 def _who(value: Any) -> tuple[str | None, str | None]:
-    """(user id, email) named by a completed_by or annotator value; None where absent."""
+    """(user id, email) named by a completed_by or annotator value; None where absent;
+    ValueError for an id that is not a number or a text (a nested object, a list)."""
     if isinstance(value, dict):
         uid, email = value.get("id"), value.get("email")
+        if uid is not None and (isinstance(uid, bool) or not isinstance(uid, int | str)):
+            raise ValueError(f"an annotator id that is a {type(uid).__name__}")
+        if email is not None and not isinstance(email, str):
+            raise ValueError(f"an annotator email that is a {type(email).__name__}")
         return (
-            None if uid is None or isinstance(uid, bool) else str(uid),
+            None if uid is None or not str(uid).strip() else str(uid),
             email if isinstance(email, str) and email.strip() else None,
         )
-    if value is None or isinstance(value, bool | list) or not str(value).strip():
+    if isinstance(value, list | float | bool):
+        raise ValueError(f"an annotator that is a {type(value).__name__}")
+    if value is None or not str(value).strip():
         return None, None
     text = str(value).strip()
     return (None, text) if "@" in text else (text, None)
@@ -135,6 +142,8 @@ def _load(path: Path) -> tuple[str, Any]:
             return "json", json.loads(text, parse_constant=_no_constant)
         except json.JSONDecodeError as exc:
             fail(path, (), f"malformed JSON ({exc.msg})", EXPECTED, exc.lineno)
+        except RecursionError:
+            fail(path, (), "JSON nested too deep to read", EXPECTED, 1)
         except ValueError as exc:
             fail(path, (), str(exc), EXPECTED, 1)
     reader = csv.DictReader(io.StringIO(text, newline=""), strict=True)
@@ -143,6 +152,9 @@ def _load(path: Path) -> tuple[str, Any]:
     except csv.Error as exc:
         fail(path, (), f"malformed CSV ({exc})", EXPECTED, reader.line_num)
     header = reader.fieldnames or []
+    twice = sorted({name for name in header if header.count(name) > 1})
+    if twice:
+        fail(path, (), f"the header repeats {', '.join(map(repr, twice))}", "each column once", 1)
     if "annotator" not in header and "annotation_id" not in header:
         fail(path, (), "neither JSON nor a CSV export with an annotator column", EXPECTED, 1)
     for line, row in rows:
@@ -160,7 +172,7 @@ def _cell(text: str) -> Any:
     if text[:1] in ("[", "{"):
         try:
             return json.loads(text, parse_constant=_no_constant)
-        except ValueError:
+        except (ValueError, RecursionError):
             return text
     return text
 
@@ -170,12 +182,19 @@ def read_users(path: Path) -> dict[str, str]:
     exports name annotators by user id only)."""
     kind, parsed = _load(path)
     ok = kind == "json" and isinstance(parsed, list)
-    users = {}
+    users: dict[str, str] = {}
     for n, user in enumerate(parsed if ok else []):
-        uid, email = _who(user)
+        try:
+            uid, email = _who(user) if isinstance(user, dict) else (None, None)
+        except ValueError as exc:
+            fail(path, (n,), exc.args[0], "{'id': 1, 'email': ...}")
         if uid is None or email is None:
             fail(path, (n,), "a user without an id and an email", "{'id': 1, 'email': ...}")
-        users[str(uid)] = str(email)
+        if uid in users:
+            fail(path, (n,), f"user id {uid} listed twice", "each user once")
+        if email in users.values():
+            fail(path, (n,), f"two users with the email {email}", "one email per user")
+        users[uid] = email
     if not users:
         fail(path, (), "no users", "the JSON list GET /api/users/ returns", 1)
     return users
@@ -199,53 +218,54 @@ def read_export(
             fail(path, (), f"the top level is a {type(parsed).__name__}", EXPECTED + " (a list)", 1)
         full = any(isinstance(t, dict) and ("data" in t or "annotations" in t) for t in parsed)
         fmt = "JSON" if full else "JSON_MIN"
+        tasks: set[Any] = set()
         for t, task in enumerate(parsed):
             if not isinstance(task, dict):
                 fail(path, (t,), f"a {type(task).__name__} where a task belongs", EXPECTED)
             if fmt == "JSON_MIN":
                 raw.append(_flat(task, (t,), None, controls))
                 continue
+            if isinstance(task.get("id"), int | str):
+                if task["id"] in tasks:
+                    fail(path, (t, "id"), f"task {task['id']} exported twice", "each task once")
+                tasks.add(task["id"])
             if not isinstance(task.get("data"), dict):
                 fail(path, (t,), "a task without a data object", EXPECTED)
             annotations = task.get("annotations", [])
             if not isinstance(annotations, list):
                 fail(path, (t, "annotations"), "annotations is not a list", "a list")
             for n, ann in enumerate(annotations):
+                where = (t, "annotations", n)
                 if not isinstance(ann, dict) or not isinstance(ann.get("result", []), list):
                     fail(
                         path,
-                        (t, "annotations", n),
+                        where,
                         "an annotation without a result list",
                         "{'result': [...], 'completed_by': ...}",
                     )
-                values: dict[str, Any] = {}
-                for r in ann.get("result", []):
-                    if not isinstance(r, dict):
-                        continue
-                    tag = str(r.get("type", "")).lower()
-                    only = [k for k, v in controls.items() if v == tag]
-                    name = r.get("from_name", only[0] if len(only) == 1 else None)
-                    if name in controls and tag == controls[name]:
-                        values[name] = r.get("value")
-                where = (t, "annotations", n)
-                raw.append(
-                    (
-                        where,
-                        None,
-                        task["data"],
-                        ann.get("completed_by"),
-                        bool(ann.get("was_cancelled")),
-                        values,
+                cancelled = ann.get("was_cancelled", False)
+                if not isinstance(cancelled, bool):
+                    fail(
+                        path,
+                        (*where, "was_cancelled"),
+                        f"was_cancelled is the {type(cancelled).__name__} {cancelled!r}",
+                        "true or false",
                     )
-                )
+                values = _results(path, where, ann.get("result", []), controls)
+                raw.append((where, None, task["data"], ann.get("completed_by"), cancelled, values))
     emails: dict[str, str] = dict(users or {})
-    for *_, who, _, _ in raw:
-        uid, email = _who(who)
+    named: list[tuple[str | None, str | None]] = []
+    for loc, line, _, who, _, _ in raw:
+        try:
+            named.append(_who(who))
+        except ValueError as exc:
+            field = "completed_by" if fmt == "JSON" else "annotator"
+            fail(path, (*loc, field), exc.args[0], "a Label Studio user id or email", line)
+        uid, email = named[-1]
         if uid is not None and email is not None:
             emails.setdefault(uid, email)
     annotations, by = [], set()
-    for loc, line, data, who, cancelled, values in raw:
-        uid, email = _who(who)
+    for (loc, line, data, _, cancelled, values), (uid, email) in zip(raw, named, strict=True):
         name = email or emails.get(uid or "") or uid
         if name is None:
             fail(
@@ -269,6 +289,34 @@ def read_export(
         )
     identified = " and ".join(sorted(by)) if by else "nobody"
     return Export(fmt, annotations, identified)
+
+
+def _results(
+    path: Path, where: Loc, results: list[Any], controls: dict[str, Control]
+) -> dict[str, Any]:
+    """A full-JSON annotation's control values by name. A result is matched by its control type
+    where its ``from_name`` is not one of ``controls`` and one control has that type (a project
+    whose Pairwise is named otherwise); a control answered twice in one annotation is refused."""
+    values: dict[str, Any] = {}
+    for k, r in enumerate(results):
+        if not isinstance(r, dict):
+            continue
+        tag = str(r.get("type", "")).lower()
+        only = [name for name, kind in controls.items() if kind == tag]
+        name = r.get("from_name")
+        if name not in controls and len(only) == 1:
+            name = only[0]
+        if name not in controls or tag != controls[name]:
+            continue
+        if name in values:
+            fail(
+                path,
+                (*where, "result", k),
+                f"a second {tag} result for '{name}' in one annotation",
+                "one answer per control",
+            )
+        values[name] = r.get("value")
+    return values
 
 
 def _flat(

@@ -39,6 +39,8 @@ CONTROLS: dict[str, Control] = {"choice": "pairwise", "tie": "choices"}
 """The config's controls, by name, as the export reader needs them."""
 DATA = ("pair_id", "scenario_id", "action_left", "action_right")
 """The task data fields the import needs."""
+TASK_FIELDS = (*DATA, "description", "text_left", "text_right")
+"""Every task data field export-labelstudio writes."""
 _WHAT = {
     "maintain": "Maintain course",
     "swerve_left": "Swerve left",
@@ -140,6 +142,7 @@ def import_export(
     actions = {a: i for i, a in enumerate(facts.decisions)}
     rows: list[tuple[str, int, int, int, int, str, int]] = []
     dropped = {"cancelled": 0, "unanswered": 0, "contradictory": 0}
+    seen: set[tuple[str, str]] = set()
     for ann in export.annotations:
         data, loc, line = ann.data, ann.loc, ann.line
         for key in DATA:
@@ -170,6 +173,26 @@ def import_export(
                 )
         if data["action_left"] == data["action_right"]:
             fail(path, loc, "the pair compares an action with itself", "two actions", line)
+        first, second = sorted((data["action_left"], data["action_right"]), key=actions.__getitem__)
+        expected = f"{data['scenario_id']}:{first}|{second}"
+        if data["pair_id"] != expected:
+            fail(
+                path,
+                (*loc, "data", "pair_id"),
+                f"pair_id '{data['pair_id']}' does not name the task's scenario and actions",
+                f"'{expected}', as export-labelstudio writes it",
+                line,
+            )
+        answer = (data["pair_id"], ann.annotator)
+        if answer in seen:
+            fail(
+                path,
+                loc,
+                f"pair '{data['pair_id']}' answered twice by '{ann.annotator}'",
+                "one annotation per annotator and pair (delete the other in Label Studio)",
+                line,
+            )
+        seen.add(answer)
         if ann.cancelled:
             dropped["cancelled"] += 1
             continue
@@ -196,7 +219,15 @@ def import_export(
             )
         )
     if not rows:
-        fail(path, (), "no answered annotation", "an export with at least one Pairwise answer", 1)
+        other = sorted({k for a in export.annotations for k in a.data} - set(TASK_FIELDS))
+        found = f" (fields besides the task's: {', '.join(other)})" if other else ""
+        fail(
+            path,
+            (),
+            f"no answered annotation{found}",
+            "an export with at least one answer of the Pairwise control 'choice' or 'tie'",
+            1,
+        )
     pids, scens, acts_a, acts_b, choices, whos, shown = zip(*rows, strict=True)
     n = len(rows)
     pairs = single_step_pairs(
