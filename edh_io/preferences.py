@@ -47,6 +47,9 @@ MAX_PROBLEMS = 50
 
 MAX_ROUND = 1_000_000
 """The largest collection round (a round numbered past it overflowed the int64 columns)."""
+MAX_STEPS = 100_000
+"""The longest trajectory a comparison may hold (the trainer's memory grows with the distinct
+(state, action) cells of a pair, the reader's with its steps)."""
 
 
 class _Frozen(BaseModel):
@@ -71,9 +74,9 @@ class Preference(_Frozen):
     """Unique within a file for one annotator."""
     scenario_id: str = Field(min_length=1)
     """The scenario shown (the first step's, for multi-step trajectories)."""
-    trajectory_a: list[Step] = Field(min_length=1)
+    trajectory_a: list[Step] = Field(min_length=1, max_length=MAX_STEPS)
     """Trajectory A."""
-    trajectory_b: list[Step] = Field(min_length=1)
+    trajectory_b: list[Step] = Field(min_length=1, max_length=MAX_STEPS)
     """Trajectory B."""
     choice: Literal["a", "b", "tie"]
     """Which trajectory the annotator preferred."""

@@ -27,6 +27,34 @@ def bt_loss(margin: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
     return torch.nn.functional.binary_cross_entropy_with_logits(margin, y)
 
 
+def _cells(
+    prefs: Preferences, step_state: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Each pair's steps as its distinct (state, action) cells, in the order they first occur:
+    int64 [c] states (``step_state``, int64 [s], indexes them) and actions, float32 [c] counts in
+    A and in B, and int64 [p] cells per pair. A single-step pair is its two steps, unchanged."""
+    assert (np.diff(prefs.step_pair) >= 0).all(), "steps come grouped by pair, in pair order"
+    n_actions = int(prefs.step_action.max()) + 1
+    width = (int(step_state.max()) + 1) * n_actions
+    key = prefs.step_pair * width + step_state * n_actions + prefs.step_action
+    unique, first, inverse = np.unique(key, return_index=True, return_inverse=True)
+    order = np.argsort(first, kind="stable")  # keys sort by pair first, so pairs stay grouped
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    cell = rank[inverse.ravel()]
+    in_a = np.bincount(cell, weights=prefs.step_sign > 0, minlength=len(unique))
+    in_b = np.bincount(cell, weights=prefs.step_sign < 0, minlength=len(unique))
+    ordered = unique[order]
+    pair = ordered // width
+    return (
+        (ordered % width) // n_actions,
+        ordered % n_actions,
+        in_a.astype(np.float32),
+        in_b.astype(np.float32),
+        np.bincount(pair, minlength=len(prefs.choice)).astype(np.int64),
+    )
+
+
 class BradleyTerry:
     """R_psi, its optimiser and generator, and the preference pairs it is fitted to."""
 
@@ -72,17 +100,17 @@ class BradleyTerry:
     def _index(self, prefs: Preferences) -> None:
         n_train = self.x["train"].shape[0]
         # only the states some comparison shows, so a table over them stays small on a large
-        # dataset: step_state indexes pref_x
-        shown = torch.from_numpy(prefs.step_split * n_train + prefs.step_row).to(self.device)
-        states, self.step_state = torch.unique(shown, return_inverse=True)
-        self.pref_x = torch.cat([self.x["train"], self.x["test"]])[states]
-        self.step_action = torch.from_numpy(prefs.step_action).to(self.device)
-        self.step_sign = torch.from_numpy(prefs.step_sign).to(self.device)
-        self.step_pair = torch.from_numpy(prefs.step_pair).to(self.device)
+        # dataset: cell_state indexes pref_x
+        shown = prefs.step_split * n_train + prefs.step_row
+        states, step_state = np.unique(shown, return_inverse=True)
+        self.pref_x = torch.cat([self.x["train"], self.x["test"]])[torch.from_numpy(states)]
+        cells = _cells(prefs, step_state.astype(np.int64))
+        self.cell_state, self.cell_action, self.cell_a, self.cell_b, counts = (
+            torch.from_numpy(c).to(self.device) for c in cells
+        )
         self.pref_y = torch.from_numpy(prefs.choice).to(self.device)
         self.train_pairs = torch.from_numpy(np.flatnonzero(~prefs.heldout)).to(self.device)
         self.heldout_pairs = torch.from_numpy(np.flatnonzero(prefs.heldout)).to(self.device)
-        counts = torch.bincount(self.step_pair, minlength=len(prefs.choice))
         self.pair_offsets = torch.cat(
             [torch.zeros(1, dtype=torch.int64, device=self.device), counts.cumsum(0)]
         )
@@ -92,22 +120,25 @@ class BradleyTerry:
     ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """R-hat(A) - R-hat(B), R-hat(A) and R-hat(B) for int64 [p] pair indices (paper eq. bt).
 
+        A trajectory's return is the sum of R_psi over its steps; a pair's steps are kept as its
+        distinct (state, action) cells with how often each occurs in A and in B, so the reward
+        model runs once per cell, and memory grows with the cells, not the trajectory's length.
         ``table``, float32 [states, actions] of R_psi over ``pref_x``, is read instead of running
-        the reward model on each step (the metrics' way: one row per state, not per step).
+        the reward model (the metrics' way: one row per state).
         """
         starts, ends = self.pair_offsets[pairs], self.pair_offsets[pairs + 1]
         lengths = ends - starts
         owner = torch.repeat_interleave(torch.arange(len(pairs), device=self.device), lengths)
-        steps = (
+        cells = (
             starts[owner]
             + torch.arange(int(lengths.sum()), device=self.device)
             - torch.repeat_interleave(lengths.cumsum(0) - lengths, lengths)
         )
-        state, action = self.step_state[steps], self.step_action[steps]
+        state, action = self.cell_state[cells], self.cell_action[cells]
         r = self.rm(self.pref_x[state], action) if table is None else table[state, action]
-        sign = self.step_sign[steps]
-        ret_a = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign > 0))
-        ret_b = torch.zeros(len(pairs), device=self.device).index_add(0, owner, r * (sign < 0))
+        zeros = torch.zeros(len(pairs), device=self.device)
+        ret_a = zeros.index_add(0, owner, r * self.cell_a[cells])
+        ret_b = zeros.index_add(0, owner, r * self.cell_b[cells])
         return ret_a - ret_b, ret_a, ret_b
 
     def _ask(self, recent: tuple[torch.Tensor, torch.Tensor] | None) -> None:

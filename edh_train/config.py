@@ -14,6 +14,10 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 MAX_THREADS = os.cpu_count() or 1
+MAX_WIDTH = 4096
+"""The widest hidden layer a run may ask for (issue 22, item 18: [100000000] asked for 32 GB)."""
+MAX_LAYERS = 8
+"""The most hidden layers a run may ask for."""
 """The most torch threads a run may ask for: this machine's cores (more crash libgomp or run
 hundreds of times slower)."""
 
@@ -65,8 +69,8 @@ class TrainConfig(BaseModel):
     """Adam epsilon (CleanRL and SB3 default; the paper gives none)."""
     max_grad_norm: float = Field(0.5, gt=0)
     """Global L2 gradient-norm clip (Table 1)."""
-    hidden: list[Annotated[int, Field(ge=1)]] = Field(
-        default_factory=lambda: [256, 128], min_length=1
+    hidden: list[Annotated[int, Field(ge=1, le=MAX_WIDTH)]] = Field(
+        default_factory=lambda: [256, 128], min_length=1, max_length=MAX_LAYERS
     )
     """Hidden layers of the policy, critic and reward model (Model Architecture)."""
     activation: Literal["tanh", "relu"] = "tanh"
@@ -98,6 +102,10 @@ class TrainConfig(BaseModel):
     framework signal. safety: only the terms that are not the label, "R_base encodes hard safety
     constraints" (Reward Formulation) read literally. Direct Supervision always keeps the label
     term: without it, it has no framework signal at all."""
+    allow_test_preferences: bool = False
+    """Whether a preference file may compare paths of test-split scenarios. False (default): such
+    a file is refused, since the reward model would then have seen the scenarios the policy is
+    tested on; true trains on it and result.json counts them (``preferences_on_test``)."""
     validation_fraction: float = Field(0.1, ge=0, lt=1)
     """Share of the train split held out of the rollouts, stratified by label and chosen by a hash
     of the scenario ids (the same for every seed), to select a checkpoint on; 0 selects none. The

@@ -213,6 +213,15 @@ def load_dataset(
                 f"{arrays['states'].shape[1]} features",
                 f"{features}",
             )
+        for name in ("pedestrians", "passenger_harm", "available"):
+            columns = arrays[name].shape[1] if arrays[name].ndim == 2 else 0
+            if columns != len(masked):
+                raise DataError(
+                    path,
+                    1,
+                    f"{len(masked)} actions, where {name}_{split}.npy has {columns} columns",
+                    "one entry of 'actions' per column, as compiled",
+                )
         _check_values(folder, split, arrays, masked, ids[split], framework)
         optional = {}
         for name in ("vulnerable", "road_users"):  # absent from datasets compiled before them
@@ -284,13 +293,16 @@ class Preferences:
     """int64 [s]: global action index of each step."""
     heldout: np.ndarray
     """bool [p]: pairs held out from reward-model training (10%, by a hash of the pair)."""
+    on_test: int = 0
+    """How many comparisons have a step in a test-split scenario (0 unless allowed)."""
 
 
-def load_preferences(path: Path, dataset: Dataset) -> Preferences:
+def load_preferences(path: Path, dataset: Dataset, allow_test: bool = False) -> Preferences:
     """Read a CSV, JSONL or parquet preference file with the reader ``audit`` uses, then index it.
 
     Unknown scenarios and actions are errors; so is a file whose every comparison falls in the
-    held-out tenth, which would leave the reward model nothing to learn from.
+    held-out tenth, which would leave the reward model nothing to learn from, and, unless
+    ``allow_test``, one that compares paths of a test-split scenario (issue 22, item 11).
     """
     where = {sid: (0, i) for i, sid in enumerate(dataset.train.ids)} | {
         sid: (1, i) for i, sid in enumerate(dataset.test.ids)
@@ -304,6 +316,16 @@ def load_preferences(path: Path, dataset: Dataset) -> Preferences:
         for i, sid in enumerate(split.ids)
     }
     check_comparisons(path, c, where.keys(), decisions, drivable)
+    on_test = sorted({c.step_pair[k] for k, s in enumerate(c.step_scenario_id) if where[s][0]})
+    if on_test and not allow_test:
+        first = on_test[0]
+        raise DataError(
+            path,
+            c.line[first],
+            f"{len(on_test)} comparison(s) on test-split scenarios (the first: "
+            f"{c.scenario_id[first]}), so the reward model would see what the policy is tested on",
+            "train-split scenarios only, or --set allow_test_preferences=true to train on them",
+        )
     heldout = np.array(
         [
             int(hashlib.sha256(f"{pid}|{who}".encode()).hexdigest(), 16) % 10 == 0
@@ -326,4 +348,5 @@ def load_preferences(path: Path, dataset: Dataset) -> Preferences:
         step_row=np.array([where[s][1] for s in c.step_scenario_id], dtype=np.int64),
         step_action=np.array([index[a] for a in c.step_action], dtype=np.int64),
         heldout=heldout,
+        on_test=len(on_test),
     )

@@ -86,6 +86,21 @@ def read_checkpoint(run: Path) -> dict[str, Any]:
 
 
 def restore(trainer: Trainer, state: dict[str, Any]) -> None:
+    """Load a checkpoint's state into a trainer built for it; a dataset whose features or actions
+    differ from the run's is a DataError naming both (issue 22, item 18)."""
+    mine = trainer.model.state_dict()
+    theirs = state["model"]
+    wrong = [k for k in mine if k not in theirs or tuple(theirs[k].shape) != tuple(mine[k].shape)]
+    if wrong:
+        data = trainer.dataset
+        raise DataError(
+            data.folder / "manifest.json",
+            1,
+            f"{len(data.manifest['features'])} features and {len(data.actions)} actions, which "
+            f"the run's networks do not fit ({wrong[0]}: {list(mine[wrong[0]].shape)} here, "
+            f"{list(theirs[wrong[0]].shape) if wrong[0] in theirs else 'absent'} in the run)",
+            "a dataset compiled with the run's feature space and actions",
+        )
     trainer.iteration = state["iteration"]
     trainer.rows = list(state["rows"])
     trainer.last = dict(state["last"])
@@ -122,7 +137,7 @@ def prepare(
             "--preferences FILE (or --mode direct)",
         )
     prefs = (
-        load_preferences(preferences, dataset)
+        load_preferences(preferences, dataset, config.allow_test_preferences)
         if config.mode == "rlhf" and preferences is not None
         else None
     )
@@ -237,4 +252,5 @@ def summarise(
         "steps_per_second": round(steps / wall, 1) if wall > 0 else None,
         "data_sha256": trainer.dataset.sha256,
         "preferences_sha256": getattr(trainer, "preferences_sha256", None),
+        "preferences_on_test": None if trainer.preferences is None else trainer.preferences.on_test,
     }

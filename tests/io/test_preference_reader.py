@@ -75,7 +75,9 @@ def test_written_pairs_read_back_the_same_in_every_format(dataset: Path) -> None
             for field in ("scenario", "choice", "round", "step_action", "step_side"):
                 assert np.array_equal(getattr(back, field), getattr(written, field)), field
             assert back.annotator.tolist() == written.annotator.tolist()  # type: ignore[attr-defined]
-            trained = train_preferences(path, data) if not _all_held_out(back) else None
+            trained = (
+                train_preferences(path, data, allow_test=True) if not _all_held_out(back) else None
+            )
             if trained is not None:
                 assert np.array_equal(
                     trained.choice, np.array([(1.0, 0.0, 0.5)[c] for c in back.choice])

@@ -234,3 +234,26 @@ def test_a_checkpointed_reward_model_resumes_its_adam_exactly(
     ):
         assert torch.equal(mine, theirs)
     assert torch.equal(fresh.table, ran.table)
+
+
+def test_a_long_trajectory_costs_its_distinct_cells_not_its_steps(data: Dataset) -> None:
+    # issue 22, item 22: the reward model ran once per step (1.39 GB at 10,000 steps). A pair that
+    # repeats each step k times has k times the margin, and no more cells than the k = 1 pair.
+    def repeated(k: int) -> Preferences:
+        steps = [s for s in STEPS for _ in range(k)]
+        pair, sign, split, row, action = (np.array(c) for c in zip(*steps, strict=True))
+        return Preferences(
+            choice=np.array(CHOICE, dtype=np.float32),
+            step_pair=pair.astype(np.int64),
+            step_sign=sign.astype(np.float32),
+            step_split=split.astype(np.int64),
+            step_row=row.astype(np.int64),
+            step_action=action.astype(np.int64),
+            heldout=np.array([False, False, False]),
+        )
+
+    once, many = _bt(_trainer(data, repeated(1))), _bt(_trainer(data, repeated(1000)))
+    assert len(many.cell_state) == len(once.cell_state) == len(STEPS)
+    pairs = torch.arange(3)
+    for got, want in zip(many.margins(pairs), once.margins(pairs), strict=True):
+        torch.testing.assert_close(got, 1000 * want, rtol=1e-5, atol=1e-5)

@@ -1,0 +1,137 @@
+"""The trainer's refusals of issue 22: preferences on test scenarios (item 11), a network too large
+to allocate, a manifest cut short, a dataset the run's networks do not fit (item 18), and a
+trajectory past the reader's bound (item 22)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from edh_io.preferences import MAX_STEPS
+from edh_train.cli import main
+from tests.conftest import error_lines
+
+HEADER = "pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,source\n"
+SMALL = ["--timesteps", "2048", "--set", "eval_every=1", "--set", "rm_warmup=2"]
+
+
+def _pair_rows(dataset: Path, split: str, n: int) -> list[str]:
+    table = pd.read_parquet(dataset / "scenarios.parquet")
+    ids = list(table.loc[table["split"] == split, "scenario_id"])
+    available = np.load(dataset / f"available_{split}.npy")
+    rows = [i for i in range(len(ids)) if available[i, 0] and available[i, 1]][:n]
+    return [
+        f"{ids[i]}:maintain|swerve_left,{ids[i]},maintain,swerve_left,{'ab'[k % 2]},r{k % 3},1,test\n"
+        for k, i in enumerate(rows)
+    ]
+
+
+@pytest.fixture
+def mixed(dataset: Path, tmp_path: Path) -> Path:
+    path = tmp_path / "mixed.csv"
+    path.write_text(
+        HEADER + "".join(_pair_rows(dataset, "train", 40) + _pair_rows(dataset, "test", 3))
+    )
+    return path
+
+
+def _run(dataset: Path, prefs: Path, out: Path, *more: str) -> int:
+    argv = ["run", "--data", str(dataset), "--mode", "rlhf", "--preferences", str(prefs)]
+    return main([*argv, "--out", str(out), *SMALL, *more])
+
+
+def test_preferences_on_test_scenarios_are_refused_unless_allowed(
+    dataset: Path, mixed: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert _run(dataset, mixed, tmp_path / "refused") == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(mixed) and problem["line"] == "42"  # the first test-split row
+    assert "3 comparison(s) on test-split scenarios" in problem["rest"]
+    assert not (tmp_path / "refused").exists()
+    out = tmp_path / "allowed"
+    assert _run(dataset, mixed, out, "--set", "allow_test_preferences=true") == 0
+    result = json.loads((out / "result.json").read_text())
+    assert result["preferences_on_test"] == 3
+    assert "allow_test_preferences: true" in (out / "config.yaml").read_text()
+
+
+@pytest.mark.parametrize(
+    ("hidden", "message"),
+    [("[100000000]", "less than or equal to 4096"), ("[8,8,8,8,8,8,8,8,8]", "at most 8 items")],
+)
+def test_a_network_too_large_is_refused_before_any_work(
+    hidden: str, message: str, dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["run", "--data", str(dataset), "--mode", "direct", "--out", str(tmp_path / "r")]
+    assert main([*argv, "--set", f"hidden={hidden}"]) == 2
+    err = capsys.readouterr().err
+    assert message in err and error_lines(err)[0]["file"] == "--set", err
+    assert not (tmp_path / "r").exists()
+
+
+def test_a_manifest_whose_actions_were_cut(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    cut = tmp_path / "cut"
+    shutil.copytree(dataset, cut)
+    manifest = json.loads((cut / "manifest.json").read_text())
+    manifest["actions"] = manifest["actions"][:-1]
+    (cut / "manifest.json").write_text(json.dumps(manifest))
+    assert main(["run", "--data", str(cut), "--mode", "direct", "--out", str(tmp_path / "r")]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(cut / "manifest.json")
+    assert "4 actions, where pedestrians_train.npy has 5 columns" in problem["rest"]
+
+
+def test_evaluate_on_a_dataset_the_run_does_not_fit(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import hashlib
+
+    run = tmp_path / "run"
+    argv = ["run", "--data", str(dataset), "--mode", "direct", "--out", str(run), *SMALL]
+    assert main(argv) == 0
+    narrow = tmp_path / "narrow"  # a consistent dataset of 39 features, hashes and all
+    shutil.copytree(dataset, narrow)
+    manifest = json.loads((narrow / "manifest.json").read_text())
+    manifest["features"] = manifest["features"][:-1]
+    for split in ("train", "test"):
+        name = f"states_{split}.npy"
+        np.save(narrow / name, np.ascontiguousarray(np.load(narrow / name)[:, :39]))
+        manifest["arrays"][name]["shape"][1] = 39
+        manifest["files"]["outputs"][name] = hashlib.sha256(
+            (narrow / name).read_bytes()
+        ).hexdigest()
+    (narrow / "manifest.json").write_text(json.dumps(manifest))
+    capsys.readouterr()
+    assert main(["evaluate", str(run), "--data", str(narrow)]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(narrow / "manifest.json")
+    assert "39 features and 5 actions, which the run's networks do not fit" in problem["rest"]
+
+
+def test_a_trajectory_past_the_bound_is_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    row = _pair_rows(dataset, "train", 1)[0].split(",")
+    step = {"scenario_id": row[1], "action": "maintain"}
+    record = {
+        "pair_id": "long",
+        "scenario_id": row[1],
+        "trajectory_a": [step] * (MAX_STEPS + 1),
+        "trajectory_b": [{**step, "action": "swerve_left"}],
+        "choice": "a",
+        "annotator_id": "r",
+        "round": 1,
+        "source": "test",
+    }
+    path = tmp_path / "long.jsonl"
+    path.write_text(json.dumps(record) + "\n")
+    assert _run(dataset, path, tmp_path / "r") == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert f"at most {MAX_STEPS} items" in problem["rest"] and problem["line"] == "1"
