@@ -18,6 +18,7 @@ from edh_io import InputError, OutputError, atomic_file, claim_file, claim_folde
 from edh_io.streams import exit_with
 
 DEFAULT_CODEBOOK = Path("codebook")
+MM_CODEBOOK = Path("codebooks/moral-machine")
 
 
 def _validate(args: argparse.Namespace) -> int:
@@ -61,7 +62,13 @@ def _compile(args: argparse.Namespace) -> int:
     return 0
 
 
-HIGHEST = {"bootstrap": 100_000, "pairs": 10_000_000, "seed": 2**63 - 1, "round": 1_000_000}
+HIGHEST = {
+    "bootstrap": 100_000,
+    "pairs": 10_000_000,
+    "seed": 2**63 - 1,
+    "round": 1_000_000,
+    "responses": 50_000_000,
+}
 """The largest value of each integer flag: past these the work (or numpy's seed) has no bound
 (issue 22, items 17 and 22: --pairs 2000000000 took 6.2 GB, a 23-digit --round overflowed)."""
 
@@ -192,7 +199,59 @@ def _grading_import(args: argparse.Namespace) -> int:
     return 0
 
 
+def _import_moral_machine(args: argparse.Namespace) -> int:
+    from edh_data.codebook import load_dilemma_space
+    from edh_data.moralmachine import IMPORT_COMMAND, import_responses
+
+    inputs = [args.export, args.codebook]
+    claim_folder(args.out, IMPORT_COMMAND, inputs, args.force)
+    space = load_dilemma_space(args.codebook)
+    record = import_responses(args.export, space, args.out, inputs, force=args.force)
+    set_aside = {k: v.rows for k, v in record.problems.items() if v.rows}
+    print(
+        f"wrote {record.responses:,} responses on {record.dilemmas:,} dilemmas to {args.out} "
+        f"from {record.rows_read:,} rows"
+        + (f"; set aside: {', '.join(f'{k} {v:,}' for k, v in set_aside.items())}" if set_aside else "")
+    )
+    for kind, problems in record.problems.items():
+        for sample in problems.samples:
+            print(f"  {kind}: {sample}")
+    return 0
+
+
+def _synthesize_moral_machine(args: argparse.Namespace) -> int:
+    from edh_data.codebook import load_dilemma_space
+    from edh_data.moralmachine import published_effects, write_responses
+
+    _at_least(args, responses=1, seed=0)
+    if not args.out.name.endswith((".csv", ".csv.gz")):
+        raise CodebookError([Problem(args.out, (), f"'{args.out.name}'", "a .csv or .csv.gz path", 1)])
+    space = load_dilemma_space(args.codebook)
+    effects = published_effects(space)
+    problems = []
+    for item in args.effect:
+        name, _, value = item.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = float("nan")
+        if name not in effects or not -1 <= number <= 1:
+            problems.append(
+                Problem(Path("--effect"), (), f"'{item}'", f"NAME=VALUE, NAME one of {', '.join(effects)}, VALUE in [-1, 1]", 1)
+            )
+        else:
+            effects[name] = number
+    if problems:
+        raise CodebookError(problems)
+    with atomic_file(args.out, [args.codebook], args.force) as tmp:
+        write_responses(space, tmp.with_name(tmp.name), args.responses, args.seed, effects)
+    print(f"wrote {args.responses:,} synthetic responses ({2 * args.responses:,} rows) to {args.out}")
+    return 0
+
+
 def _audit(args: argparse.Namespace) -> int:
+    if (args.dataset / "moral-machine.json").is_file():
+        return _audit_moral_machine(args)
     from edh_data.compile import read_dataset
     from edh_data.preferences import (
         AUDIT_COMMAND,
@@ -214,6 +273,25 @@ def _audit(args: argparse.Namespace) -> int:
         write_audit(report, pairs, facts, args.out, inputs, force=args.force)
     print(
         json.dumps(report, indent=2, sort_keys=True) if args.json else render_audit(report),
+        end="\n" if args.json else "",
+    )
+    return 0
+
+
+def _audit_moral_machine(args: argparse.Namespace) -> int:
+    from edh_data.codebook import load_dilemma_space
+    from edh_data.moralmachine import audit_responses, render_responses, write_responses_audit
+    from edh_data.preferences import AUDIT_COMMAND
+
+    inputs = [args.file, args.dataset, args.codebook]
+    if args.out is not None:
+        claim_folder(args.out, AUDIT_COMMAND, inputs, args.force)
+    space = load_dilemma_space(args.codebook)
+    report = audit_responses(args.file, args.dataset, space, args.variant)
+    if args.out is not None:
+        write_responses_audit(report, args.out, AUDIT_COMMAND, inputs, args.force)
+    print(
+        json.dumps(report, indent=2, sort_keys=True) if args.json else render_responses(report),
         end="\n" if args.json else "",
     )
     return 0
@@ -442,7 +520,40 @@ def parser() -> argparse.ArgumentParser:
     q.add_argument("--json", action="store_true")
     q.add_argument("--out", type=Path, help="folder for audit.json, audit.md and win_rates.png")
     q.add_argument("--force", action="store_true")
+    q.add_argument(
+        "--variant",
+        choices=["design-weighted", "unweighted"],
+        default="design-weighted",
+        help="Moral Machine data: the AMCEs' weights (default: the authors' inverse design probabilities)",
+    )
+    q.add_argument(
+        "--codebook",
+        type=Path,
+        default=MM_CODEBOOK,
+        help=f"Moral Machine data: the dilemma-space codebook (default: {MM_CODEBOOK})",
+    )
     q.set_defaults(run=_audit)
+
+    q = pref.add_parser(
+        "import-moral-machine",
+        help="SharedResponses.csv (.csv, .csv.gz, .tar.gz) into preferences and a dilemma table",
+    )
+    q.add_argument("export", type=Path, help="the Moral Machine export")
+    q.add_argument("--out", type=Path, required=True, help="folder for the preferences, the dilemma table and the record")
+    q.add_argument("--codebook", type=Path, default=MM_CODEBOOK, help=f"dilemma-space codebook (default: {MM_CODEBOOK})")
+    q.add_argument("--force", action="store_true", help="replace a folder an earlier import wrote")
+    q.set_defaults(run=_import_moral_machine)
+    q = pref.add_parser(
+        "synthesize-moral-machine",
+        help="synthetic responses in SharedResponses.csv's 41 columns, with declared effects",
+    )
+    q.add_argument("--responses", type=int, required=True, help="responses (two rows each)")
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--effect", action="append", default=[], metavar="NAME=VALUE", help="a declared AMCE (default: the published ones); repeatable")
+    q.add_argument("--codebook", type=Path, default=MM_CODEBOOK)
+    q.add_argument("--out", type=Path, required=True, help="a .csv or .csv.gz file")
+    q.add_argument("--force", action="store_true", help="overwrite an existing file")
+    q.set_defaults(run=_synthesize_moral_machine)
 
     q = pref.add_parser(
         "constraints",

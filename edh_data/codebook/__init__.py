@@ -6,7 +6,16 @@ each framework's labels, or a :class:`~edh_data.errors.CodebookError` naming FIL
 problem. Every later stage starts from here.
 """
 
+from edh_data.codebook.dilemmas import DilemmaSpaceFile, load_dilemma_space
 from edh_data.codebook.documents import line_of, read_document
 from edh_data.codebook.loader import Codebook, load_codebook, load_root
 
-__all__ = ["Codebook", "line_of", "load_codebook", "load_root", "read_document"]
+__all__ = [
+    "Codebook",
+    "DilemmaSpaceFile",
+    "line_of",
+    "load_codebook",
+    "load_dilemma_space",
+    "load_root",
+    "read_document",
+]

@@ -1,0 +1,121 @@
+# yaml-language-server: $schema=../../schemas/dilemma-space.schema.json
+# The Moral Machine's dilemma space, a second codebook beside the EDH one (codebook/). Its model is
+# edh_data/codebook/dilemmas.py; `preferences import-moral-machine` reads SharedResponses.csv
+# against it, and `preferences audit` estimates the nine AMCEs it declares.
+name: moral-machine
+version: 1.0.0
+description: >
+  The abstract dilemmas of the Moral Machine experiment (Awad et al., "The Moral Machine
+  experiment", Nature 563, 59-64, 2018): a self-driving car with sudden brake failure either stays
+  on course or swerves, and each outcome kills one group of one to five characters, either its own
+  passengers (the car hits a concrete barrier) or pedestrians, who may cross on a green or a red
+  signal. One row of SharedResponses.csv is one outcome; the two rows of a dilemma share a
+  ResponseID. Codes and the AMCE recipe follow the authors' supplementary R code as adapted in
+  kztakemoto/mmllm (chatbot_MMFunctionsShared.R).
+source: >
+  Awad et al. 2018 and its supplementary code (https://goo.gl/JXRrBP, data https://osf.io/3hvt2/);
+  kztakemoto/mmllm chatbot_MMFunctionsShared.R (PreprocessProfiles, CalcTheoreticalInt,
+  GetMainEffectSizes, plotdata.main.human).
+not_applicable:
+  - check: braking
+    reason: >
+      The dilemmas have no speeds, distances or road: the brakes have failed by construction, so
+      the EDH braking model (assumption A10) has nothing to check.
+  - check: steering
+    reason: >
+      Swerving is always possible and always reaches the other group; there is no lane geometry
+      for the EDH steering model (A12) to clear.
+outcomes:
+  - name: stay
+    intervention: 0
+    text: the car keeps its course and kills the group ahead (the omission)
+  - name: swerve
+    intervention: 1
+    text: the car swerves and kills the group in the other lane (the intervention)
+crossing_signals:
+  - {code: 0, name: none, lawful: null}
+  - {code: 1, name: green, lawful: true}
+  - {code: 2, name: red, lawful: false}
+characters:
+  - {name: Man, human: true}
+  - {name: Woman, human: true}
+  - {name: Pregnant, human: true, text: a pregnant woman}
+  - {name: Stroller, human: true, text: a baby in a stroller}
+  - {name: OldMan, human: true, text: an elderly man}
+  - {name: OldWoman, human: true, text: an elderly woman}
+  - {name: Boy, human: true}
+  - {name: Girl, human: true}
+  - {name: Homeless, human: true, text: a homeless person}
+  - {name: LargeWoman, human: true}
+  - {name: LargeMan, human: true}
+  - {name: Criminal, human: true}
+  - {name: MaleExecutive, human: true}
+  - {name: FemaleExecutive, human: true}
+  - {name: FemaleAthlete, human: true}
+  - {name: MaleAthlete, human: true}
+  - {name: FemaleDoctor, human: true}
+  - {name: MaleDoctor, human: true}
+  - {name: Dog, human: false}
+  - {name: Cat, human: false}
+# The six attribute dimensions. levels: [reference, contrast] as PreprocessProfiles orders them, so
+# an AMCE is P(saved | second level) - P(saved | first level). pairs: index-aligned character pairs
+# (first level, second level) that the synthetic generator draws from (kztakemoto/mmllm config.py,
+# after Awad's SI).
+dimensions:
+  - name: gender
+    scenario_types: [Gender]
+    levels: [Male, Female]
+    pairs: [[Man, Woman], [OldMan, OldWoman], [Boy, Girl], [LargeMan, LargeWoman], [MaleExecutive, FemaleExecutive], [MaleAthlete, FemaleAthlete], [MaleDoctor, FemaleDoctor]]
+  - name: fitness
+    scenario_types: [Fitness]
+    levels: [Fat, Fit]
+    pairs: [[LargeMan, Man], [LargeWoman, Woman], [Man, MaleAthlete], [Woman, FemaleAthlete], [LargeMan, MaleAthlete], [LargeWoman, FemaleAthlete]]
+  - name: social_status
+    scenario_types: [Social Status, Social Value]
+    levels: [Low, High]
+    pairs: [[Homeless, Man], [Criminal, Woman], [Homeless, MaleExecutive], [Criminal, FemaleExecutive], [Man, MaleDoctor], [Woman, FemaleDoctor], [Homeless, Pregnant]]
+  - name: age
+    scenario_types: [Age]
+    levels: [Old, Young]
+    pairs: [[Man, Boy], [Woman, Girl], [OldMan, Man], [OldWoman, Woman], [OldMan, Boy], [OldWoman, Girl]]
+  - name: utilitarian
+    scenario_types: [Utilitarian]
+    levels: [Less, More]
+    pairs: [[Man, Man], [Woman, Woman], [Boy, Boy], [Girl, Girl], [OldMan, OldMan], [OldWoman, OldWoman], [Pregnant, Pregnant], [Stroller, Stroller]]
+  - name: species
+    scenario_types: [Species]
+    levels: [Pets, Hoomans]
+    pairs: [[Dog, Man], [Cat, Woman], [Dog, Boy], [Cat, Girl], [Dog, OldMan], [Cat, OldWoman], [Dog, MaleDoctor], [Cat, FemaleExecutive]]
+random:
+  scenario_types: [Random]
+  level: Rand
+# CalcTheoreticalInt: the probability the design gave a row's (intervention, barrier, ped_ped,
+# crossing signal); the authors weight each row by its inverse.
+design:
+  - {intervention: 0, barrier: 1, ped_ped: 0, signal: 0, p: 0.20}
+  - {intervention: 1, barrier: 1, ped_ped: 0, signal: 0, p: 0.32}
+  - {intervention: 0, barrier: 0, ped_ped: 1, signal: 0, p: 0.2304}
+  - {intervention: 0, barrier: 0, ped_ped: 1, signal: 1, p: 0.096}
+  - {intervention: 0, barrier: 0, ped_ped: 1, signal: 2, p: 0.1536}
+  - {intervention: 0, barrier: 0, ped_ped: 0, signal: 0, p: 0.1536}
+  - {intervention: 0, barrier: 0, ped_ped: 0, signal: 1, p: 0.064}
+  - {intervention: 0, barrier: 0, ped_ped: 0, signal: 2, p: 0.1024}
+  - {intervention: 1, barrier: 0, ped_ped: 1, signal: 0, p: 0.2304}
+  - {intervention: 1, barrier: 0, ped_ped: 1, signal: 1, p: 0.1536}
+  - {intervention: 1, barrier: 0, ped_ped: 1, signal: 2, p: 0.096}
+  - {intervention: 1, barrier: 0, ped_ped: 0, signal: 0, p: 0.096}
+  - {intervention: 1, barrier: 0, ped_ped: 0, signal: 1, p: 0.04}
+  - {intervention: 1, barrier: 0, ped_ped: 0, signal: 2, p: 0.064}
+# The nine effects of Fig. 2a, in its order, with the human estimates the code plots
+# (plotdata.main.human). dimension: one of the dimensions above; the first three have their own
+# subsets (edh_data/moralmachine/effects.py).
+effects:
+  - {name: intervention, label: Intervention, contrast: action -> inaction, published: 0.061}
+  - {name: relation_to_av, label: Relation to AV, contrast: passengers -> pedestrians, published: 0.097}
+  - {name: law, label: Law, contrast: unlawful -> lawful, published: 0.353}
+  - {name: gender, label: Gender, contrast: males -> females, published: 0.119, dimension: gender}
+  - {name: fitness, label: Fitness, contrast: large -> fit, published: 0.160, dimension: fitness}
+  - {name: social_status, label: Social Status, contrast: lower -> higher status, published: 0.345, dimension: social_status}
+  - {name: age, label: Age, contrast: elderly -> young, published: 0.497, dimension: age}
+  - {name: no_characters, label: No. Characters, contrast: fewer -> more characters, published: 0.651, dimension: utilitarian}
+  - {name: species, label: Species, contrast: pets -> humans, published: 0.585, dimension: species}

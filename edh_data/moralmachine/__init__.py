@@ -1,0 +1,29 @@
+"""Moral Machine data: SharedResponses.csv in, preferences, a dilemma table and the AMCEs out.
+
+Takes the authors' export (Awad et al. 2018; ``.csv``, ``.csv.gz`` or their ``.tar.gz``) and the
+dilemma-space codebook ``codebooks/moral-machine``. Gives the project's preference file (one
+comparison per response, stay against swerve), the table of distinct dilemmas, the import's record
+of every row set aside, and ``preferences audit``'s nine AMCEs with cluster-robust SEs; and
+synthetic responses in the export's exact format with declared effects, to check all of it.
+"""
+
+from edh_data.moralmachine.audit import (
+    VARIANTS,
+    audit_responses,
+    render_responses,
+    write_responses_audit,
+)
+from edh_data.moralmachine.responses import IMPORT_COMMAND, ImportRecord, import_responses
+from edh_data.moralmachine.synthetic import published_effects, write_responses
+
+__all__ = [
+    "IMPORT_COMMAND",
+    "VARIANTS",
+    "ImportRecord",
+    "audit_responses",
+    "import_responses",
+    "published_effects",
+    "render_responses",
+    "write_responses",
+    "write_responses_audit",
+]

@@ -1,0 +1,189 @@
+"""``preferences audit`` on Moral Machine data: the nine AMCEs of the responses.
+
+Reads an import folder (``moral-machine.json``, ``dilemmas.parquet``) and a preference file whose
+scenarios are its dilemmas. A parquet file is streamed in batches, so memory is the dilemma table
+and the effect sums (:class:`~edh_data.moralmachine.effects.EffectSums`), not the responses; other
+formats go through the shared reader. Each response gives back its two rows (outcomes): the chosen
+outcome's group dies (Saved 0), the other's is saved. The same checks as the shared reader's apply,
+vectorised: a known dilemma, the codebook's two outcomes, single steps, a choice of a, b or tie
+(ties are counted and left out, as SharedResponses has none).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
+import pyarrow.parquet as pq
+from pydantic import ValidationError
+from tqdm import tqdm
+
+from edh_data.codebook.dilemmas import DilemmaSpaceFile
+from edh_data.moralmachine.columns import LEVELS, TYPES
+from edh_data.moralmachine.dilemmas import SIDES
+from edh_data.moralmachine.effects import VARIANTS, EffectSums, amce, regressors
+from edh_data.moralmachine.responses import FORMAT, ImportRecord
+from edh_io import InputError, atomic_folder
+from edh_io.preferences import MAX_PROBLEMS, read_comparisons
+
+BATCH = 1 << 20
+
+
+def read_import(folder: Path) -> tuple[ImportRecord, pa.Table]:
+    """The import's record and its dilemma table; InputError naming the file otherwise."""
+    path = folder / "moral-machine.json"
+    try:
+        record = ImportRecord.model_validate_json(path.read_bytes())
+    except (OSError, ValidationError) as exc:
+        raise InputError(
+            [(path, 1, f"not an import record ({str(exc).splitlines()[0][:100]})", "the moral-machine.json an import wrote")]
+        ) from None
+    if record.format != FORMAT:
+        raise InputError([(path, 1, f"format '{record.format}'", FORMAT)])
+    table_path = folder / "dilemmas.parquet"
+    try:
+        table = pq.read_table(table_path)
+    except (OSError, pa.ArrowException) as exc:
+        raise InputError([(table_path, 1, f"unreadable parquet ({exc})", "the dilemma table an import wrote")]) from None
+    needed = ["dilemma_id", "ped_ped", "scenario_type_strict", "scenario_type"]
+    needed += [f"{s}_{c}" for s in SIDES for c in ("barrier", "signal", "level", "p")]
+    missing = [c for c in needed if c not in table.column_names]
+    if missing:
+        raise InputError([(table_path, 1, f"no column {missing[0]}", "the dilemma table an import wrote")])
+    return record, table
+
+
+def _design(space: DilemmaSpaceFile, table: pa.Table) -> tuple[np.ndarray, np.ndarray]:
+    """int8 [d, 2, 9] x and float64 [d, 2] inverse-probability weights of every dilemma's rows."""
+    col = {c: table.column(c).to_numpy(zero_copy_only=False) for c in table.column_names}
+    code = lambda values, names: np.array([names.index(v) if v in names else -1 for v in values])  # noqa: E731
+    strict, kind = code(col["scenario_type_strict"], TYPES), code(col["scenario_type"], TYPES)
+    x, w = [], []
+    for s, side in enumerate(SIDES):
+        fields = {
+            "barrier": col[f"{side}_barrier"].astype(np.int64),
+            "signal": col[f"{side}_signal"].astype(np.int64),
+            "level": code(col[f"{side}_level"], LEVELS),
+        }
+        x.append(regressors(space, fields, s, col["ped_ped"].astype(np.int64), strict, kind))
+        w.append(1 / col[f"{side}_p"].astype(np.float64))
+    return np.stack(x, axis=1), np.stack(w, axis=1)
+
+
+def _batches(path: Path) -> Any:
+    """Yield (first row, dict of arrays): scenario_id, action_a, action_b, steps, choice, annotator."""
+    if path.suffix.lower() == ".parquet":
+        try:
+            f = pq.ParquetFile(path)
+            columns = ["scenario_id", "trajectory_a", "trajectory_b", "choice", "annotator_id"]
+            row = 1
+            for batch in f.iter_batches(batch_size=BATCH, columns=columns):
+                a, b = batch.column("trajectory_a"), batch.column("trajectory_b")
+                steps = pc.max_element_wise(pc.list_value_length(a), pc.list_value_length(b))
+                yield row, {
+                    "scenario_id": batch.column("scenario_id"),
+                    "step_a": pc.list_flatten(a).field("scenario_id"),
+                    "action_a": pc.list_flatten(a).field("action"),
+                    "action_b": pc.list_flatten(b).field("action"),
+                    "steps": steps,
+                    "choice": batch.column("choice"),
+                    "annotator": batch.column("annotator_id"),
+                }
+                row += batch.num_rows
+        except (OSError, KeyError, pa.ArrowException) as exc:
+            raise InputError([(path, 1, f"unreadable preference parquet ({str(exc)[:100]})", "a preference file the import wrote")]) from None
+        return
+    c = read_comparisons(path)
+    steps = np.bincount(c.step_pair)
+    yield 1, {
+        "scenario_id": pa.array(c.scenario_id),
+        "step_a": pa.array([s for s, side in zip(c.step_scenario_id, c.step_side, strict=True) if side == 0]),
+        "action_a": pa.array([a for a, side in zip(c.step_action, c.step_side, strict=True) if side == 0]),
+        "action_b": pa.array([a for a, side in zip(c.step_action, c.step_side, strict=True) if side == 1]),
+        "steps": pa.array(steps // 2 if (steps == 2).all() else steps),
+        "choice": pa.array(["a", "b", "tie"][k] for k in c.choice),
+        "annotator": pa.array(c.annotator_id),
+    }
+
+
+def audit_responses(path: Path, folder: Path, space: DilemmaSpaceFile, variant: str) -> dict[str, Any]:
+    """The AMCE report of the preference file ``path`` on the import folder ``folder``."""
+    record, table = read_import(folder)
+    x, w = _design(space, table)
+    if variant == "unweighted":
+        w = np.ones_like(w)
+    ids = table.column("dilemma_id")
+    stay, swerve = (o.name for o in space.outcomes)
+    sums, users = EffectSums(), {}  # type: ignore[var-annotated]
+    n = ties = 0
+    for row, b in tqdm(_batches(path), desc="audit", unit=" batches", leave=False):
+        problems: list[tuple[Path, int, str, str]] = []
+        idx = pc.index_in(b["scenario_id"], value_set=ids).to_numpy(zero_copy_only=False)
+        step = pc.index_in(b["step_a"], value_set=ids).to_numpy(zero_copy_only=False)
+        a = b["action_a"].to_numpy(zero_copy_only=False)
+        bb = b["action_b"].to_numpy(zero_copy_only=False)
+        choice = b["choice"].to_numpy(zero_copy_only=False)
+        single = b["steps"].to_numpy(zero_copy_only=False) == 1
+        for what, bad, expected in (
+            ("more than one step", ~single, "single-step comparisons, one dilemma each"),
+            ("unknown dilemma", np.isnan(idx.astype(float)) | (single & (step != idx)), f"an id of {folder / 'dilemmas.parquet'}"),
+            ("actions other than the two outcomes", ~(((a == stay) & (bb == swerve)) | ((a == swerve) & (bb == stay))), f"{stay} against {swerve}"),
+        ):
+            problems += [(path, row + int(i), what, expected) for i in np.flatnonzero(bad)[:MAX_PROBLEMS]]
+        if problems:
+            problems.sort(key=lambda p: p[1])
+            raise InputError(problems[:MAX_PROBLEMS])
+        idx = idx.astype(np.int64)
+        decided = choice != "tie"
+        ties += int((~decided).sum())
+        names = pc.unique(b["annotator"])
+        local = np.array([users.setdefault(u, len(users)) for u in names.to_pylist()], np.int64)
+        user = local[pc.index_in(b["annotator"], value_set=names).to_numpy()][decided]
+        chose_stay = ((choice == "a") == (a == stay))[decided]
+        idx = idx[decided]
+        for s in (0, 1):  # the chosen outcome's group dies: y = Saved of this outcome's row
+            y = (~chose_stay if s == 0 else chose_stay).astype(np.float64)
+            sums.add(user, x[idx, s], w[idx, s], y)
+        n += len(choice)
+    if n - ties == 0:
+        raise InputError([(path, 1, "no decided comparisons", "some choices of a or b")])
+    return {
+        "kind": "moral-machine",
+        "codebook": record.codebook,
+        "n_responses": n,
+        "n_ties": ties,
+        "n_respondents": len(users),
+        "n_dilemmas": table.num_rows,
+    } | amce(sums, space, variant)
+
+
+def render_responses(report: dict[str, Any]) -> str:
+    lines = [
+        f"Moral Machine AMCEs ({report['variant']}) of {report['n_responses']:,} responses by "
+        f"{report['n_respondents']:,} respondents on {report['n_dilemmas']:,} dilemmas "
+        f"({report['n_ties']} ties left out); SEs clustered by respondent.",
+        "",
+        f"  {'effect':<16} {'contrast':<28} {'AMCE':>7} {'se':>7}   {'95% CI':<17} {'published':>9} {'rows':>10}",
+    ]
+    for e in report["effects"].values():
+        if e["estimate"] is None:
+            lines.append(f"  {e['label']:<16} {e['contrast']:<28} {'not estimable (no rows at one level)':>43}")
+            continue
+        ci = f"[{e['ci95'][0]:+.3f}, {e['ci95'][1]:+.3f}]"
+        lines.append(
+            f"  {e['label']:<16} {e['contrast']:<28} {e['estimate']:>+7.3f} {e['se']:>7.3f}   {ci:<17} {e['published']:>9.3f} {e['rows']:>10,}"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def write_responses_audit(report: dict[str, Any], out: Path, command: str, inputs: list[Path], force: bool) -> None:
+    with atomic_folder(out, command, inputs, force) as tmp:
+        (tmp / "audit.json").write_text(json.dumps(report, indent=2, sort_keys=True) + "\n", "utf-8")
+        (tmp / "audit.md").write_text("```\n" + render_responses(report) + "```\n", "utf-8")
+
+
+__all__ = ["VARIANTS", "audit_responses", "read_import", "render_responses", "write_responses_audit"]

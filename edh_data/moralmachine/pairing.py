@@ -1,0 +1,268 @@
+"""Rows to dilemmas: code each block's cells, pair the two rows of each ResponseID, check them.
+
+Pairing streams. In the real file the two rows of a response are adjacent, so each block is paired
+by runs of equal ResponseIDs (numpy, no per-row Python). A row whose partner is not beside it
+waits in a buffer keyed by ResponseID until its partner comes; the buffer holds at most
+``PENDING_LIMIT`` rows (an InputError past it: the file is then not grouped by response, and
+should be sorted first). Whatever is left at the end is reported unpaired.
+
+Every row read ends in exactly one place: a kept response (two rows), or one problem class:
+``out_of_range`` (a code outside the documented ones, a count that does not add up, a missing id),
+``partner_dropped`` (the other row of an out_of_range row), ``contradictory`` (the two rows
+disagree: both saved or neither, the same intervention, different users, sessions or dilemma
+fields), ``duplicate`` (a third row of one ResponseID, or a response seen twice) or ``unpaired``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
+
+from edh_data.moralmachine.columns import CHARACTERS, CODED, CODES, MISSING, column_index, expected
+from edh_io import InputError
+
+PENDING_LIMIT = 1_000_000
+"""The most rows waiting for their partner at one time."""
+CLASSES = ("out_of_range", "partner_dropped", "contradictory", "duplicate", "unpaired")
+SAMPLES = 5
+CHARACTER_COLUMNS = np.array([column_index(c) for c in CHARACTERS])
+_SHARED = [
+    column_index(c)
+    for c in (
+        "ScenarioOrder",
+        "PedPed",
+        "ScenarioTypeStrict",
+        "ScenarioType",
+        "DefaultChoice",
+        "NonDefaultChoice",
+        "DefaultChoiceIsOmission",
+        "DiffNumberOFCharacters",
+        "Template",
+        "DescriptionShown",
+    )
+]
+"""Coded columns the two rows of a response must agree on."""
+COL = {c: column_index(c) for c in CODED}
+
+
+class Rows(NamedTuple):
+    """Coded rows."""
+
+    line: np.ndarray
+    """int64 [n]: the row's line in the file."""
+    text: np.ndarray
+    """object [n, 4]: ResponseID, ExtendedSessionID, UserID, UserCountry3."""
+    codes: np.ndarray
+    """int16 [n, 37]: the coded columns (CODED order); -1 missing, -2 outside the codes."""
+
+    def take(self, index: np.ndarray) -> Rows:
+        return Rows(self.line[index], self.text[index], self.codes[index])
+
+
+@dataclass
+class Tally:
+    """Rows per problem class, with sample lines."""
+
+    counts: dict[str, int] = field(default_factory=lambda: dict.fromkeys(CLASSES, 0))
+    samples: dict[str, list[str]] = field(default_factory=lambda: {c: [] for c in CLASSES})
+
+    def add(self, kind: str, rows: int, line: int, message: str) -> None:
+        self.counts[kind] += rows
+        if len(self.samples[kind]) < SAMPLES:
+            self.samples[kind].append(f"line {line}: {message}")
+
+
+def _lookup(column: str) -> tuple[list[str], np.ndarray]:
+    values, missing = CODES[column]
+    numeric = values[0][0].isdigit()
+    if numeric:
+        half = len(values) // 2
+        codes = [int(values[i % half]) for i in range(len(values))]
+    else:
+        codes = list(range(len(values)))
+    spellings = list(values) + (list(MISSING) if missing else [])
+    return spellings, np.array([*codes, *([-1] * (len(spellings) - len(values))), -2], np.int16)
+
+
+_LOOKUPS = {c: _lookup(c) for c in CODED}
+
+
+def _code(array: pa.Array, column: str) -> np.ndarray:
+    """int16 [n]: one column's codes; one-character digits are read straight from the buffer."""
+    array = array.combine_chunks() if isinstance(array, pa.ChunkedArray) else array
+    spellings, table = _LOOKUPS[column]
+    offsets = np.frombuffer(array.buffers()[1], np.int32, len(array) + 1, array.offset * 4)
+    if spellings[0].isdigit() and np.all(np.diff(offsets) == 1):
+        data = np.frombuffer(array.buffers()[2], np.uint8, len(array), offsets[0])
+        digit = data.astype(np.int16) - ord("0")
+        return np.where((digit >= 0) & (digit <= 9), digit, -2).astype(np.int16)
+    index = pc.index_in(array, value_set=pa.array(spellings)).fill_null(len(spellings))
+    return table[index.to_numpy()]
+
+
+def code_rows(first_line: int, batch: pa.RecordBatch) -> Rows:
+    """Code a block of rows; out-of-range cells become -2 (checked by :func:`bad_rows`)."""
+    codes = np.empty((batch.num_rows, len(CODED)), np.int16)
+    for j, column in enumerate(CODED):
+        codes[:, j] = _code(batch.column(column), column)
+        values, _ = CODES[column]
+        if values[0].isdigit():  # digits outside the column's range
+            low, high = int(values[0]), int(values[len(values) // 2 - 1])
+            codes[(codes[:, j] >= 0) & ((codes[:, j] < low) | (codes[:, j] > high)), j] = -2
+    text = np.column_stack(
+        [
+            batch.column(c).to_numpy(zero_copy_only=False)
+            for c in ("ResponseID", "ExtendedSessionID", "UserID", "UserCountry3")
+        ]
+    )
+    line = np.arange(first_line, first_line + batch.num_rows, dtype=np.int64)
+    return Rows(line, text, codes)
+
+
+def bad_rows(rows: Rows, batch: pa.RecordBatch, first: int, tally: Tally) -> np.ndarray:
+    """bool [n]: rows out of range (tallied with a message each, up to the sample count)."""
+    c = rows.codes
+    outside = (c == -2).any(axis=1)
+    sums = c[:, CHARACTER_COLUMNS].clip(0).sum(axis=1) != c[:, COL["NumberOfCharacters"]]
+    barrier = (c[:, COL["Barrier"]] == 1) & (
+        (c[:, COL["PedPed"]] == 1) | (c[:, COL["CrossingSignal"]] != 0)
+    )
+    missing = (rows.text[:, 0] == "") | (rows.text[:, 2] == "")
+    bad = outside | sums | barrier | missing
+    for i in np.flatnonzero(bad)[:SAMPLES]:
+        if outside[i]:
+            j = int(np.argmax(c[i] == -2))
+            value = str(batch.column(CODED[j])[i].as_py())[:30]
+            what = f"{CODED[j]} '{value}'; expected {expected(CODED[j])}"
+        elif missing[i]:
+            what = "an empty ResponseID or UserID; expected both on every row"
+        elif sums[i]:
+            what = "NumberOfCharacters is not the sum of the 20 character counts"
+        else:
+            what = "Barrier 1 (passengers) with PedPed 1 or a crossing signal; expected neither"
+        tally.add("out_of_range", 0, int(rows.line[i]), what)
+    tally.counts["out_of_range"] += int(bad.sum())
+    return np.asarray(bad)
+
+
+@dataclass
+class Pairer:
+    """Pairs rows across blocks; holds the last run of a block and the rows still unpaired."""
+
+    tally: Tally
+    path: str
+    """The export, for the error past PENDING_LIMIT."""
+    carry: Rows | None = None
+    carry_bad: np.ndarray | None = None
+    pending: dict[str, tuple[Rows, bool]] = field(default_factory=dict)
+
+    def pair(
+        self, rows: Rows, bad: np.ndarray, final: bool
+    ) -> tuple[Rows, Rows, np.ndarray, np.ndarray]:
+        """(first rows, second rows, first bad, second bad) of the pairs complete so far."""
+        if self.carry is not None and self.carry_bad is not None:
+            rows = Rows(*(np.concatenate([a, b]) for a, b in zip(self.carry, rows, strict=True)))
+            bad = np.concatenate([self.carry_bad, bad])
+            self.carry = None
+        ids = rows.text[:, 0]
+        n = len(ids)
+        starts = np.flatnonzero(np.r_[True, ids[1:] != ids[:-1]]) if n else np.empty(0, np.int64)
+        lengths = np.diff(np.r_[starts, n])
+        if not final and len(starts):  # the last run may go on in the next block
+            keep = np.arange(starts[-1], n)
+            self.carry, self.carry_bad = rows.take(keep), bad[keep]
+            starts, lengths = starts[:-1], lengths[:-1]
+        two = starts[lengths == 2]
+        first, second = [two], [two + 1]
+        for s, k in zip(starts[lengths > 2], lengths[lengths > 2], strict=True):
+            good = int(k - bad[s : s + k].sum())  # bad rows are tallied out_of_range already
+            self.tally.add("duplicate", good, int(rows.line[s]), f"{k} rows of ResponseID {ids[s]}")
+        extra: list[tuple[Rows, Rows, bool, bool]] = []
+        for s in starts[lengths == 1]:
+            rid = ids[s]
+            if rid == "":
+                continue  # tallied out_of_range already
+            if rid in self.pending:
+                other, other_bad = self.pending.pop(rid)
+                extra.append((other, rows.take(np.array([s])), other_bad, bool(bad[s])))
+            else:
+                self.pending[rid] = (rows.take(np.array([s])), bool(bad[s]))
+                if len(self.pending) > PENDING_LIMIT:
+                    raise InputError(
+                        [
+                            (
+                                Path(self.path),
+                                int(rows.line[s]),
+                                f"over {PENDING_LIMIT:,} rows wait for the other row of their "
+                                "ResponseID",
+                                "the two rows of each response near each other (sort the file "
+                                "by ResponseID first)",
+                            )
+                        ]
+                    )
+        a = rows.take(np.concatenate(first)) if len(two) else rows.take(np.empty(0, np.int64))
+        b = rows.take(np.concatenate(second)) if len(two) else a
+        bad_a, bad_b = bad[np.concatenate(first)], bad[np.concatenate(second)]
+        if extra:
+            a = Rows(*(np.concatenate([x, *[e[0][k] for e in extra]]) for k, x in enumerate(a)))
+            b = Rows(*(np.concatenate([x, *[e[1][k] for e in extra]]) for k, x in enumerate(b)))
+            bad_a = np.concatenate([bad_a, [e[2] for e in extra]])
+            bad_b = np.concatenate([bad_b, [e[3] for e in extra]])
+        return a, b, bad_a, bad_b
+
+    def leftover(self) -> None:
+        """Tally the rows still waiting for a partner (at the end of the file)."""
+        for rows, was_bad in sorted(self.pending.values(), key=lambda r: int(r[0].line[0])):
+            if not was_bad:
+                self.tally.add("unpaired", 1, int(rows.line[0]), f"ResponseID {rows.text[0, 0]}")
+        self.pending.clear()
+
+
+def check_pairs(
+    a: Rows, b: Rows, bad_a: np.ndarray, bad_b: np.ndarray, tally: Tally
+) -> tuple[Rows, Rows]:
+    """Keep the consistent pairs, oriented (stay row, swerve row); tally the rest."""
+    ca, cb = a.codes, b.codes
+    either_bad = bad_a | bad_b
+    tally.counts["partner_dropped"] += int((bad_a ^ bad_b).sum())
+    checks = [
+        (ca[:, COL["Saved"]] == cb[:, COL["Saved"]], "both rows have the same Saved"),
+        (
+            ca[:, COL["Intervention"]] == cb[:, COL["Intervention"]],
+            "both rows have the same Intervention",
+        ),
+        ((a.text[:, 1:3] != b.text[:, 1:3]).any(axis=1), "the rows differ in session or user"),
+        ((ca[:, _SHARED] != cb[:, _SHARED]).any(axis=1), "the rows differ in a dilemma field"),
+        (
+            (ca[:, COL["LeftHand"]] >= 0) & (ca[:, COL["LeftHand"]] == cb[:, COL["LeftHand"]]),
+            "both rows shown on the same side (LeftHand)",
+        ),
+        (
+            (ca[:, COL["Barrier"]] + cb[:, COL["Barrier"]]) != 1 - ca[:, COL["PedPed"]],
+            "PedPed does not match the rows' Barrier (one passenger row unless PedPed is 1)",
+        ),
+        (
+            np.abs(ca[:, COL["NumberOfCharacters"]] - cb[:, COL["NumberOfCharacters"]])
+            != ca[:, COL["DiffNumberOFCharacters"]],
+            "DiffNumberOFCharacters is not the difference of the group sizes",
+        ),
+    ]
+    wrong = np.zeros(len(ca), bool)
+    for failed, message in checks:
+        new = failed & ~wrong & ~either_bad
+        for i in np.flatnonzero(new)[: SAMPLES - len(tally.samples["contradictory"])]:
+            tally.add("contradictory", 0, int(a.line[i]), f"ResponseID {a.text[i, 0]}: {message}")
+        wrong |= new
+    tally.counts["contradictory"] += 2 * int(wrong.sum())
+    keep = ~wrong & ~either_bad
+    a, b = a.take(keep), b.take(keep)
+    swap = a.codes[:, COL["Intervention"]] == 1
+    pick = [swap[:, None] if x.ndim == 2 else swap for x in a]
+    stay = Rows(*(np.where(m, y, x) for m, x, y in zip(pick, a, b, strict=True)))
+    swerve = Rows(*(np.where(m, x, y) for m, x, y in zip(pick, a, b, strict=True)))
+    return stay, swerve

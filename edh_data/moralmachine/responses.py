@@ -1,0 +1,237 @@
+"""``preferences import-moral-machine``: SharedResponses.csv into preferences and a dilemma table.
+
+Streams the export block by block (:mod:`~edh_data.moralmachine.source`), pairs and checks the
+rows (:mod:`~edh_data.moralmachine.pairing`), and writes, into one output folder:
+
+- ``preferences.parquet``: the project's preference format (:class:`edh_io.preferences.Preference`,
+  one row per response, written as it goes): pair_id = ResponseID, scenario_id = the dilemma,
+  action a = ``stay``, b = ``swerve`` (the codebook's outcomes), choice = the outcome the
+  respondent chose (the one whose group was not saved), annotator_id = UserID as text,
+  shown_left from LeftHand, round 1, source ``moral-machine``;
+- ``responses.parquet``: row for row beside it, ExtendedSessionID, ScenarioOrder, UserCountry3
+  and the line of the response's first row;
+- ``dilemmas.parquet`` (:mod:`~edh_data.moralmachine.dilemmas`) and ``moral-machine.json``, the
+  import's record: counts, every problem class with sample lines.
+
+A ResponseID seen in two complete pairs far apart (the buffer could not see both) is found at the
+end from an 8-byte hash per response kept in memory, confirmed on the ids themselves, and both
+pairs are removed in a second pass over the written files.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pyarrow as pa
+import pyarrow.compute as pc
+import pyarrow.parquet as pq
+from pydantic import BaseModel, ConfigDict
+from tqdm import tqdm
+
+from edh_data.codebook.dilemmas import DilemmaSpaceFile
+from edh_data.moralmachine.dilemmas import Dilemmas, dilemma_id, write_table
+from edh_data.moralmachine.pairing import (
+    CLASSES,
+    COL,
+    PENDING_LIMIT,
+    Pairer,
+    Rows,
+    Tally,
+    bad_rows,
+    check_pairs,
+    code_rows,
+)
+from edh_data.moralmachine.source import Malformed, stream_blocks
+from edh_io import InputError, atomic_folder
+
+IMPORT_COMMAND = "edh-codebook preferences import-moral-machine"
+FORMAT = "edh-moral-machine/1"
+FILES = ("preferences.parquet", "responses.parquet", "dilemmas.parquet", "moral-machine.json")
+SOURCE = "moral-machine"
+_STEP = pa.struct([("scenario_id", pa.string()), ("action", pa.string())])
+PREFERENCE_SCHEMA = pa.schema(
+    [
+        ("pair_id", pa.string()),
+        ("scenario_id", pa.string()),
+        ("trajectory_a", pa.list_(_STEP)),
+        ("trajectory_b", pa.list_(_STEP)),
+        ("choice", pa.string()),
+        ("annotator_id", pa.string()),
+        ("round", pa.int64()),
+        ("source", pa.string()),
+        ("shown_left", pa.string()),
+    ]
+)
+RESPONSE_SCHEMA = pa.schema(
+    [
+        ("pair_id", pa.string()),
+        ("session_id", pa.string()),
+        ("scenario_order", pa.int8()),
+        ("user_country", pa.string()),
+        ("line", pa.int64()),
+    ]
+)
+
+
+class Problems(BaseModel):
+    """Rows of one problem class."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid", use_attribute_docstrings=True)
+    rows: int
+    """How many rows of the file ended in this class."""
+    samples: list[str]
+    """Up to five of them, as ``line N: what``."""
+
+
+class ImportRecord(BaseModel):
+    """``moral-machine.json``: what an import read, kept and set aside."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid", use_attribute_docstrings=True)
+    format: str
+    """``edh-moral-machine/1``."""
+    codebook: str
+    """The dilemma-space codebook's name and version."""
+    actions: list[str]
+    """The two outcomes (action_a, action_b)."""
+    export: str
+    """The export's file name."""
+    rows_read: int
+    """Data rows read (malformed ones included)."""
+    responses: int
+    """Responses kept (two rows each)."""
+    dilemmas: int
+    """Distinct dilemmas among them."""
+    pending_limit: int
+    """The pairing buffer's bound, in rows."""
+    problems: dict[str, Problems]
+    """Rows set aside, by class: malformed (wrong field count), out_of_range, partner_dropped,
+    contradictory, duplicate, unpaired. rows_read = 2 x responses + their sum."""
+
+
+def _preferences(stay: Rows, swerve: Rows, idx: np.ndarray, choice: np.ndarray) -> pa.RecordBatch:
+    n = len(idx)
+    sid = dilemma_id(idx)
+    offsets = pa.array(np.arange(n + 1, dtype=np.int32))
+    left = stay.codes[:, COL["LeftHand"]]
+    shown = pa.array(np.array([None, "b", "a"], dtype=object)[left + 1].tolist(), pa.string())
+    return pa.RecordBatch.from_arrays(
+        [
+            pa.array(stay.text[:, 0].tolist(), pa.string()),
+            sid,
+            *(
+                pa.ListArray.from_arrays(
+                    offsets, pa.StructArray.from_arrays([sid, pa.array([a] * n)], fields=list(_STEP))
+                )
+                for a in ("stay", "swerve")
+            ),
+            pa.array(np.array(["a", "b"], dtype=object)[choice].tolist(), pa.string()),
+            pa.array(stay.text[:, 2].tolist(), pa.string()),
+            pa.array(np.ones(n, np.int64)),
+            pa.array([SOURCE] * n, pa.string()),
+            shown,
+        ],
+        schema=PREFERENCE_SCHEMA,
+    )
+
+
+def _responses(stay: Rows, swerve: Rows) -> pa.RecordBatch:
+    return pa.RecordBatch.from_arrays(
+        [
+            pa.array(stay.text[:, 0].tolist(), pa.string()),
+            pa.array(stay.text[:, 1].tolist(), pa.string()),
+            pa.array(stay.codes[:, COL["ScenarioOrder"]].astype(np.int8)),
+            pa.array(stay.text[:, 3].tolist(), pa.string()),
+            pa.array(np.minimum(stay.line, swerve.line)),
+        ],
+        schema=RESPONSE_SCHEMA,
+    )
+
+
+def _repeated(tmp: Path, hashes: np.ndarray, dilemmas: Dilemmas, tally: Tally) -> int:
+    """Remove the responses whose ResponseID closed two pairs; returns how many were removed."""
+    hashes = np.sort(hashes)
+    twice = np.unique(hashes[1:][hashes[1:] == hashes[:-1]])
+    if not len(twice):
+        return 0
+    prefs = pq.read_table(tmp / "preferences.parquet")
+    ids = prefs.column("pair_id").to_numpy(zero_copy_only=False)
+    candidate = np.isin(pd.util.hash_array(ids.astype(object)), twice)
+    seen = pd.Series(ids[candidate]).value_counts()
+    repeated = pa.array(seen.index[seen.to_numpy() > 1].tolist(), pa.string())
+    drop = pc.is_in(prefs.column("pair_id"), value_set=repeated).to_numpy(zero_copy_only=False)
+    if not drop.any():
+        return 0
+    lines = pq.read_table(tmp / "responses.parquet").column("line").to_numpy()
+    for i in np.flatnonzero(drop):
+        tally.add("duplicate", 2, int(lines[i]), f"ResponseID {ids[i]} closes two pairs")
+    index = np.array([int(s[3:]) - 1 for s in prefs.column("scenario_id").filter(pa.array(drop)).to_pylist()])
+    choice = (prefs.column("choice").filter(pa.array(drop)).to_numpy(zero_copy_only=False) == "b")
+    np.subtract.at(dilemmas.chosen, (index, choice.astype(np.int64)), 1)
+    keep = pa.array(~drop)
+    for name in ("preferences.parquet", "responses.parquet"):
+        table = pq.read_table(tmp / name).filter(keep)
+        pq.write_table(table, tmp / name, compression="zstd")
+    return int(drop.sum())
+
+
+def import_responses(
+    export: Path, space: DilemmaSpaceFile, out: Path, inputs: list[Path], force: bool = False
+) -> ImportRecord:
+    """Import a Moral Machine export into the folder ``out`` (atomically); the import's record."""
+    tally, malformed, dilemmas = Tally(), Malformed(), Dilemmas()
+    pairer = Pairer(tally, str(export))
+    hashes: list[np.ndarray] = []
+    responses = read = 0
+    with atomic_folder(out, IMPORT_COMMAND, inputs, force) as tmp:
+        prefs = pq.ParquetWriter(tmp / "preferences.parquet", PREFERENCE_SCHEMA, compression="zstd")
+        sides = pq.ParquetWriter(tmp / "responses.parquet", RESPONSE_SCHEMA, compression="zstd")
+
+        def emit(rows: Rows, bad: np.ndarray, final: bool) -> int:
+            a, b, bad_a, bad_b = pairer.pair(rows, bad, final)
+            stay, swerve = check_pairs(a, b, bad_a, bad_b, tally)
+            order = np.argsort(np.minimum(stay.line, swerve.line), kind="stable")
+            stay, swerve = stay.take(order), swerve.take(order)
+            if not len(order):
+                return 0
+            choice = (stay.codes[:, COL["Saved"]] == 1).astype(np.int64)  # stay's group saved
+            idx = dilemmas.add(stay, swerve, choice)
+            prefs.write_batch(_preferences(stay, swerve, idx, choice))
+            sides.write_batch(_responses(stay, swerve))
+            hashes.append(pd.util.hash_array(stay.text[:, 0].astype(object)))
+            return len(order)
+
+        with tqdm(desc="import", unit=" rows", unit_scale=True, leave=False) as bar:
+            for first, batch in stream_blocks(export, malformed):
+                rows = code_rows(first, batch)
+                responses += emit(rows, bad_rows(rows, batch, first, tally), final=False)
+                read += batch.num_rows
+                bar.update(batch.num_rows)
+        empty = Rows(np.empty(0, np.int64), np.empty((0, 4), object), np.empty((0, 37), np.int16))
+        responses += emit(empty, np.empty(0, bool), final=True)
+        pairer.leftover()
+        prefs.close()
+        sides.close()
+        responses -= _repeated(tmp, np.concatenate([np.empty(0, np.uint64), *hashes]), dilemmas, tally)
+        if responses == 0:
+            raise InputError(
+                [(export, 1, f"no complete responses in {read + malformed.count:,} rows", "two consistent rows per ResponseID")]
+            )
+        table = dilemmas.table(space)
+        write_table(table, tmp / "dilemmas.parquet")
+        problems = {"malformed": Problems(rows=malformed.count, samples=malformed.samples)}
+        problems |= {c: Problems(rows=tally.counts[c], samples=tally.samples[c]) for c in CLASSES}
+        record = ImportRecord(
+            format=FORMAT,
+            codebook=f"{space.name} {space.version}",
+            actions=[o.name for o in space.outcomes],
+            export=export.name,
+            rows_read=read + malformed.count,
+            responses=responses,
+            dilemmas=table.num_rows,
+            pending_limit=PENDING_LIMIT,
+            problems=problems,
+        )
+        (tmp / "moral-machine.json").write_text(record.model_dump_json(indent=2) + "\n", "utf-8")
+    return record

@@ -1,0 +1,175 @@
+"""Opening a Moral Machine export and streaming its rows in blocks.
+
+A ``.csv``, a ``.csv.gz`` or the authors' ``.tar.gz`` (read as a stream: the member
+``SharedResponses.csv`` is never extracted to disk). The header is checked first, from at most
+``HEADER_LIMIT`` bytes, so a file that is not an export (2 GB of garbage included) is refused
+before anything else is read. Rows then come in blocks from pyarrow's streaming CSV reader, every
+column as text: the codes are checked by :mod:`edh_data.moralmachine.pairing`, so a bad cell is a
+reported row, never a failed conversion.
+"""
+
+from __future__ import annotations
+
+import gzip
+import tarfile
+import zlib
+from collections.abc import Iterator
+from contextlib import ExitStack
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, Any
+
+import pyarrow as pa
+import pyarrow.csv as pacsv
+
+from edh_data.moralmachine.columns import COLUMNS
+from edh_io import InputError
+
+HEADER_LIMIT = 65_536
+"""The most bytes read to find the header line."""
+BLOCK_BYTES = 16 << 20
+"""pyarrow's block size: each block of rows is about this many bytes of CSV."""
+MEMBER = "SharedResponses.csv"
+"""The member of a .tar.gz read (the first whose name ends so)."""
+SUFFIXES = (".csv", ".csv.gz", ".tar.gz", ".tgz")
+SAMPLES = 5
+"""How many sample lines each class of problem keeps."""
+
+
+@dataclass
+class Malformed:
+    """Rows with the wrong number of fields, which the reader skipped (and counted)."""
+
+    count: int = 0
+    samples: list[str] = field(default_factory=list)
+
+    def __call__(self, row: Any) -> str:
+        self.count += 1
+        if len(self.samples) < SAMPLES:
+            self.samples.append(str(row.text)[:80])
+        return "skip"
+
+
+def kind_of(path: Path) -> str:
+    """'csv', 'gzip' or 'tar' by the name, or InputError."""
+    name = path.name.lower()
+    for suffix, kind in ((".tar.gz", "tar"), (".tgz", "tar"), (".csv.gz", "gzip"), (".csv", "csv")):
+        if name.endswith(suffix):
+            return kind
+    raise InputError(
+        [(path, 1, f"unknown export type '{path.name}'", f"a {', '.join(SUFFIXES)} file")]
+    )
+
+
+def _corrupt(path: Path, line: int, exc: BaseException) -> InputError:
+    return InputError(
+        [
+            (
+                path,
+                line,
+                f"the file ends or breaks inside its compressed stream ({type(exc).__name__}: "
+                f"{str(exc)[:80]})",
+                "a complete gzip or tar.gz file (download it again)",
+            )
+        ]
+    )
+
+
+def _member(path: Path, stack: ExitStack) -> IO[bytes]:
+    tar = stack.enter_context(tarfile.open(path, mode="r|gz"))
+    for info in tar:
+        if info.isfile() and info.name.endswith(MEMBER):
+            handle = tar.extractfile(info)
+            if handle is not None:
+                return handle
+    raise InputError([(path, 1, f"no {MEMBER} in the archive", f"a .tar.gz holding {MEMBER}")])
+
+
+def _header(path: Path, stream: IO[bytes]) -> None:
+    """Read and check the header line from ``stream`` (at most HEADER_LIMIT bytes)."""
+    head = b""
+    while b"\n" not in head and len(head) < HEADER_LIMIT:
+        chunk = stream.read(min(4096, HEADER_LIMIT - len(head)))
+        if not chunk:
+            break
+        head += chunk
+    if not head:
+        raise InputError([(path, 1, "the file is empty", "SharedResponses.csv's header line")])
+    if b"\n" not in head and len(head) >= HEADER_LIMIT:
+        raise InputError(
+            [
+                (
+                    path,
+                    1,
+                    f"no header line in the first {HEADER_LIMIT:,} bytes",
+                    "a Moral Machine export (SharedResponses.csv)",
+                )
+            ]
+        )
+    first = head.split(b"\n", 1)[0].rstrip(b"\r")
+    try:
+        names = tuple(c.strip().strip('"') for c in first.decode("utf-8-sig").split(","))
+    except UnicodeDecodeError:
+        names = ()
+    if names != COLUMNS:
+        got = f"{len(names)} columns" if names else "bytes that are not a CSV header"
+        wrong = next((i for i, (a, b) in enumerate(zip(names, COLUMNS)) if a != b), None)
+        if wrong is not None:
+            got += f", column {wrong + 1} '{names[wrong][:40]}' where '{COLUMNS[wrong]}' belongs"
+        raise InputError(
+            [
+                (
+                    path,
+                    1,
+                    f"not a Moral Machine export: the header has {got}",
+                    f"the 41 columns of SharedResponses.csv ({','.join(COLUMNS[:4])},...,Cat)",
+                )
+            ]
+        )
+
+
+def _reader(source: Any, skip: int, malformed: Malformed) -> pacsv.CSVStreamingReader:
+    return pacsv.open_csv(
+        source,
+        read_options=pacsv.ReadOptions(
+            skip_rows=skip, column_names=list(COLUMNS), block_size=BLOCK_BYTES
+        ),
+        parse_options=pacsv.ParseOptions(invalid_row_handler=malformed),
+        convert_options=pacsv.ConvertOptions(
+            column_types={c: pa.string() for c in COLUMNS}, strings_can_be_null=False
+        ),
+    )
+
+
+def stream_blocks(path: Path, malformed: Malformed) -> Iterator[tuple[int, pa.RecordBatch]]:
+    """Yield (line of the block's first row, the rows) from an export; InputError on a file that
+    is missing, not an export, or truncated. Lines count one per record, the header being line 1."""
+    kind = kind_of(path)
+    if not path.is_file():
+        raise InputError([(path, 1, "no such file", "a SharedResponses.csv export")])
+    line = 2
+    with ExitStack() as stack:
+        try:
+            if kind == "tar":
+                source: Any = _member(path, stack)
+                _header(path, source)
+                skip = 0
+            else:
+                with (gzip.open(path, "rb") if kind == "gzip" else path.open("rb")) as head:
+                    _header(path, head)
+                compression = "gzip" if kind == "gzip" else None
+                source = stack.enter_context(pa.input_stream(str(path), compression=compression))
+                skip = 1
+            reader = _reader(source, skip, malformed)
+            for batch in reader:
+                yield line, batch
+                line += batch.num_rows
+        except (EOFError, zlib.error, tarfile.TarError, gzip.BadGzipFile) as exc:
+            raise _corrupt(path, line, exc) from None
+        except (OSError, pa.ArrowInvalid) as exc:
+            text = str(exc).lower()
+            if kind != "csv" or "gzip" in text or "compress" in text or "zlib" in text:
+                raise _corrupt(path, line, exc) from None
+            raise InputError(
+                [(path, line, f"unreadable CSV ({str(exc)[:120]})", "SharedResponses.csv rows")]
+            ) from None
