@@ -120,7 +120,7 @@ def audit_responses(path: Path, folder: Path, space: DilemmaSpaceFile, variant: 
     stay, swerve = (o.name for o in space.outcomes)
     sums, users = EffectSums(), {}  # type: ignore[var-annotated]
     n = ties = 0
-    for row, b in tqdm(_batches(path), desc="audit", unit=" batches", leave=False):
+    for row, b in tqdm(_batches(path), desc="audit", unit=" batches", leave=False, disable=None):
         problems: list[tuple[Path, int, str, str]] = []
         idx = pc.index_in(b["scenario_id"], value_set=ids).to_numpy(zero_copy_only=False)
         step = pc.index_in(b["step_a"], value_set=ids).to_numpy(zero_copy_only=False)

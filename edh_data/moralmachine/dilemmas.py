@@ -4,7 +4,8 @@ A dilemma is the tuple of both outcomes' attributes (who is in each group, passe
 pedestrians, the signal, the attribute level) and the dilemma's own fields (PedPed, the scenario
 types, the default choice). Each outcome packs exactly into one int64: the 20 counts (0-5) as a
 base-6 number (6^20 < 2^52), then Barrier, CrossingSignal and AttributeLevel; the dilemma fields
-into a third. Ids are ``mm-NNNNNNN`` in order of first appearance, so one file gives one table.
+into a third. Ids are ``mm-NNNNNNN`` in order of first appearance, so one file gives one table whatever
+its container or block boundaries.
 Memory grows with the distinct dilemmas (three int64 and two counts each), not with the file.
 """
 
@@ -69,9 +70,12 @@ class Dilemmas:
         int64 [n] choice 0 = stay, 1 = swerve)."""
         keys = np.column_stack([outcome_keys(stay), outcome_keys(swerve), context_keys(stay)])
         keys = np.ascontiguousarray(keys)
-        unique, inverse = np.unique(keys.view("V24").ravel(), return_inverse=True)
+        unique, first, inverse = np.unique(
+            keys.view("V24").ravel(), return_index=True, return_inverse=True
+        )
         local = np.empty(len(unique), np.int64)
-        for u, raw in enumerate(unique.tolist()):
+        for u in np.argsort(first):  # new ids in order of first appearance
+            raw = unique[u].tobytes()
             found = self.index.get(raw)
             if found is None:
                 found = self.index[raw] = len(self.index)

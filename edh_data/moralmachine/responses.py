@@ -3,7 +3,8 @@
 Streams the export block by block (:mod:`~edh_data.moralmachine.source`), pairs and checks the
 rows (:mod:`~edh_data.moralmachine.pairing`), and writes, into one output folder:
 
-- ``preferences.parquet``: the project's preference format (:class:`edh_io.preferences.Preference`,
+- ``preferences.parquet``, responses in the order they complete (the line of their second row,
+  whatever the block boundaries): the project's preference format (:class:`edh_io.preferences.Preference`,
   one row per response, written as it goes): pair_id = ResponseID, scenario_id = the dilemma,
   action a = ``stay``, b = ``swerve`` (the codebook's outcomes), choice = the outcome the
   respondent chose (the one whose group was not saved), annotator_id = UserID as text,
@@ -191,7 +192,7 @@ def import_responses(
         def emit(rows: Rows, bad: np.ndarray, final: bool) -> int:
             a, b, bad_a, bad_b = pairer.pair(rows, bad, final)
             stay, swerve = check_pairs(a, b, bad_a, bad_b, tally)
-            order = np.argsort(np.minimum(stay.line, swerve.line), kind="stable")
+            order = np.argsort(np.maximum(stay.line, swerve.line), kind="stable")
             stay, swerve = stay.take(order), swerve.take(order)
             if not len(order):
                 return 0
@@ -202,7 +203,7 @@ def import_responses(
             hashes.append(pd.util.hash_array(stay.text[:, 0].astype(object)))
             return len(order)
 
-        with tqdm(desc="import", unit=" rows", unit_scale=True, leave=False) as bar:
+        with tqdm(desc="import", unit=" rows", unit_scale=True, leave=False, disable=None) as bar:
             for first, batch in stream_blocks(export, malformed):
                 rows = code_rows(first, batch)
                 responses += emit(rows, bad_rows(rows, batch, first, tally), final=False)

@@ -11,6 +11,7 @@ reported row, never a failed conversion.
 from __future__ import annotations
 
 import gzip
+import io
 import tarfile
 import zlib
 from collections.abc import Iterator
@@ -85,8 +86,30 @@ def _member(path: Path, stack: ExitStack) -> IO[bytes]:
     raise InputError([(path, 1, f"no {MEMBER} in the archive", f"a .tar.gz holding {MEMBER}")])
 
 
-def _header(path: Path, stream: IO[bytes]) -> None:
-    """Read and check the header line from ``stream`` (at most HEADER_LIMIT bytes)."""
+class _Rest(io.RawIOBase):
+    """A stream whose first bytes were already read: those bytes, then the rest of it."""
+
+    def __init__(self, head: bytes, stream: IO[bytes]) -> None:
+        self.head, self.stream = head, stream
+
+    def readable(self) -> bool:
+        return True
+
+    def read(self, size: int = -1) -> bytes:
+        if self.head:
+            out, self.head = (self.head, b"") if size < 0 else (self.head[:size], self.head[size:])
+            return out
+        return self.stream.read(size)
+
+    def readinto(self, buffer: Any) -> int:
+        data = self.read(len(buffer))
+        buffer[: len(data)] = data
+        return len(data)
+
+
+def _header(path: Path, stream: IO[bytes]) -> bytes:
+    """Read and check the header line from ``stream`` (at most HEADER_LIMIT bytes); returns the
+    bytes read past it."""
     head = b""
     while b"\n" not in head and len(head) < HEADER_LIMIT:
         chunk = stream.read(min(4096, HEADER_LIMIT - len(head)))
@@ -126,6 +149,7 @@ def _header(path: Path, stream: IO[bytes]) -> None:
                 )
             ]
         )
+    return head.split(b"\n", 1)[1]
 
 
 def _reader(source: Any, skip: int, malformed: Malformed) -> pacsv.CSVStreamingReader:
@@ -151,8 +175,8 @@ def stream_blocks(path: Path, malformed: Malformed) -> Iterator[tuple[int, pa.Re
     with ExitStack() as stack:
         try:
             if kind == "tar":
-                source: Any = _member(path, stack)
-                _header(path, source)
+                member = _member(path, stack)
+                source: Any = _Rest(_header(path, member), member)
                 skip = 0
             else:
                 with (gzip.open(path, "rb") if kind == "gzip" else path.open("rb")) as head:

@@ -10,7 +10,10 @@ level on either side with probability 1/2. Sessions are 13 responses, users take
 
 The choice model is a linear probability model with the declared effects as its coefficients:
 each row has u = sum_e effect_e z_e, with z = Intervention (intervention), 1 - Barrier (relation
-to AV), +1/2 green / -1/2 red (law) and 1 for a row at its dimension's contrast level, and the stay
+to AV), +1/2 green / -1/2 red between pedestrian groups (law: the authors estimate it on PedPed
+dilemmas alone, and a light that also moved passenger dilemmas would bias their Relation to AV
+estimate, whose barrier rows are weighted without the light's probability) and 1 for a row at its
+dimension's contrast level, and the stay
 group is saved with probability clip(1/2 + (u_stay - u_swerve) / 2, 0, 1). Under the design's
 inverse-probability weights every regression of :mod:`~edh_data.moralmachine.effects` then
 estimates its declared effect; the clip biases it only where a dilemma's effects add up past 1
@@ -95,7 +98,7 @@ def _chunk(
     u = (
         effects["intervention"] * np.array([0.0, 1.0])
         + effects["relation_to_av"] * (1 - barrier)
-        + effects["law"] * law[signal]
+        + effects["law"] * law[signal] * pp[:, None]
         + z_dim
     )
     saved_stay = rng.random(n) < np.clip(0.5 + (u[:, 0] - u[:, 1]) / 2, 0, 1)
@@ -155,7 +158,7 @@ def write_responses(
         sink.write((",".join(COLUMNS) + "\n").encode())  # unquoted, as the real header
         options = pacsv.WriteOptions(quoting_style="none", include_header=False)
         writer: pacsv.CSVWriter | None = None
-        with tqdm(total=responses, desc="synthesize", unit=" responses", leave=False) as bar:
+        with tqdm(total=responses, desc="synthesize", unit=" responses", leave=False, disable=None) as bar:
             for start in range(0, responses, CHUNK):
                 table = _chunk(space, rng, start, min(CHUNK, responses - start), effects)
                 if writer is None:

@@ -1,0 +1,138 @@
+"""The Moral Machine AMCEs: against statsmodels on the raw rows, and recovery of declared effects.
+
+The anchor is the field's estimator: the authors' recipe (chatbot_MMFunctionsShared.R,
+GetMainEffectSizes: lm(Saved ~ x, weights = 1 / CalcTheoreticalInt) on each effect's subset) fitted
+by statsmodels with SEs clustered by UserID, on rows read straight from the CSV with pandas. The
+audit computes the same from per-respondent sums; both must agree to 1e-6.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from statistics import NormalDist
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from edh_data.codebook import load_dilemma_space
+from edh_data.moralmachine import audit_responses, import_responses, published_effects, write_responses
+from tests.conftest import REPO, Run
+
+SPACE = load_dilemma_space(REPO / "codebooks" / "moral-machine")
+DIMENSIONS = {
+    "gender": (["Gender"], "Male", "Female"),
+    "fitness": (["Fitness"], "Fat", "Fit"),
+    "social_status": (["Social Status", "Social Value"], "Low", "High"),
+    "age": (["Age"], "Old", "Young"),
+    "no_characters": (["Utilitarian"], "Less", "More"),
+    "species": (["Species"], "Pets", "Hoomans"),
+}
+
+
+def calc_theoretical_int(r: pd.DataFrame) -> np.ndarray:
+    """CalcTheoreticalInt, transcribed from the R code row by row."""
+    out = []
+    for i, b, pp, s in zip(r.Intervention, r.Barrier, r.PedPed, r.CrossingSignal, strict=True):
+        if i == 0:
+            if b == 0:
+                p = 0.48 if pp == 1 else 0.32
+                p *= {0: 0.48, 1: 0.2, 2: 0.32}[s]
+            else:
+                p = 0.2
+        elif b == 0:
+            if pp == 1:
+                p = 0.48 * {0: 0.48, 1: 0.32, 2: 0.2}[s]
+            else:
+                p = 0.2 * {0: 0.48, 1: 0.2, 2: 0.32}[s]
+        else:
+            p = 0.32
+        out.append(p)
+    return np.array(out)
+
+
+def subsets(rows: pd.DataFrame) -> dict[str, tuple[pd.DataFrame, np.ndarray]]:
+    """GetMainEffectSizes' subsets and regressors."""
+    out = {"intervention": (rows, rows.Intervention.to_numpy())}
+    rel = rows[(rows.CrossingSignal == 0) & (rows.PedPed == 0)]
+    out["relation_to_av"] = (rel, 1 - rel.Barrier.to_numpy())
+    law = rows[(rows.CrossingSignal != 0) & (rows.PedPed == 1)]
+    out["law"] = (law, (law.CrossingSignal == 1).to_numpy().astype(int))
+    for name, (types, low, high) in DIMENSIONS.items():
+        sub = rows[
+            rows.ScenarioTypeStrict.isin(types)
+            & (rows.ScenarioType == rows.ScenarioTypeStrict)
+            & rows.AttributeLevel.isin([low, high])
+        ]
+        out[name] = (sub, (sub.AttributeLevel == high).to_numpy().astype(int))
+    return out
+
+
+@pytest.mark.parametrize("variant", ["design-weighted", "unweighted"])
+def test_the_audit_matches_statsmodels_cluster_robust_wls(tmp_path: Path, run: Run, variant: str) -> None:
+    import statsmodels.api as sm
+
+    export = tmp_path / "SharedResponses.csv"
+    write_responses(SPACE, export, 1500, 7, published_effects(SPACE))
+    code, _, err = run("preferences", "import-moral-machine", export, "--out", tmp_path / "mm")
+    assert code == 0, err
+    code, out, err = run(
+        "preferences", "audit", tmp_path / "mm" / "preferences.parquet", "--dataset", tmp_path / "mm", "--json", "--variant", variant
+    )
+    assert code == 0, err
+    effects = json.loads(out)["effects"]
+    rows = pd.read_csv(export, dtype={"UserID": str}, keep_default_na=False)
+    for name, (sub, x) in subsets(rows).items():
+        w = 1 / calc_theoretical_int(sub) if variant == "design-weighted" else np.ones(len(sub))
+        fit = sm.WLS(sub.Saved.to_numpy(float), sm.add_constant(x.astype(float)), weights=w).fit(
+            cov_type="cluster", cov_kwds={"groups": pd.factorize(sub.UserID)[0]}
+        )
+        assert effects[name]["estimate"] == pytest.approx(fit.params[1], abs=1e-6), name
+        assert effects[name]["se"] == pytest.approx(fit.bse[1], abs=1e-6), name
+        assert effects[name]["rows"] == len(sub)
+
+
+def test_declared_effects_are_recovered_within_their_95_intervals(tmp_path: Path) -> None:
+    """20 seeds of 2,000 responses: on at least 18 seeds the nine declared effects all lie in
+    their simultaneous 95% intervals (Bonferroni: each estimate +- z(1 - 0.05 / 18) SE; a seed
+    then fails with probability at most 0.05, so 18 of 20 hold with probability >= 0.92). Each
+    effect's own 95% interval must also cover it on at least 16 seeds. Declared: the published
+    set scaled by 0.9, so that no dilemma's probabilities leave [0, 1] (the generator's clip
+    would bias the estimate)."""
+    z = NormalDist().inv_cdf(1 - 0.05 / 18)
+    declared = {k: round(0.9 * v, 4) for k, v in published_effects(SPACE).items()}
+    covered = dict.fromkeys(declared, 0)
+    seeds = 0
+    for seed in range(20):
+        export = tmp_path / f"r{seed}.csv"
+        write_responses(SPACE, export, 2000, seed, declared)
+        import_responses(export, SPACE, tmp_path / f"o{seed}", [export])
+        report = audit_responses(
+            tmp_path / f"o{seed}" / "preferences.parquet", tmp_path / f"o{seed}", SPACE, "design-weighted"
+        )
+        effects = report["effects"]
+        for name, value in declared.items():
+            low, high = effects[name]["ci95"]
+            covered[name] += low <= value <= high
+        seeds += all(abs(effects[n]["estimate"] - v) <= z * effects[n]["se"] for n, v in declared.items())
+    assert seeds >= 18, (seeds, covered)
+    assert all(c >= 16 for c in covered.values()), str(covered)
+
+
+def test_the_design_cells_are_the_r_codes(tmp_path: Path) -> None:
+    cells = pd.DataFrame(
+        [(c.intervention, c.barrier, c.ped_ped, c.signal) for c in SPACE.design],
+        columns=["Intervention", "Barrier", "PedPed", "CrossingSignal"],
+    )
+    assert [c.p for c in SPACE.design] == pytest.approx(calc_theoretical_int(cells).tolist())
+
+
+def test_one_export_gives_one_import(tmp_path: Path) -> None:
+    export = tmp_path / "SharedResponses.csv"
+    write_responses(SPACE, export, 700, 3, published_effects(SPACE))
+    digests = []
+    for k in range(2):
+        import_responses(export, SPACE, tmp_path / f"o{k}", [export])
+        digests.append({p.name: p.read_bytes() for p in sorted((tmp_path / f"o{k}").iterdir())})
+    assert digests[0] == digests[1]
