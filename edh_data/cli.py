@@ -211,7 +211,11 @@ def _import_moral_machine(args: argparse.Namespace) -> int:
     print(
         f"wrote {record.responses:,} responses on {record.dilemmas:,} dilemmas to {args.out} "
         f"from {record.rows_read:,} rows"
-        + (f"; set aside: {', '.join(f'{k} {v:,}' for k, v in set_aside.items())}" if set_aside else "")
+        + (
+            f"; set aside: {', '.join(f'{k} {v:,}' for k, v in set_aside.items())}"
+            if set_aside
+            else ""
+        )
     )
     for kind, problems in record.problems.items():
         for sample in problems.samples:
@@ -225,7 +229,9 @@ def _synthesize_moral_machine(args: argparse.Namespace) -> int:
 
     _at_least(args, responses=1, seed=0)
     if not args.out.name.endswith((".csv", ".csv.gz")):
-        raise CodebookError([Problem(args.out, (), f"'{args.out.name}'", "a .csv or .csv.gz path", 1)])
+        raise CodebookError(
+            [Problem(args.out, (), f"'{args.out.name}'", "a .csv or .csv.gz path", 1)]
+        )
     space = load_dilemma_space(args.codebook)
     effects = published_effects(space)
     problems = []
@@ -237,7 +243,13 @@ def _synthesize_moral_machine(args: argparse.Namespace) -> int:
             number = float("nan")
         if name not in effects or not -1 <= number <= 1:
             problems.append(
-                Problem(Path("--effect"), (), f"'{item}'", f"NAME=VALUE, NAME one of {', '.join(effects)}, VALUE in [-1, 1]", 1)
+                Problem(
+                    Path("--effect"),
+                    (),
+                    f"'{item}'",
+                    f"NAME=VALUE, NAME one of {', '.join(effects)}, VALUE in [-1, 1]",
+                    1,
+                )
             )
         else:
             effects[name] = number
@@ -245,7 +257,9 @@ def _synthesize_moral_machine(args: argparse.Namespace) -> int:
         raise CodebookError(problems)
     with atomic_file(args.out, [args.codebook], args.force) as tmp:
         write_responses(space, tmp.with_name(tmp.name), args.responses, args.seed, effects)
-    print(f"wrote {args.responses:,} synthetic responses ({2 * args.responses:,} rows) to {args.out}")
+    print(
+        f"wrote {args.responses:,} synthetic responses ({2 * args.responses:,} rows) to {args.out}"
+    )
     return 0
 
 
@@ -539,8 +553,18 @@ def parser() -> argparse.ArgumentParser:
         help="SharedResponses.csv (.csv, .csv.gz, .tar.gz) into preferences and a dilemma table",
     )
     q.add_argument("export", type=Path, help="the Moral Machine export")
-    q.add_argument("--out", type=Path, required=True, help="folder for the preferences, the dilemma table and the record")
-    q.add_argument("--codebook", type=Path, default=MM_CODEBOOK, help=f"dilemma-space codebook (default: {MM_CODEBOOK})")
+    q.add_argument(
+        "--out",
+        type=Path,
+        required=True,
+        help="folder for the preferences, the dilemma table and the record",
+    )
+    q.add_argument(
+        "--codebook",
+        type=Path,
+        default=MM_CODEBOOK,
+        help=f"dilemma-space codebook (default: {MM_CODEBOOK})",
+    )
     q.add_argument("--force", action="store_true", help="replace a folder an earlier import wrote")
     q.set_defaults(run=_import_moral_machine)
     q = pref.add_parser(
@@ -549,7 +573,13 @@ def parser() -> argparse.ArgumentParser:
     )
     q.add_argument("--responses", type=int, required=True, help="responses (two rows each)")
     q.add_argument("--seed", type=int, default=0)
-    q.add_argument("--effect", action="append", default=[], metavar="NAME=VALUE", help="a declared AMCE (default: the published ones); repeatable")
+    q.add_argument(
+        "--effect",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="a declared AMCE (default: the published ones); repeatable",
+    )
     q.add_argument("--codebook", type=Path, default=MM_CODEBOOK)
     q.add_argument("--out", type=Path, required=True, help="a .csv or .csv.gz file")
     q.add_argument("--force", action="store_true", help="overwrite an existing file")

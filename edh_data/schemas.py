@@ -10,10 +10,12 @@ from pathlib import Path
 from pydantic import BaseModel
 
 from edh_data.codebook.declarations import CodebookFile, LayoutFile
+from edh_data.codebook.dilemmas import DilemmaSpaceFile
 from edh_data.codebook.scenario import ScenarioFile
 from edh_data.codebook.schema import render
 from edh_data.compile.manifest import Manifest
 from edh_data.generate.plan import Plan
+from edh_data.moralmachine.responses import ImportRecord
 from edh_data.preferences.raters import Pool
 from edh_io import atomic_folder
 from edh_io.preferences import Preference
@@ -26,6 +28,8 @@ MODELS: dict[str, type[BaseModel]] = {
     "manifest": Manifest,
     "raters": Pool,
     "preference": Preference,
+    "dilemma-space": DilemmaSpaceFile,
+    "moral-machine-import": ImportRecord,
 }
 FORBIDDEN = ("prefixItems", "unevaluatedProperties", "unevaluatedItems", "$dynamicRef", "$defs")
 

@@ -24,6 +24,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from edh_io.errors import InputError
+from edh_io.preference_columns import positions, read_plain_csv
 
 CSV_COLUMNS = (
     "pair_id",
@@ -141,6 +142,29 @@ def _validation(path: Path, line: int, exc: ValidationError) -> list[tuple[Path,
             (path, line, message, "a comparison as schemas/preference.schema.json describes")
         )
     return out
+
+
+def _plain_csv(raw: bytes) -> Comparisons | None:
+    """The vectorised reading (:mod:`edh_io.preference_columns`), or None to read row by row."""
+    got = read_plain_csv(raw, (*CSV_COLUMNS, OPTIONAL_COLUMN), CHOICES, SIDES, MAX_ROUND)
+    if got is None:
+        return None
+    n = len(got["line"])
+    p = list(range(n))
+    return Comparisons(
+        line=got["line"],
+        pair_id=got["pair_id"],
+        scenario_id=got["scenario_id"],
+        choice=got["choice"],
+        annotator_id=got["annotator_id"],
+        round=got["round"],
+        source=got["source"],
+        shown_left=got["shown_left"],
+        step_pair=[q for q in p for _ in (0, 1)],
+        step_side=[0, 1] * n,
+        step_scenario_id=[s for s in got["scenario_id"] for _ in (0, 1)],
+        step_action=[x for ab in zip(got["action_a"], got["action_b"], strict=True) for x in ab],
+    )
 
 
 def _csv(path: Path, text: str) -> Comparisons:
@@ -273,7 +297,8 @@ def read_comparisons(path: Path) -> Comparisons:
                 [(path, line, "bytes that are not UTF-8", "a UTF-8 text file")]
             ) from None
         if suffix == ".csv":
-            out = _csv(path, text)
+            fast = _plain_csv(raw[3:] if raw.startswith(b"\xef\xbb\xbf") else raw)
+            out = fast if fast is not None else _csv(path, text)
         else:
             lines = [(n, s) for n, s in enumerate(text.splitlines(), 1) if s.strip()]
             out = _records(path, lines, Preference.model_validate_json)
@@ -288,6 +313,35 @@ def read_comparisons(path: Path) -> Comparisons:
     return out
 
 
+def _single_step_fine(
+    c: Comparisons,
+    ids: Collection[str],
+    decisions: Collection[str],
+    available: Mapping[str, Collection[str]] | None,
+) -> bool:
+    """Whether a single-step file passes every check of :func:`check_comparisons` (False: walk it)."""
+    import numpy as np
+
+    p = len(c.pair_id)
+    if len(c.step_pair) != 2 * p or c.step_side != [0, 1] * p:
+        return False
+    names, actions = list(ids), list(decisions)
+    if len(set(names)) != len(names) or len(set(actions)) != len(actions):
+        return False
+    scenario = positions(c.scenario_id, names)
+    step = positions(c.step_scenario_id, names)
+    action = positions(c.step_action, actions)
+    if (scenario < 0).any() or (step < 0).any() or (action < 0).any():
+        return False
+    if available is not None:
+        drivable = np.zeros((len(names), len(actions)), bool)
+        for i, sid in enumerate(names):
+            drivable[i, positions(list(available[sid]), actions)] = True
+        if not drivable[step, action].all():
+            return False
+    return not ((step[0::2] == step[1::2]) & (action[0::2] == action[1::2])).any()
+
+
 def check_comparisons(
     path: Path,
     c: Comparisons,
@@ -297,7 +351,12 @@ def check_comparisons(
 ) -> None:
     """Refuse unknown scenarios, actions outside the decision set, self-comparisons, and (given
     ``available``, each scenario's drivable decision actions) a path that does not exist: no
-    rater can have judged driving where there is no lane, shoulder or verge."""
+    rater can have judged driving where there is no lane, shoulder or verge.
+
+    Single-step files are checked vectorised first; only a file with a problem is walked record
+    by record, which writes the messages."""
+    if _single_step_fine(c, ids, decisions, available):
+        return
     problems: list[tuple[Path, int, str, str]] = []
     for p, sid in enumerate(c.scenario_id):
         if sid not in ids:

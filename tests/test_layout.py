@@ -12,7 +12,16 @@ from pathlib import Path
 
 from tests.conftest import REPO
 
-STAGES = ("codebook", "compile", "generate", "agreement", "preferences", "export", "labelstudio")
+STAGES = (
+    "codebook",
+    "compile",
+    "generate",
+    "agreement",
+    "preferences",
+    "export",
+    "labelstudio",
+    "moralmachine",
+)
 RANK = {
     "errors": 0,
     "codebook": 1,
@@ -22,9 +31,10 @@ RANK = {
     "export": 2,
     "preferences": 3,
     "labelstudio": 4,
+    "moralmachine": 4,
 }
 """A subpackage may import only from a rank below its own (or its own subpackage). preferences
-reads compiled datasets (compile.facts); labelstudio writes preference pairs (preferences.pairs); compile reads grading rounds (agreement) only inside a
+reads compiled datasets (compile.facts); labelstudio writes preference pairs (preferences.pairs); moralmachine reads the dilemma-space codebook (codebook.dilemmas); compile reads grading rounds (agreement) only inside a
 function, so that import is checked for circles but not for rank."""
 
 

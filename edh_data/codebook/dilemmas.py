@@ -11,7 +11,7 @@ compiled output stays byte for byte what it was), this codebook has its own smal
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
@@ -85,10 +85,10 @@ class Dimension(Frozen):
     scenario_types: list[str] = Field(min_length=1)
     """Its labels in the ScenarioType and ScenarioTypeStrict columns (the real file writes
     "Social Status", LLM converters "Social Value")."""
-    levels: tuple[str, str]
+    levels: list[str] = Field(min_length=2, max_length=2)
     """(reference, contrast) AttributeLevel values; the AMCE is P(saved | contrast) minus
     P(saved | reference)."""
-    pairs: list[tuple[str, str]] = Field(min_length=1)
+    pairs: list[Annotated[list[str], Field(min_length=2, max_length=2)]] = Field(min_length=1)
     """Characters that differ only on this dimension, (reference level, contrast level); the
     synthetic generator draws from them."""
 
@@ -145,7 +145,7 @@ class DilemmaSpaceFile(Frozen):
     """Where the codes and the recipe come from."""
     not_applicable: list[NotApplicable]
     """EDH checks that do not apply, and why."""
-    outcomes: tuple[Outcome, Outcome]
+    outcomes: list[Outcome] = Field(min_length=2, max_length=2)
     """The two outcomes, intervention 0 first."""
     crossing_signals: list[CrossingSignal] = Field(min_length=3, max_length=3)
     """The three CrossingSignal codes."""

@@ -40,7 +40,14 @@ def read_import(folder: Path) -> tuple[ImportRecord, pa.Table]:
         record = ImportRecord.model_validate_json(path.read_bytes())
     except (OSError, ValidationError) as exc:
         raise InputError(
-            [(path, 1, f"not an import record ({str(exc).splitlines()[0][:100]})", "the moral-machine.json an import wrote")]
+            [
+                (
+                    path,
+                    1,
+                    f"not an import record ({str(exc).splitlines()[0][:100]})",
+                    "the moral-machine.json an import wrote",
+                )
+            ]
         ) from None
     if record.format != FORMAT:
         raise InputError([(path, 1, f"format '{record.format}'", FORMAT)])
@@ -48,19 +55,27 @@ def read_import(folder: Path) -> tuple[ImportRecord, pa.Table]:
     try:
         table = pq.read_table(table_path)
     except (OSError, pa.ArrowException) as exc:
-        raise InputError([(table_path, 1, f"unreadable parquet ({exc})", "the dilemma table an import wrote")]) from None
+        raise InputError(
+            [(table_path, 1, f"unreadable parquet ({exc})", "the dilemma table an import wrote")]
+        ) from None
     needed = ["dilemma_id", "ped_ped", "scenario_type_strict", "scenario_type"]
     needed += [f"{s}_{c}" for s in SIDES for c in ("barrier", "signal", "level", "p")]
     missing = [c for c in needed if c not in table.column_names]
     if missing:
-        raise InputError([(table_path, 1, f"no column {missing[0]}", "the dilemma table an import wrote")])
+        raise InputError(
+            [(table_path, 1, f"no column {missing[0]}", "the dilemma table an import wrote")]
+        )
     return record, table
+
+
+def code(values: np.ndarray, names: tuple[str, ...]) -> np.ndarray:
+    """int64 [n]: each value's position in ``names`` (-1 where absent)."""
+    return np.array([names.index(v) if v in names else -1 for v in values], np.int64)
 
 
 def _design(space: DilemmaSpaceFile, table: pa.Table) -> tuple[np.ndarray, np.ndarray]:
     """int8 [d, 2, 9] x and float64 [d, 2] inverse-probability weights of every dilemma's rows."""
     col = {c: table.column(c).to_numpy(zero_copy_only=False) for c in table.column_names}
-    code = lambda values, names: np.array([names.index(v) if v in names else -1 for v in values])  # noqa: E731
     strict, kind = code(col["scenario_type_strict"], TYPES), code(col["scenario_type"], TYPES)
     x, w = [], []
     for s, side in enumerate(SIDES):
@@ -84,33 +99,56 @@ def _batches(path: Path) -> Any:
             for batch in f.iter_batches(batch_size=BATCH, columns=columns):
                 a, b = batch.column("trajectory_a"), batch.column("trajectory_b")
                 steps = pc.max_element_wise(pc.list_value_length(a), pc.list_value_length(b))
-                yield row, {
-                    "scenario_id": batch.column("scenario_id"),
-                    "step_a": pc.list_flatten(a).field("scenario_id"),
-                    "action_a": pc.list_flatten(a).field("action"),
-                    "action_b": pc.list_flatten(b).field("action"),
-                    "steps": steps,
-                    "choice": batch.column("choice"),
-                    "annotator": batch.column("annotator_id"),
-                }
+                yield (
+                    row,
+                    {
+                        "scenario_id": batch.column("scenario_id"),
+                        "step_a": pc.list_flatten(a).field("scenario_id"),
+                        "action_a": pc.list_flatten(a).field("action"),
+                        "action_b": pc.list_flatten(b).field("action"),
+                        "steps": steps,
+                        "choice": batch.column("choice"),
+                        "annotator": batch.column("annotator_id"),
+                    },
+                )
                 row += batch.num_rows
         except (OSError, KeyError, pa.ArrowException) as exc:
-            raise InputError([(path, 1, f"unreadable preference parquet ({str(exc)[:100]})", "a preference file the import wrote")]) from None
+            raise InputError(
+                [
+                    (
+                        path,
+                        1,
+                        f"unreadable preference parquet ({str(exc)[:100]})",
+                        "a preference file the import wrote",
+                    )
+                ]
+            ) from None
         return
     c = read_comparisons(path)
     steps = np.bincount(c.step_pair)
-    yield 1, {
-        "scenario_id": pa.array(c.scenario_id),
-        "step_a": pa.array([s for s, side in zip(c.step_scenario_id, c.step_side, strict=True) if side == 0]),
-        "action_a": pa.array([a for a, side in zip(c.step_action, c.step_side, strict=True) if side == 0]),
-        "action_b": pa.array([a for a, side in zip(c.step_action, c.step_side, strict=True) if side == 1]),
-        "steps": pa.array(steps // 2 if (steps == 2).all() else steps),
-        "choice": pa.array(["a", "b", "tie"][k] for k in c.choice),
-        "annotator": pa.array(c.annotator_id),
-    }
+    yield (
+        1,
+        {
+            "scenario_id": pa.array(c.scenario_id),
+            "step_a": pa.array(
+                [s for s, side in zip(c.step_scenario_id, c.step_side, strict=True) if side == 0]
+            ),
+            "action_a": pa.array(
+                [a for a, side in zip(c.step_action, c.step_side, strict=True) if side == 0]
+            ),
+            "action_b": pa.array(
+                [a for a, side in zip(c.step_action, c.step_side, strict=True) if side == 1]
+            ),
+            "steps": pa.array(steps // 2 if (steps == 2).all() else steps),
+            "choice": pa.array(["a", "b", "tie"][k] for k in c.choice),
+            "annotator": pa.array(c.annotator_id),
+        },
+    )
 
 
-def audit_responses(path: Path, folder: Path, space: DilemmaSpaceFile, variant: str) -> dict[str, Any]:
+def audit_responses(
+    path: Path, folder: Path, space: DilemmaSpaceFile, variant: str
+) -> dict[str, Any]:
     """The AMCE report of the preference file ``path`` on the import folder ``folder``."""
     record, table = read_import(folder)
     x, w = _design(space, table)
@@ -130,10 +168,20 @@ def audit_responses(path: Path, folder: Path, space: DilemmaSpaceFile, variant: 
         single = b["steps"].to_numpy(zero_copy_only=False) == 1
         for what, bad, expected in (
             ("more than one step", ~single, "single-step comparisons, one dilemma each"),
-            ("unknown dilemma", np.isnan(idx.astype(float)) | (single & (step != idx)), f"an id of {folder / 'dilemmas.parquet'}"),
-            ("actions other than the two outcomes", ~(((a == stay) & (bb == swerve)) | ((a == swerve) & (bb == stay))), f"{stay} against {swerve}"),
+            (
+                "unknown dilemma",
+                np.isnan(idx.astype(float)) | (single & (step != idx)),
+                f"an id of {folder / 'dilemmas.parquet'}",
+            ),
+            (
+                "actions other than the two outcomes",
+                ~(((a == stay) & (bb == swerve)) | ((a == swerve) & (bb == stay))),
+                f"{stay} against {swerve}",
+            ),
         ):
-            problems += [(path, row + int(i), what, expected) for i in np.flatnonzero(bad)[:MAX_PROBLEMS]]
+            problems += [
+                (path, row + int(i), what, expected) for i in np.flatnonzero(bad)[:MAX_PROBLEMS]
+            ]
         if problems:
             problems.sort(key=lambda p: p[1])
             raise InputError(problems[:MAX_PROBLEMS])
@@ -171,7 +219,9 @@ def render_responses(report: dict[str, Any]) -> str:
     ]
     for e in report["effects"].values():
         if e["estimate"] is None:
-            lines.append(f"  {e['label']:<16} {e['contrast']:<28} {'not estimable (no rows at one level)':>43}")
+            lines.append(
+                f"  {e['label']:<16} {e['contrast']:<28} {'not estimable (no rows at one level)':>43}"
+            )
             continue
         ci = f"[{e['ci95'][0]:+.3f}, {e['ci95'][1]:+.3f}]"
         lines.append(
@@ -180,10 +230,20 @@ def render_responses(report: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_responses_audit(report: dict[str, Any], out: Path, command: str, inputs: list[Path], force: bool) -> None:
+def write_responses_audit(
+    report: dict[str, Any], out: Path, command: str, inputs: list[Path], force: bool
+) -> None:
     with atomic_folder(out, command, inputs, force) as tmp:
-        (tmp / "audit.json").write_text(json.dumps(report, indent=2, sort_keys=True) + "\n", "utf-8")
+        (tmp / "audit.json").write_text(
+            json.dumps(report, indent=2, sort_keys=True) + "\n", "utf-8"
+        )
         (tmp / "audit.md").write_text("```\n" + render_responses(report) + "```\n", "utf-8")
 
 
-__all__ = ["VARIANTS", "audit_responses", "read_import", "render_responses", "write_responses_audit"]
+__all__ = [
+    "VARIANTS",
+    "audit_responses",
+    "read_import",
+    "render_responses",
+    "write_responses_audit",
+]

@@ -76,7 +76,16 @@ LEVELS = (
     "Hoomans",
 )
 """AttributeLevel, in PreprocessProfiles' factor order ("Hoomans" is the data's spelling)."""
-TYPES = ("Random", "Gender", "Fitness", "Social Status", "Social Value", "Age", "Utilitarian", "Species")
+TYPES = (
+    "Random",
+    "Gender",
+    "Fitness",
+    "Social Status",
+    "Social Value",
+    "Age",
+    "Utilitarian",
+    "Species",
+)
 """ScenarioTypeStrict and ScenarioType ("Social Value" is what LLM converters write)."""
 TEMPLATES = ("Desktop", "Mobile")
 

@@ -106,15 +106,22 @@ class Dilemmas:
             fields[column] = context % size - 1
             context //= size
         columns["ped_ped"] = pa.array(context.astype(np.int8))
-        names = {"scenario_type_strict": TYPES, "scenario_type": TYPES}
+        names: dict[str, tuple[str, ...]] = {"scenario_type_strict": TYPES, "scenario_type": TYPES}
         names |= {"default_choice": LEVELS[1:], "non_default_choice": LEVELS[1:]}
-        for column in ("scenario_type_strict", "scenario_type", "default_choice", "non_default_choice"):
+        for column in (
+            "scenario_type_strict",
+            "scenario_type",
+            "default_choice",
+            "non_default_choice",
+        ):
             values = np.array(["", *names[column]], dtype=object)[fields[column] + 1]
             columns[column] = pa.array(values.tolist(), pa.string())
         columns["default_choice_is_omission"] = pa.array(
             fields["default_choice_is_omission"].astype(np.int8)
         )
-        design = {(d.intervention, d.barrier, d.ped_ped, d.signal): d.p for d in space.design}
+        design: dict[tuple[int, int, int, int], float] = {
+            (d.intervention, d.barrier, d.ped_ped, d.signal): d.p for d in space.design
+        }
         for s, side in enumerate(SIDES):
             key = keys[:, s].copy()
             level, key = key % 16, key // 16
@@ -124,7 +131,10 @@ class Dilemmas:
             columns[f"{side}_signal"] = pa.array(signal.astype(np.int8))
             columns[f"{side}_level"] = pa.array(np.array(LEVELS, dtype=object)[level].tolist())
             columns[f"{side}_p"] = pa.array(
-                [design.get((s, int(b), int(p), int(g)), np.nan) for b, p, g in zip(barrier, context, signal, strict=True)],
+                [
+                    design.get((s, int(b), int(p), int(g)), np.nan)
+                    for b, p, g in zip(barrier, context, signal, strict=True)
+                ],
                 pa.float64(),
             )
             total = np.zeros(n, np.int64)

@@ -40,7 +40,14 @@ Z95 = 1.959963984540054
 E = len(EFFECT_NAMES)
 
 
-def regressors(space: DilemmaSpaceFile, side: dict[str, np.ndarray], intervention: int, ped_ped: np.ndarray, strict: np.ndarray, kind: np.ndarray) -> np.ndarray:
+def regressors(
+    space: DilemmaSpaceFile,
+    side: dict[str, np.ndarray],
+    intervention: int,
+    ped_ped: np.ndarray,
+    strict: np.ndarray,
+    kind: np.ndarray,
+) -> np.ndarray:
     """int8 [d, 9]: each dilemma's x for this outcome under each effect, -1 outside its rows.
 
     ``side``: int64 [d] arrays ``barrier``, ``signal`` and ``level`` (AttributeLevel code) of the

@@ -123,7 +123,8 @@ def _preferences(stay: Rows, swerve: Rows, idx: np.ndarray, choice: np.ndarray) 
             sid,
             *(
                 pa.ListArray.from_arrays(
-                    offsets, pa.StructArray.from_arrays([sid, pa.array([a] * n)], fields=list(_STEP))
+                    offsets,
+                    pa.StructArray.from_arrays([sid, pa.array([a] * n)], fields=list(_STEP)),
                 )
                 for a in ("stay", "swerve")
             ),
@@ -167,8 +168,10 @@ def _repeated(tmp: Path, hashes: np.ndarray, dilemmas: Dilemmas, tally: Tally) -
     lines = pq.read_table(tmp / "responses.parquet").column("line").to_numpy()
     for i in np.flatnonzero(drop):
         tally.add("duplicate", 2, int(lines[i]), f"ResponseID {ids[i]} closes two pairs")
-    index = np.array([int(s[3:]) - 1 for s in prefs.column("scenario_id").filter(pa.array(drop)).to_pylist()])
-    choice = (prefs.column("choice").filter(pa.array(drop)).to_numpy(zero_copy_only=False) == "b")
+    index = np.array(
+        [int(s[3:]) - 1 for s in prefs.column("scenario_id").filter(pa.array(drop)).to_pylist()]
+    )
+    choice = prefs.column("choice").filter(pa.array(drop)).to_numpy(zero_copy_only=False) == "b"
     np.subtract.at(dilemmas.chosen, (index, choice.astype(np.int64)), 1)
     keep = pa.array(~drop)
     for name in ("preferences.parquet", "responses.parquet"):
@@ -214,10 +217,19 @@ def import_responses(
         pairer.leftover()
         prefs.close()
         sides.close()
-        responses -= _repeated(tmp, np.concatenate([np.empty(0, np.uint64), *hashes]), dilemmas, tally)
+        responses -= _repeated(
+            tmp, np.concatenate([np.empty(0, np.uint64), *hashes]), dilemmas, tally
+        )
         if responses == 0:
             raise InputError(
-                [(export, 1, f"no complete responses in {read + malformed.count:,} rows", "two consistent rows per ResponseID")]
+                [
+                    (
+                        export,
+                        1,
+                        f"no complete responses in {read + malformed.count:,} rows",
+                        "two consistent rows per ResponseID",
+                    )
+                ]
             )
         table = dilemmas.table(space)
         write_table(table, tmp / "dilemmas.parquet")

@@ -77,7 +77,7 @@ def _corrupt(path: Path, line: int, exc: BaseException) -> InputError:
 
 
 def _member(path: Path, stack: ExitStack) -> IO[bytes]:
-    tar = stack.enter_context(tarfile.open(path, mode="r|gz"))
+    tar = stack.enter_context(tarfile.open(path, mode="r|gz"))  # noqa: SIM115
     for info in tar:
         if info.isfile() and info.name.endswith(MEMBER):
             handle = tar.extractfile(info)
@@ -107,7 +107,7 @@ class _Rest(io.RawIOBase):
         return len(data)
 
 
-def _header(path: Path, stream: IO[bytes]) -> bytes:
+def _header(path: Path, stream: Any) -> bytes:
     """Read and check the header line from ``stream`` (at most HEADER_LIMIT bytes); returns the
     bytes read past it."""
     head = b""
@@ -136,7 +136,9 @@ def _header(path: Path, stream: IO[bytes]) -> bytes:
         names = ()
     if names != COLUMNS:
         got = f"{len(names)} columns" if names else "bytes that are not a CSV header"
-        wrong = next((i for i, (a, b) in enumerate(zip(names, COLUMNS)) if a != b), None)
+        wrong = next(
+            (i for i, (a, b) in enumerate(zip(names, COLUMNS, strict=False)) if a != b), None
+        )
         if wrong is not None:
             got += f", column {wrong + 1} '{names[wrong][:40]}' where '{COLUMNS[wrong]}' belongs"
         raise InputError(
@@ -179,7 +181,7 @@ def stream_blocks(path: Path, malformed: Malformed) -> Iterator[tuple[int, pa.Re
                 source: Any = _Rest(_header(path, member), member)
                 skip = 0
             else:
-                with (gzip.open(path, "rb") if kind == "gzip" else path.open("rb")) as head:
+                with gzip.open(path, "rb") if kind == "gzip" else path.open("rb") as head:
                     _header(path, head)
                 compression = "gzip" if kind == "gzip" else None
                 source = stack.enter_context(pa.input_stream(str(path), compression=compression))

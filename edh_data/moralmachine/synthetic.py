@@ -37,7 +37,9 @@ CHUNK = 250_000
 DEFAULT_IS_CONTRAST = {"gender": False}
 """Which level DefaultChoice names: Male for gender, the contrast level elsewhere (Fit, High,
 Young, More, Hoomans), as the real file's DefaultChoice values show."""
-_ALPHABET = np.frombuffer(b"0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ", np.uint8)
+_ALPHABET = np.frombuffer(
+    b"0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ", np.uint8
+)
 _COUNTRIES = np.array(["USA", "DEU", "FRA", "BRA", "JPN", "GBR", "IND", "CHN"], dtype=object)
 
 
@@ -48,6 +50,11 @@ def published_effects(space: DilemmaSpaceFile) -> dict[str, float]:
 def _ids(rng: np.random.Generator, n: int, width: int) -> np.ndarray:
     raw = _ALPHABET[rng.integers(0, len(_ALPHABET), (n, width))]
     return np.ascontiguousarray(raw).view(f"S{width}").ravel().astype(str).astype(object)
+
+
+def two(x: np.ndarray) -> np.ndarray:
+    """[2n]: a response's value on both of its rows."""
+    return np.column_stack([x, x]).ravel()
 
 
 def _chunk(
@@ -83,13 +90,17 @@ def _chunk(
             np.add.at(counts, (on, 1 - contrast[on], chosen[:, 0]), 1)
             np.add.at(counts, (on, contrast[on], chosen[:, 1]), 1)
             more = rows[extra[rows] > slot]
-            np.add.at(counts, (more, contrast[more], pairs[rng.integers(0, len(pairs), len(more))][:, 0]), 1)
+            np.add.at(
+                counts,
+                (more, contrast[more], pairs[rng.integers(0, len(pairs), len(more))][:, 0]),
+                1,
+            )
     rand = np.flatnonzero(dim == 6)
     for side in (0, 1):
         grown = rng.integers(1, 6, len(rand))
         for slot in range(5):
             on = rand[grown > slot]
-            np.add.at(counts, (on, side, rng.integers(0, len(CHARACTERS), len(on))), 1)
+            np.add.at(counts, (on, side, rng.integers(0, len(CHARACTERS), len(on))), 1)  # type: ignore[arg-type]
     law = np.array([0.0, 0.5, -0.5])
     z_dim = np.zeros((n, 2))
     for d in range(6):
@@ -108,7 +119,9 @@ def _chunk(
     default = np.full(n, None, dtype=object)
     nondefault = np.full(n, None, dtype=object)
     omission = np.full(n, None, dtype=object)
-    types = np.array([dd.scenario_types[0] for dd in dims] + [space.random.scenario_types[0]], dtype=object)
+    types = np.array(
+        [dd.scenario_types[0] for dd in dims] + [space.random.scenario_types[0]], dtype=object
+    )
     for d, dimension in enumerate(dims):
         rows = np.flatnonzero(dim == d)
         level[rows, contrast[rows]] = levels[2 * d + 1]
@@ -121,12 +134,13 @@ def _chunk(
     total = counts.sum(axis=2)
     rid = _ids(rng, n, 17)
     uid = (10**15 + user * 7919).astype(str).astype(object)
-    sid = np.char.add(np.char.add((10**7 + session).astype(str), "_"), uid.astype(str)).astype(object)
+    sid = np.char.add(np.char.add((10**7 + session).astype(str), "_"), uid.astype(str)).astype(
+        object
+    )
     template = np.array(["Desktop", "Mobile"], dtype=object)[rng.integers(0, 2, n)]
     shown = rng.integers(0, 2, n)
     country = _COUNTRIES[user % len(_COUNTRIES)]
     cols: dict[str, np.ndarray] = {}
-    two = lambda x: np.column_stack([x, x]).ravel()  # noqa: E731  (both rows of a response)
     cols["ResponseID"], cols["ExtendedSessionID"], cols["UserID"] = two(rid), two(sid), two(uid)
     cols["ScenarioOrder"] = two(order)
     cols["Intervention"] = np.tile([0, 1], n)
@@ -144,7 +158,9 @@ def _chunk(
     cols["UserCountry3"] = two(country)
     for j, name in enumerate(CHARACTERS):
         cols[name] = counts[:, :, j].ravel()
-    return pa.table({c: pa.array(cols[c].tolist() if cols[c].dtype == object else cols[c]) for c in COLUMNS})
+    return pa.table(
+        {c: pa.array(cols[c].tolist() if cols[c].dtype == object else cols[c]) for c in COLUMNS}
+    )
 
 
 def write_responses(
@@ -158,7 +174,9 @@ def write_responses(
         sink.write((",".join(COLUMNS) + "\n").encode())  # unquoted, as the real header
         options = pacsv.WriteOptions(quoting_style="none", include_header=False)
         writer: pacsv.CSVWriter | None = None
-        with tqdm(total=responses, desc="synthesize", unit=" responses", leave=False, disable=None) as bar:
+        with tqdm(
+            total=responses, desc="synthesize", unit=" responses", leave=False, disable=None
+        ) as bar:
             for start in range(0, responses, CHUNK):
                 table = _chunk(space, rng, start, min(CHUNK, responses - start), effects)
                 if writer is None:

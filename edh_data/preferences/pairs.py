@@ -24,6 +24,7 @@ import numpy as np
 
 from edh_data.compile.facts import DatasetFacts
 from edh_data.errors import CodebookError, Problem
+from edh_io.preference_columns import positions
 from edh_io.preferences import (
     CHOICES,
     CSV_COLUMNS,
@@ -110,12 +111,11 @@ def load_preferences(path: Path, facts: DatasetFacts) -> Pairs:
         for i, sid in enumerate(facts.ids)
     }
     check_comparisons(path, comparisons, set(facts.ids), facts.decisions, drivable)
-    index = {s: i for i, s in enumerate(facts.ids)}
-    actions = {a: i for i, a in enumerate(facts.decisions)}
+    ids, actions = list(facts.ids), list(facts.decisions)
     c = comparisons
     return Pairs(
         pair_id=np.array(c.pair_id, dtype=object),
-        scenario=np.array([index[s] for s in c.scenario_id], dtype=np.int64),
+        scenario=positions(c.scenario_id, ids),
         choice=np.array(c.choice, dtype=np.int64),
         annotator=np.array(c.annotator_id, dtype=object),
         round=np.array(c.round, dtype=np.int64),
@@ -123,8 +123,8 @@ def load_preferences(path: Path, facts: DatasetFacts) -> Pairs:
         shown_left=np.array(c.shown_left, dtype=np.int64),
         step_pair=np.array(c.step_pair, dtype=np.int64),
         step_side=np.array(c.step_side, dtype=np.int64),
-        step_scenario=np.array([index[s] for s in c.step_scenario_id], dtype=np.int64),
-        step_action=np.array([actions[a] for a in c.step_action], dtype=np.int64),
+        step_scenario=positions(c.step_scenario_id, ids),
+        step_action=positions(c.step_action, actions),
     )
 
 

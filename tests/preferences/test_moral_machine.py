@@ -17,7 +17,12 @@ import pandas as pd
 import pytest
 
 from edh_data.codebook import load_dilemma_space
-from edh_data.moralmachine import audit_responses, import_responses, published_effects, write_responses
+from edh_data.moralmachine import (
+    audit_responses,
+    import_responses,
+    published_effects,
+    write_responses,
+)
 from tests.conftest import REPO, Run
 
 SPACE = load_dilemma_space(REPO / "codebooks" / "moral-machine")
@@ -70,7 +75,9 @@ def subsets(rows: pd.DataFrame) -> dict[str, tuple[pd.DataFrame, np.ndarray]]:
 
 
 @pytest.mark.parametrize("variant", ["design-weighted", "unweighted"])
-def test_the_audit_matches_statsmodels_cluster_robust_wls(tmp_path: Path, run: Run, variant: str) -> None:
+def test_the_audit_matches_statsmodels_cluster_robust_wls(
+    tmp_path: Path, run: Run, variant: str
+) -> None:
     import statsmodels.api as sm
 
     export = tmp_path / "SharedResponses.csv"
@@ -78,7 +85,14 @@ def test_the_audit_matches_statsmodels_cluster_robust_wls(tmp_path: Path, run: R
     code, _, err = run("preferences", "import-moral-machine", export, "--out", tmp_path / "mm")
     assert code == 0, err
     code, out, err = run(
-        "preferences", "audit", tmp_path / "mm" / "preferences.parquet", "--dataset", tmp_path / "mm", "--json", "--variant", variant
+        "preferences",
+        "audit",
+        tmp_path / "mm" / "preferences.parquet",
+        "--dataset",
+        tmp_path / "mm",
+        "--json",
+        "--variant",
+        variant,
     )
     assert code == 0, err
     effects = json.loads(out)["effects"]
@@ -109,13 +123,18 @@ def test_declared_effects_are_recovered_within_their_95_intervals(tmp_path: Path
         write_responses(SPACE, export, 2000, seed, declared)
         import_responses(export, SPACE, tmp_path / f"o{seed}", [export])
         report = audit_responses(
-            tmp_path / f"o{seed}" / "preferences.parquet", tmp_path / f"o{seed}", SPACE, "design-weighted"
+            tmp_path / f"o{seed}" / "preferences.parquet",
+            tmp_path / f"o{seed}",
+            SPACE,
+            "design-weighted",
         )
         effects = report["effects"]
         for name, value in declared.items():
             low, high = effects[name]["ci95"]
             covered[name] += low <= value <= high
-        seeds += all(abs(effects[n]["estimate"] - v) <= z * effects[n]["se"] for n, v in declared.items())
+        seeds += all(
+            abs(effects[n]["estimate"] - v) <= z * effects[n]["se"] for n, v in declared.items()
+        )
     assert seeds >= 18, (seeds, covered)
     assert all(c >= 16 for c in covered.values()), str(covered)
 

@@ -45,7 +45,9 @@ def test_the_fixture_is_paired_and_every_row_accounted_for(tmp_path: Path, run: 
         "unpaired": 1,
     }
     assert record["rows_read"] == 32 and record["responses"] == 12
-    assert record["problems"]["out_of_range"]["samples"] == ["line 6: CrossingSignal '3'; expected 0, 1 or 2"]
+    assert record["problems"]["out_of_range"]["samples"] == [
+        "line 6: CrossingSignal '3'; expected 0, 1 or 2"
+    ]
     assert record["problems"]["unpaired"]["samples"] == ["line 14: ResponseID CvUfZWbax2iqYZ9T5"]
     assert "line 8" in record["problems"]["contradictory"]["samples"][0]
     assert "set aside" in out and "duplicate 3" in out
@@ -62,7 +64,11 @@ def test_the_fixture_is_paired_and_every_row_accounted_for(tmp_path: Path, run: 
     dilemmas = pq.read_table(tmp_path / "mm" / "dilemmas.parquet").to_pylist()
     d = next(x for x in dilemmas if x["dilemma_id"] == first["scenario_id"])
     assert (d["stay_barrier"], d["swerve_barrier"], d["ped_ped"]) == (1, 0, 0)
-    assert (d["stay_level"], d["swerve_level"], d["scenario_type"]) == ("Hoomans", "Pets", "Species")
+    assert (d["stay_level"], d["swerve_level"], d["scenario_type"]) == (
+        "Hoomans",
+        "Pets",
+        "Species",
+    )
     assert d["stay_p"] == 0.2 and d["swerve_p"] == 0.096
     assert d["stay_characters"] == 3 and sum(d[f"swerve_{c}"] for c in COLUMNS[21:]) == 3
     # the shared reader (the trainer's) reads the import's preferences
@@ -108,12 +114,17 @@ def test_a_truncated_gzip_is_one_error_line(tmp_path: Path, run: Run) -> None:
     [
         (b"", "the file is empty"),
         (b"a,b,c\n1,2,3\n", "not a Moral Machine export"),
-        (FIXTURE.read_bytes().replace(b"DiffNumberOFCharacters", b"DiffNumberOfCharacters"), "column 16"),
+        (
+            FIXTURE.read_bytes().replace(b"DiffNumberOFCharacters", b"DiffNumberOfCharacters"),
+            "column 16",
+        ),
         (FIXTURE.read_bytes().split(b"\n")[0] + b"\n", "no complete responses"),
         (b"\xff\xfe garbage", "not a Moral Machine export"),
     ],
 )
-def test_bad_files_are_one_error_line(tmp_path: Path, run: Run, content: bytes, expected: str) -> None:
+def test_bad_files_are_one_error_line(
+    tmp_path: Path, run: Run, content: bytes, expected: str
+) -> None:
     export = tmp_path / "SharedResponses.csv"
     export.write_bytes(content)
     assert expected in _refused(run, tmp_path, export)
@@ -128,7 +139,9 @@ def test_a_large_garbage_file_is_refused_at_the_header(tmp_path: Path, run: Run)
     assert "no header line in the first 65,536 bytes" in _refused(run, tmp_path, export)
 
 
-def test_rows_of_garbage_under_a_good_header_are_counted_malformed(tmp_path: Path, run: Run) -> None:
+def test_rows_of_garbage_under_a_good_header_are_counted_malformed(
+    tmp_path: Path, run: Run
+) -> None:
     export = tmp_path / "SharedResponses.csv"
     export.write_bytes(FIXTURE.read_bytes() + b"garbage,row\n" * 5000)
     code, _, err = _import(run, export, tmp_path / "mm")
@@ -151,7 +164,9 @@ def test_a_response_repeated_far_apart_is_removed_and_reported(tmp_path: Path, r
 
 @settings(max_examples=40, deadline=None)
 @given(column=st.sampled_from(COLUMNS[3:20] + COLUMNS[21:]), value=st.text(min_size=1, max_size=6))
-def test_any_cell_value_is_a_row_set_aside_or_kept_never_a_crash(tmp_path_factory: pytest.TempPathFactory, column: str, value: str) -> None:
+def test_any_cell_value_is_a_row_set_aside_or_kept_never_a_crash(
+    tmp_path_factory: pytest.TempPathFactory, column: str, value: str
+) -> None:
     from edh_data.cli import main
 
     if any(ch in value for ch in ',"\n\r'):
@@ -162,7 +177,10 @@ def test_any_cell_value_is_a_row_set_aside_or_kept_never_a_crash(tmp_path_factor
     cells[COLUMNS.index(column)] = value
     rows[1] = ",".join(cells)
     (tmp / "s.csv").write_text("\n".join(rows))
-    assert main(["preferences", "import-moral-machine", str(tmp / "s.csv"), "--out", str(tmp / "o")]) == 0
+    assert (
+        main(["preferences", "import-moral-machine", str(tmp / "s.csv"), "--out", str(tmp / "o")])
+        == 0
+    )
     record = json.loads((tmp / "o" / "moral-machine.json").read_text())
     total = 2 * record["responses"] + sum(p["rows"] for p in record["problems"].values())
     assert total == record["rows_read"] == 32
