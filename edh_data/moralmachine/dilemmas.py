@@ -62,7 +62,6 @@ class Dilemmas:
 
     def __init__(self) -> None:
         self.index: dict[bytes, int] = {}
-        self.keys: list[np.ndarray] = []
         self.chosen = np.zeros((0, 2), np.int64)
 
     def add(self, stay: Rows, swerve: Rows, choice: np.ndarray) -> np.ndarray:
@@ -79,7 +78,6 @@ class Dilemmas:
             found = self.index.get(raw)
             if found is None:
                 found = self.index[raw] = len(self.index)
-                self.keys.append(np.frombuffer(raw, np.int64))
             local[u] = found
         idx = local[inverse.ravel()]
         if len(self.index) > len(self.chosen):
@@ -91,8 +89,8 @@ class Dilemmas:
 
     def table(self, space: DilemmaSpaceFile) -> pa.Table:
         """The dilemma table: one row per dilemma, in id order."""
-        n = len(self.keys)
-        keys = np.array(self.keys, np.int64).reshape(n, 3)
+        n = len(self.index)  # a dict keeps insertion order: the ids' order
+        keys = np.frombuffer(b"".join(self.index), np.int64).reshape(n, 3)
         columns: dict[str, pa.Array] = {"dilemma_id": dilemma_id(np.arange(n))}
         context = keys[:, 2].copy()
         fields = {}
