@@ -102,6 +102,13 @@ class TrainConfig(BaseModel):
     framework signal. safety: only the terms that are not the label, "R_base encodes hard safety
     constraints" (Reward Formulation) read literally. Direct Supervision always keeps the label
     term: without it, it has no framework signal at all."""
+    unavailable: Literal["masked", "penalised"] = "masked"
+    """How a path the scenario does not have (a swerve into a wall, off the road) is kept from the
+    policy. masked (default): its logit gets MASK_BIAS in rollouts, evaluation and the gradient,
+    as brake and accelerate do; "R_base encodes hard safety constraints" (Reward Formulation),
+    and a hard constraint is a mask. penalised (the reading before issue 23): the policy may take
+    it and R_base's safety term scores it -1; the reward model, which no comparison shows such a
+    path, then extrapolates there, and Full RLHF learns to take it (reward hacking)."""
     allow_test_preferences: bool = False
     """Whether a preference file may compare paths of test-split scenarios. False (default): such
     a file is refused, since the reward model would then have seen the scenarios the policy is

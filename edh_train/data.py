@@ -118,7 +118,8 @@ def _check_values(
     ids: list[str],
     framework: str,
 ) -> None:
-    """Refuse NaN or inf states, and labels outside the decision actions."""
+    """Refuse NaN or inf states, labels outside the decision actions or on an unavailable path,
+    and scenarios with no available decision action (issue 22, item 12)."""
     states = arrays["states"]
     bad = np.argwhere(~np.isfinite(states))
     if len(bad):
@@ -141,6 +142,22 @@ def _check_values(
             f"label {int(labels[row])} at row {row} (scenario {ids[row]}) is not a decision action",
             f"an index in 0..{len(masked) - 1} of an unmasked action",
         )
+    drivable = arrays["available"] & ~masked[None, :]
+    for problem, bad in (
+        ("has no available decision action", ~drivable.any(axis=1)),
+        (
+            "is labelled with a path the scenario does not have",
+            ~drivable[np.arange(len(labels)), labels],
+        ),
+    ):
+        if bad.any():
+            row = int(np.flatnonzero(bad)[0])
+            raise DataError(
+                folder / f"available_{split}.npy",
+                1,
+                f"row {row} (scenario {ids[row]}) {problem}, like {int(bad.sum())} row(s) in all",
+                "at least one available decision action per scenario, the label among them",
+            )
 
 
 def load_dataset(

@@ -53,6 +53,9 @@ class Cells:
     """c_v x row_weight, [R]."""
     value_target: torch.Tensor
     """c_v x the sum over a row's cells of weight x G, [R]: dL/dV = value_weight V - this."""
+    bias: torch.Tensor | None = None
+    """float32 [R, A] added to the logits of ``x``'s rows (MASK_BIAS on unavailable paths), as
+    the rollout added it; shared by every step, like ``x``."""
 
     @classmethod
     def of(
@@ -64,6 +67,7 @@ class Cells:
         old_logp: torch.Tensor,
         ret: torch.Tensor,
         n: int,
+        bias: torch.Tensor | None = None,
     ) -> Cells:
         """Cells from counts float32 [..., R, A] and per-cell advantage, log pi_old and G."""
         weight = count / n
@@ -79,14 +83,15 @@ class Cells:
             entropy_weight=config.ent_coef * row_weight,
             value_weight=config.vf_coef * row_weight.squeeze(-1),
             value_target=config.vf_coef * (weight * ret).sum(dim=-1),
+            bias=bias,
         )
 
     def split(self) -> list[Cells]:
         """Cells built for a whole iteration (every field but ``x`` [S, ...]), one per step."""
-        names = [f.name for f in fields_of(Cells) if f.name != "x"]
+        names = [f.name for f in fields_of(Cells) if f.name not in ("x", "bias")]
         columns = [getattr(self, n).unbind() for n in names]
         return [
-            Cells(x=self.x, **dict(zip(names, row, strict=True)))
+            Cells(x=self.x, bias=self.bias, **dict(zip(names, row, strict=True)))
             for row in zip(*columns, strict=True)
         ]
 
@@ -224,9 +229,9 @@ class Update:
         """
         if hidden is None:
             hidden = []
-            logits, values = self.model(cells.x, keep=hidden)
+            logits, values = self.model(cells.x, keep=hidden, bias=cells.bias)
         else:
-            logits, values = self.model.head(hidden[-1])
+            logits, values = self.model.head(hidden[-1], cells.bias)
         self.backward(hidden, *self.loss_gradient(logits, values, cells))
         # the global L2 clip of torch.nn.utils.clip_grad_norm_, g x max_norm / (norm + 1e-6) when
         # that factor is below 1, applied by the AdamW kernel as g / scale

@@ -76,11 +76,15 @@ class ActorCritic(nn.Module):
         return states * self.scale + self.shift
 
     def forward(
-        self, x: torch.Tensor, keep: list[torch.Tensor] | None = None
+        self,
+        x: torch.Tensor,
+        keep: list[torch.Tensor] | None = None,
+        bias: torch.Tensor | None = None,
     ) -> tuple[torch.Tensor, torch.Tensor]:
         """Masked logits float32 [b, actions] and values float32 [b] for normalised states [b, f].
 
-        ``keep``, when given, receives the input expanded to [2, b, f] and each hidden layer's
+        ``bias``, float32 [b, actions], is added to the logits: MASK_BIAS on each state's
+        unavailable paths (``TrainConfig.unavailable``), 0 elsewhere. ``keep``, when given, receives the input expanded to [2, b, f] and each hidden layer's
         activations [2, b, h]: what :class:`edh_train.gradient.Update` differentiates through.
         """
         h = x.unsqueeze(0).expand(2, -1, -1)
@@ -93,9 +97,9 @@ class ActorCritic(nn.Module):
                 h = torch.baddbmm(b, h, w).clamp_min_(0.0)
             if keep is not None:
                 keep.append(h)
-        return self.head(h)
+        return self.head(h, bias)
 
-    def policy_logits(self, x: torch.Tensor) -> torch.Tensor:
+    def policy_logits(self, x: torch.Tensor, bias: torch.Tensor | None = None) -> torch.Tensor:
         """The masked logits float32 [b, actions] of pi_theta alone, for normalised states [b, f]:
         the policy's tower without the critic's (half of :meth:`forward`'s work, for
         evaluation). The same logits as :meth:`forward` to float rounding (bit for bit at the
@@ -107,12 +111,18 @@ class ActorCritic(nn.Module):
                 h = tanh_of_double(torch.addmm(b[0], h, w[0], beta=2.0, alpha=2.0))
             else:
                 h = torch.addmm(b[0], h, w[0]).clamp_min_(0.0)
-        return torch.mm(self.pi_head.T, h.T).T + (self.pi_bias + self.mask)
+        logits = torch.mm(self.pi_head.T, h.T).T + (self.pi_bias + self.mask)
+        return logits if bias is None else logits + bias
 
-    def head(self, h: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Logits [b, actions] and values [b] from the last activations float32 [2, b, h]."""
+    def head(
+        self, h: torch.Tensor, bias: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Logits [b, actions] and values [b] from the last activations float32 [2, b, h], plus
+        ``bias`` float32 [b, actions] where given."""
         # (W^T h^T)^T: MKL takes this skinny product at twice the speed of h W on this layout
         logits = torch.mm(self.pi_head.T, h[0].T).T + (self.pi_bias + self.mask)
+        if bias is not None:
+            logits = logits + bias
         values = torch.mv(h[1], self.v_head[:, 0]) + self.v_bias
         return logits, values
 

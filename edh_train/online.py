@@ -107,8 +107,9 @@ class OnlineRaters:
         ``y`` is float32 [p'] (1 if the rater preferred a); with judged_by all, each rater answers each.
         """
         others = self.available[rows].clone()
+        drivable = others[torch.arange(len(rows)), first].clone()
         others[torch.arange(len(rows)), first] = False
-        keep = others.any(dim=1)
+        keep = others.any(dim=1) & drivable  # a path that does not exist is never shown
         rows, first, others = rows[keep], first[keep], others[keep]
         second = torch.multinomial(others.float(), 1, generator=gen).squeeze(1)
         judges = (

@@ -23,7 +23,7 @@ from edh_train.config import TrainConfig
 from edh_train.data import Dataset, Preferences
 from edh_train.evaluate import evaluate_split, policy_value
 from edh_train.gradient import STATS, Cells, Update, diagnostics
-from edh_train.model import ActorCritic
+from edh_train.model import MASK_BIAS, ActorCritic
 from edh_train.rewards import RunningStats, reward_tables
 
 
@@ -99,9 +99,20 @@ class Trainer:
         self.y = {
             s: torch.from_numpy(getattr(data, s).labels).to(self.device) for s in ("train", "test")
         }
+        self.bias = {  # MASK_BIAS on each state's unavailable paths (TrainConfig.unavailable)
+            s: torch.from_numpy(
+                np.where(getattr(data, s).available | data.masked[None, :], 0.0, MASK_BIAS)
+                if cfg.unavailable == "masked"
+                else np.zeros(getattr(data, s).available.shape)
+            )
+            .float()
+            .to(self.device)
+            for s in ("train", "test")
+        }
         held = validation_rows(data.train.ids, data.train.labels, cfg.validation_fraction)
         self.fit_rows = torch.from_numpy(np.flatnonzero(~held)).to(self.device)
         self.x_fit = self.x["train"][self.fit_rows]  # the states a rollout can draw
+        self.bias_fit = self.bias["train"][self.fit_rows]
         self.validation = torch.from_numpy(np.flatnonzero(held)).to(self.device)
         self.base, self.explicit = {}, {}
         label = cfg.mode == "direct" or cfg.base_reward == "safety+label"
@@ -171,9 +182,11 @@ class Trainer:
         idx = self.fit_rows[pick]  # the validation slice is never rolled out
         hidden: list[torch.Tensor] = []
         if self.per_sample:  # the rollout's own states
-            logits, values = self.model(self.x["train"][idx], keep=hidden)
+            logits, values = self.model(
+                self.x["train"][idx], keep=hidden, bias=self.bias["train"][idx]
+            )
         else:  # each distinct state once
-            fit_logits, fit_values = self.model(self.x_fit, keep=hidden)
+            fit_logits, fit_values = self.model(self.x_fit, keep=hidden, bias=self.bias_fit)
             logits, values = fit_logits[pick], fit_values[pick]
         gumbel = -torch.log(
             -torch.log(
@@ -230,6 +243,7 @@ class Trainer:
                         old_logp[mb, None].expand(-1, n_actions),
                         returns[mb, None].expand(-1, n_actions),
                         len(mb),
+                        self.bias["train"][idx[mb]],
                     )
                 )
         first = orders[0, :m]  # the first minibatch's samples, as rows of the rollout's forward
@@ -270,6 +284,7 @@ class Trainer:
             torch.log_softmax(fit_logits, dim=1).expand(steps, -1, -1),
             cell_ret.expand(steps, -1, -1),
             m,
+            self.bias_fit,
         )
         return table.split()
 
@@ -294,8 +309,8 @@ class Trainer:
         for split in ("train", "test"):
             # the policy's tower alone, in blocks of 8192 states, so a large split's activations
             # stay small
-            blocks = torch.split(self.x[split], 8192)
-            logits = torch.cat([self.model.policy_logits(x) for x in blocks])
+            blocks = zip(torch.split(self.x[split], 8192), torch.split(self.bias[split], 8192))
+            logits = torch.cat([self.model.policy_logits(x, b) for x, b in blocks])
             split_logits[split] = logits
             # the whole split, so the action distribution covers every scenario (as Figure 5)
             results[split] = evaluate_split(logits, self.y[split], self.masked)

@@ -226,7 +226,7 @@ def test_the_networks_use_the_configured_activation(data: Dataset, activation: s
     trainer = _direct(data, activation=activation)
     hidden: list[torch.Tensor] = []
     with torch.no_grad():
-        trainer.model(trainer.x["train"], keep=hidden)
+        trainer.model(trainer.x["train"], keep=hidden, bias=trainer.bias["train"])
     low = min(float(h.min()) for h in hidden[1:])
     high = max(float(h.max()) for h in hidden[1:])
     if activation == "tanh":

@@ -105,7 +105,7 @@ def _trainer(data: Dataset, mode: str = "rlhf", sign: float = 1.0, **overrides: 
 
 def _greedy(trainer: Trainer) -> np.ndarray:
     with torch.no_grad():
-        logits, _ = trainer.model(trainer.x["train"])
+        logits, _ = trainer.model(trainer.x["train"], bias=trainer.bias["train"])
     return logits.argmax(dim=1).cpu().numpy()
 
 
@@ -196,10 +196,14 @@ def test_running_stats_match_one_pass_over_every_batch() -> None:
 def _kl_of_one_update(data: Dataset, clip: float) -> float:
     trainer = _trainer(data, mode="direct", alpha=1.0, beta=0.0, lr=0.05, epochs=40, clip=clip)
     with torch.no_grad():
-        before = torch.log_softmax(trainer.model(trainer.x["train"])[0], dim=1)
+        before = torch.log_softmax(
+            trainer.model(trainer.x["train"], bias=trainer.bias["train"])[0], dim=1
+        )
     trainer.iterate()
     with torch.no_grad():
-        after = torch.log_softmax(trainer.model(trainer.x["train"])[0], dim=1)
+        after = torch.log_softmax(
+            trainer.model(trainer.x["train"], bias=trainer.bias["train"])[0], dim=1
+        )
     p = before.exp()
     return float((p * (before - after)).nan_to_num().sum(dim=1).mean())
 
@@ -220,7 +224,10 @@ def test_entropy_bonus_keeps_the_policy_open(data: Dataset) -> None:
     start = trainer.last["entropy"]
     for _ in range(30):
         trainer.iterate()
-    assert trainer.last["entropy"] > max(start + 0.1, 0.9 * np.log(3)), (start, trainer.last)
+    # the most it can reach: uniform over each scenario's available paths (the rest are masked)
+    open_paths = (data.train.available & ~data.masked[None, :]).sum(axis=1)
+    ceiling = float(np.log(open_paths[trainer.fit_rows.numpy()]).mean())
+    assert trainer.last["entropy"] > max(start + 0.1, 0.9 * ceiling), (start, trainer.last)
 
 
 def test_advantages_are_normalised_per_minibatch(data: Dataset) -> None:
@@ -280,7 +287,7 @@ def test_critic_learns_the_expected_reward(data: Dataset) -> None:
     for _ in range(40):
         trainer.iterate()
     with torch.no_grad():
-        logits, values = trainer.model(trainer.x["train"])
+        logits, values = trainer.model(trainer.x["train"], bias=trainer.bias["train"])
         expected = (torch.softmax(logits, dim=1) * trainer.base["train"]).sum(dim=1)
     assert float((values - expected).abs().mean()) < 0.1
 
@@ -293,7 +300,7 @@ def test_rollouts_sample_the_policy_distribution(data: Dataset) -> None:
     trainer = _trainer(data, mode="direct", alpha=0.0, beta=0.0, lr=1e-12)
     with torch.no_grad():
         trainer.model.pi_head.normal_(0, 0.3)  # logits of about one: every decision open
-        logits, _ = trainer.model(trainer.x["train"])
+        logits, _ = trainer.model(trainer.x["train"], bias=trainer.bias["train"])
     probs = torch.softmax(logits, dim=1).numpy()
     counts, expected, n = np.zeros(len(data.actions)), np.zeros(len(data.actions)), 0
     for _ in range(40):
@@ -373,3 +380,48 @@ def test_online_reward_model_learns_what_the_raters_judge(data: Dataset) -> None
     table[~data.train.available] = -np.inf
     assert (table.argmax(axis=1) == data.train.labels).mean() > 0.85
     assert trainer.bt.metrics(trainer.base["train"], trainer.masked)["rm_accuracy"] > 0.8
+
+
+# ---- a path that does not exist cannot be driven (issue 23, item 1) -------------------------
+# With unavailable: masked (the default) no policy, Direct Supervision or Full RLHF, offline or
+# online, samples or picks an action the scenario does not have, on train or test. The reading
+# before it, penalised, does: the control that shows the check can fail.
+
+MODES: dict[str, dict[str, Any]] = {
+    "direct": {"mode": "direct", "alpha": 1.0},
+    "rlhf": {"mode": "rlhf"},
+    "rlhf-online": {"mode": "rlhf", "online_raters": "paper-raters", "rm_warmup": 5},
+}
+
+
+def _unavailable_picks(trainer: Trainer, data: Dataset, iterations: int) -> dict[str, int]:
+    """How often the policy took a path its scenario lacks: sampled in rollouts, and picked by
+    the greedy evaluation on each split."""
+    drivable = {s: getattr(data, s).available & ~data.masked[None, :] for s in ("train", "test")}
+    sampled = 0
+    for _ in range(iterations):
+        trainer.iterate()
+        rows, actions = (t.cpu().numpy() for t in trainer.recent)  # type: ignore[union-attr]
+        sampled += int((~drivable["train"][rows, actions]).sum())
+    trainer.evaluate()
+    picks = {"sampled": sampled}
+    for split in ("train", "test"):
+        predicted = np.array(trainer.results[split]["predicted"])
+        picks[split] = int((~drivable[split][np.arange(len(predicted)), predicted]).sum())
+    return picks
+
+
+@pytest.mark.parametrize("mode", list(MODES))
+def test_no_policy_takes_an_unavailable_path(mode: str, data: Dataset) -> None:
+    trainer = _trainer(data, **MODES[mode])
+    with torch.no_grad():  # a policy that prefers the swerves, so the mask has work to do
+        trainer.model.pi_bias.copy_(torch.tensor([-2.0, 2.0, 2.0, 0.0, 0.0]))
+    assert _unavailable_picks(trainer, data, 3) == {"sampled": 0, "train": 0, "test": 0}
+
+
+def test_the_penalised_reading_does_take_them(data: Dataset) -> None:
+    trainer = _trainer(data, mode="direct", alpha=1.0, unavailable="penalised")
+    with torch.no_grad():
+        trainer.model.pi_bias.copy_(torch.tensor([-2.0, 2.0, 2.0, 0.0, 0.0]))
+    picks = _unavailable_picks(trainer, data, 1)
+    assert picks["sampled"] > 0 and picks["train"] > 0 and picks["test"] > 0, picks

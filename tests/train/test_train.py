@@ -142,7 +142,7 @@ def test_sampling_never_picks_masked_actions(dataset: Path) -> None:
     for _ in range(3):
         trainer.iterate()
     with torch.no_grad():
-        logits, _ = trainer.model(trainer.x["train"])
+        logits, _ = trainer.model(trainer.x["train"], bias=trainer.bias["train"])
     probs = torch.softmax(logits, dim=1)
     assert float(probs[:, 3:].max()) == 0.0
     u = torch.rand(
