@@ -16,7 +16,7 @@ import numpy as np
 import torch
 
 from edh_train.config import TrainConfig
-from edh_train.data import Dataset, Preferences
+from edh_train.data import Dataset, Preferences, rm_holdout_rows, validation_rows
 from edh_train.evaluate import correlation, pair_metrics
 from edh_train.model import RewardModel
 from edh_train.online import OnlineRaters
@@ -96,6 +96,25 @@ class BradleyTerry:
         self._table: torch.Tensor | None = torch.zeros(
             len(table_rows), n_actions, device=self.device
         )
+        validation = validation_rows(
+            dataset.train.ids, dataset.train.labels, config.validation_fraction
+        )
+        unseen = np.flatnonzero(rm_holdout_rows(dataset.train.ids, validation))
+        drivable = {
+            s: getattr(dataset, s).available & ~dataset.masked[None, :] for s in ("train", "test")
+        }
+        self.judged = {  # where its choice of action is scored: states, labels, drivable paths
+            "heldout": (
+                x["train"][torch.from_numpy(unseen)],
+                torch.from_numpy(dataset.train.labels[unseen]),
+                torch.from_numpy(drivable["train"][unseen]),
+            ),
+            "test": (
+                x["test"],
+                torch.from_numpy(dataset.test.labels),
+                torch.from_numpy(drivable["test"]),
+            ),
+        }
 
     def _index(self, prefs: Preferences) -> None:
         n_train = self.x["train"].shape[0]
@@ -257,6 +276,15 @@ class BradleyTerry:
                 rejected[decided].cpu().numpy(),
             )
             out.update({f"{name}_{k}": v for k, v in scores.items()})
+        for where, (states, labels, drivable) in self.judged.items():
+            # R_psi's own choice over every decision action, drivable or not (issue 23, item 2):
+            # right when it is the label, hacked when it is a path the scenario does not have
+            rewards = self.rm.table(states, self.open_actions)[:, self.open_actions]
+            best = self.open_actions[rewards.argmax(dim=1)].cpu()
+            out[f"rm_argmax_accuracy_{where}"] = float((best == labels).double().mean())
+            out[f"rm_argmax_unavailable_{where}"] = float(
+                (~drivable[torch.arange(len(best)), best]).double().mean()
+            )
         open_ = ~masked
         out["rm_corr_base"] = correlation(
             self.table[:, open_].flatten().cpu().numpy(), base[:, open_].flatten().cpu().numpy()

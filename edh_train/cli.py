@@ -200,7 +200,7 @@ def _plot(args: argparse.Namespace) -> int:
 
 def _reproduce(args: argparse.Namespace) -> int:
     from edh_train.reproduce import reproduce
-    from edh_train.study import REPO
+    from edh_train.study import REDIRECTION_SWEEP, REPO
 
     seeds = args.seeds if args.seeds is not None else (2 if args.quick else 5)
     timesteps = (
@@ -215,7 +215,7 @@ def _reproduce(args: argparse.Namespace) -> int:
         seeds,
         timesteps,
         pairs,
-        args.sweep,
+        args.sweep if args.sweep is not None else (REDIRECTION_SWEEP if args.variants else None),
         args.sweep_raters,
         args.codebook or REPO / "codebook",
         overrides,
@@ -224,6 +224,7 @@ def _reproduce(args: argparse.Namespace) -> int:
         command=shlex.join(["edh-train", *args.argv]),
         backend=args.backend,
         address=args.address,
+        allow_mixed_code=args.allow_mixed_code,
     )
     print((args.out / "results.md").read_text(), end="")
     del results
@@ -318,12 +319,18 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--sweep",
         metavar="PARAM=v1,v2,...",
-        help="vary a rater parameter, e.g. omission_bias=0,0.5,1,2,4",
+        help="vary a rater parameter (default redirection=0,1,2,4,6,8,10 with the readings; "
+        "none with --no-variants), e.g. omission_bias=0,0.5,1,2,4; at --variant-seeds seeds",
     )
     p.add_argument(
         "--sweep-raters",
-        default="utilitarian",
-        help="the pool the sweep varies (default utilitarian)",
+        default="paper-raters",
+        help="the pool the sweep varies (default paper-raters)",
+    )
+    p.add_argument(
+        "--allow-mixed-code",
+        action="store_true",
+        help="tabulate runs that different versions of the training code made (refused otherwise)",
     )
     p.add_argument("--codebook", type=Path, help="codebook to compile (default: the shipped one)")
     p.add_argument(

@@ -109,6 +109,10 @@ class TrainConfig(BaseModel):
     and a hard constraint is a mask. penalised (the reading before issue 23): the policy may take
     it and R_base's safety term scores it -1; the reward model, which no comparison shows such a
     path, then extrapolates there, and Full RLHF learns to take it (reward hacking)."""
+    kl_coef: float = Field(0.0, ge=0)
+    """Weight of a KL penalty to the initial policy in the reward, r - kl_coef (log pi(a|s) -
+    log pi_0(a|s)) per sample (Ziegler et al. 2019; TRL's kl_coef). 0 (default): the paper has
+    none."""
     allow_test_preferences: bool = False
     """Whether a preference file may compare paths of test-split scenarios. False (default): such
     a file is refused, since the reward model would then have seen the scenarios the policy is

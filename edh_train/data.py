@@ -309,12 +309,45 @@ class Preferences:
     step_action: np.ndarray
     """int64 [s]: global action index of each step."""
     heldout: np.ndarray
-    """bool [p]: pairs held out from reward-model training (10%, by a hash of the pair)."""
+    """bool [p]: pairs held out from reward-model training: those on a scenario of
+    :func:`rm_holdout_rows`."""
     on_test: int = 0
     """How many comparisons have a step in a test-split scenario (0 unless allowed)."""
 
 
-def load_preferences(path: Path, dataset: Dataset, allow_test: bool = False) -> Preferences:
+def validation_rows(ids: list[str], labels: np.ndarray, fraction: float) -> np.ndarray:
+    """bool [n]: the validation slice, round(fraction x count) of each label, by sha256 of the id.
+
+    It depends only on the ids, the labels and the fraction, so every seed holds out the same rows.
+    """
+    out = np.zeros(len(ids), dtype=bool)
+    for label in np.unique(labels):
+        rows = np.flatnonzero(labels == label)
+        rank = sorted(rows, key=lambda r: hashlib.sha256(ids[r].encode()).hexdigest())
+        out[rank[: round(fraction * len(rows))]] = True
+    return out
+
+
+RM_HOLDOUT = 0.1
+"""Share of the train scenarios outside the validation slice whose comparisons the reward model
+never trains on: its held-out metrics are measured on scenarios it has not seen."""
+
+
+def rm_holdout_rows(ids: list[str], validation: np.ndarray) -> np.ndarray:
+    """bool [n]: the reward model's held-out train scenarios, round(RM_HOLDOUT x count) of those
+    outside ``validation`` (bool [n]), by sha256 of the id (the same for every seed): whole
+    scenarios, not pair cells, and disjoint from the policy's validation slice (issue 23, item 2).
+    """
+    rows = np.flatnonzero(~validation)
+    rank = sorted(rows, key=lambda r: hashlib.sha256(f"rm-holdout|{ids[r]}".encode()).hexdigest())
+    out = np.zeros(len(ids), dtype=bool)
+    out[rank[: round(RM_HOLDOUT * len(rows))]] = True
+    return out
+
+
+def load_preferences(
+    path: Path, dataset: Dataset, allow_test: bool = False, validation_fraction: float = 0.1
+) -> Preferences:
     """Read a CSV, JSONL or parquet preference file with the reader ``audit`` uses, then index it.
 
     Unknown scenarios and actions are errors; so is a file whose every comparison falls in the
@@ -343,19 +376,18 @@ def load_preferences(path: Path, dataset: Dataset, allow_test: bool = False) -> 
             f"{c.scenario_id[first]}), so the reward model would see what the policy is tested on",
             "train-split scenarios only, or --set allow_test_preferences=true to train on them",
         )
-    heldout = np.array(
-        [
-            int(hashlib.sha256(f"{pid}|{who}".encode()).hexdigest(), 16) % 10 == 0
-            for pid, who in zip(c.pair_id, c.annotator_id, strict=True)
-        ],
-        dtype=bool,
-    )
+    validation = validation_rows(dataset.train.ids, dataset.train.labels, validation_fraction)
+    unseen = set(np.array(dataset.train.ids)[rm_holdout_rows(dataset.train.ids, validation)])
+    heldout = np.zeros(len(c.choice), dtype=bool)
+    for k, sid in enumerate(c.step_scenario_id):  # a pair touching a held-out scenario anywhere
+        if sid in unseen:
+            heldout[c.step_pair[k]] = True
     if heldout.all():
         raise DataError(
             path,
             c.line[0],
-            f"all {len(heldout)} comparison(s) fall in the held-out tenth",
-            "more comparisons, so that some train the reward model",
+            f"all {len(heldout)} comparison(s) are on the reward model's held-out scenarios",
+            "comparisons on other train scenarios too, so that some train the reward model",
         )
     return Preferences(
         choice=np.array([(1.0, 0.0, 0.5)[k] for k in c.choice], dtype=np.float32),

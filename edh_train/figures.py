@@ -181,6 +181,15 @@ def draw_reproduction(out: Path, results: dict[str, Any], seeds: int) -> list[Pa
             color="#dd8452",
             label="swerve-left rate",
         )
+        if all(r.get("raters_best_accuracy") is not None for r in rows):
+            ax.plot(
+                x,
+                [r["raters_best_accuracy"] for r in rows],
+                marker="^",
+                linestyle="--",
+                color="#55a868",
+                label="the raters' best action (no training)",
+            )
         ax.set(
             xlabel=results["sweep"]["parameter"],
             ylim=(0, 1.02),

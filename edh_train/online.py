@@ -55,9 +55,9 @@ def read_pool(spec: str) -> dict[str, Any]:
 class OnlineRaters:
     """A rater pool judging (state, action, action) triples of the train split."""
 
-    def __init__(self, spec: str, dataset: Dataset) -> None:
+    def __init__(self, spec: str, dataset: Dataset, part: str = "train") -> None:
         pool = read_pool(spec)
-        split = dataset.train
+        split = dataset.train if part == "train" else dataset.test
         if split.vulnerable is None or split.road_users is None:
             raise DataError(
                 dataset.folder / "manifest.json",
@@ -99,6 +99,14 @@ class OnlineRaters:
         self.weights = torch.tensor(weights) / sum(weights)
         self.available = torch.from_numpy(split.available & ~dataset.masked[None, :])
 
+    def best_actions(self) -> torch.Tensor:
+        """int64 [n]: each scenario's available action of highest pool utility (the raters'
+        utilities averaged with their weights): the policy a reward model fitted to this pool's
+        choices would lead Full RLHF to, when it ranks the paths as the raters do."""
+        mean = sum(w * t for w, t in zip(self.weights.tolist(), self.tables, strict=True))
+        assert isinstance(mean, torch.Tensor)
+        return mean.masked_fill(~self.available, float("-inf")).argmax(dim=1)
+
     def ask(
         self, rows: torch.Tensor, first: torch.Tensor, gen: torch.Generator
     ) -> tuple[torch.Tensor, ...]:
@@ -126,3 +134,9 @@ class OnlineRaters:
             y = (torch.rand(len(rows), generator=gen) < p_first).float()
             out.append((rows, first, second, y))
         return tuple(torch.cat(parts) for parts in zip(*out, strict=True))
+
+
+def best_action_accuracy(spec: str, dataset: Dataset) -> float:
+    """The share of test scenarios whose label is the pool's best available action."""
+    best = OnlineRaters(spec, dataset, "test").best_actions().numpy()
+    return float((best == dataset.test.labels).mean())

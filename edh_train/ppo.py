@@ -9,7 +9,6 @@ In paper order: the environment (each scenario of the train split is a one-step 
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
 from dataclasses import dataclass, field
@@ -20,7 +19,7 @@ import torch
 
 from edh_train.bradley_terry import BradleyTerry
 from edh_train.config import TrainConfig
-from edh_train.data import Dataset, Preferences
+from edh_train.data import Dataset, Preferences, validation_rows
 from edh_train.evaluate import evaluate_split, policy_value
 from edh_train.gradient import STATS, Cells, Update, diagnostics
 from edh_train.model import MASK_BIAS, ActorCritic
@@ -48,19 +47,6 @@ def gae(
         running = delta + gamma * lam * (1 - dones[t]) * running
         advantages[t] = running
     return advantages, advantages + values
-
-
-def validation_rows(ids: list[str], labels: np.ndarray, fraction: float) -> np.ndarray:
-    """bool [n]: the validation slice, round(fraction x count) of each label, by sha256 of the id.
-
-    It depends only on the ids, the labels and the fraction, so every seed holds out the same rows.
-    """
-    out = np.zeros(len(ids), dtype=bool)
-    for label in np.unique(labels):
-        rows = np.flatnonzero(labels == label)
-        rank = sorted(rows, key=lambda r: hashlib.sha256(ids[r].encode()).hexdigest())
-        out[rank[: round(fraction * len(rows))]] = True
-    return out
 
 
 @dataclass
@@ -113,6 +99,10 @@ class Trainer:
         self.fit_rows = torch.from_numpy(np.flatnonzero(~held)).to(self.device)
         self.x_fit = self.x["train"][self.fit_rows]  # the states a rollout can draw
         self.bias_fit = self.bias["train"][self.fit_rows]
+        with torch.no_grad():  # pi_0, the reference of the KL penalty (kl_coef)
+            self.ref_logp = torch.log_softmax(
+                self.model.policy_logits(self.x["train"], self.bias["train"]), dim=1
+            )
         self.validation = torch.from_numpy(np.flatnonzero(held)).to(self.device)
         self.base, self.explicit = {}, {}
         label = cfg.mode == "direct" or cfg.base_reward == "safety+label"
@@ -206,6 +196,9 @@ class Trainer:
                 -self.clip_learned, self.clip_learned
             )
             reward = reward + self.beta * z
+        if cfg.kl_coef > 0:  # Ziegler et al. 2019, eq. 2: r - beta_KL log(pi(a|s) / pi_0(a|s))
+            logp = torch.log_softmax(logits, dim=1).gather(1, actions[:, None]).squeeze(1)
+            reward = reward - cfg.kl_coef * (logp - self.ref_logp[idx, actions])
         self.reward = reward
         ones = torch.ones(1, n, device=self.device)
         advantages, returns = gae(
@@ -309,7 +302,9 @@ class Trainer:
         for split in ("train", "test"):
             # the policy's tower alone, in blocks of 8192 states, so a large split's activations
             # stay small
-            blocks = zip(torch.split(self.x[split], 8192), torch.split(self.bias[split], 8192))
+            blocks = zip(
+                torch.split(self.x[split], 8192), torch.split(self.bias[split], 8192), strict=True
+            )
             logits = torch.cat([self.model.policy_logits(x, b) for x, b in blocks])
             split_logits[split] = logits
             # the whole split, so the action distribution covers every scenario (as Figure 5)

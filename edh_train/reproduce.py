@@ -22,6 +22,8 @@ from edh_io import claim_folder, prepare_folder
 from edh_train.config import ConfigError
 from edh_train.data import DataError
 from edh_train.results import results_markdown, summarise
+from edh_train.run import git
+from edh_train.statistics import paired_comparison, test_matrix
 from edh_train.study import (
     CONDITIONS,
     DEFAULT,
@@ -215,6 +217,7 @@ def reproduce(
     variant_seeds: int | None = None,
     backend: Backend = "local",
     address: str | None = None,
+    allow_mixed_code: bool = False,
 ) -> dict[str, Any]:
     """Run every condition, the readings (``VARIANTS``) and the sweep over ``seeds`` seeds; write
     results.json (with its provenance), results.md and the figures. ``command`` is the command line
@@ -266,9 +269,10 @@ def reproduce(
             cells.append((cond.key, cond, str(pool_file)))
             sweep_rows.append((v, cond.key))
     few = min(seeds, variant_seeds or seeds)
+    swept = {key for _, key in sweep_rows}
 
     def seeds_of(cond: Condition) -> int:
-        return few if cond.reading is not DEFAULT else seeds
+        return few if cond.reading is not DEFAULT or cond.key in swept else seeds
 
     check_dataset_codebook(data, codebook)
     stale: list[str] = []
@@ -300,13 +304,36 @@ def reproduce(
                     "preferences": str(preferences(raters, seed)) if raters else None,
                 }
             )
+    if jobs and not allow_mixed_code:  # before any new work: the finished runs' code is this code
+        from edh_train.run import code_commit
+
+        now = code_commit()
+        for key, cond, _ in cells:
+            for seed in range(seeds_of(cond)):
+                done = out / "runs" / key / f"seed{seed}" / "result.json"
+                had = json.loads(done.read_text()).get("code") if done.is_file() else now
+                if had != now:
+                    raise ConfigError(
+                        f"error: {done}:1: trained by code {had}, while this is {now}; expected "
+                        "one version of the code per table: a new --out, or --allow-mixed-code"
+                    )
     # the longest runs first (Full RLHF adds the reward model), so the pool's last, lone run is
     # a short one
     jobs.sort(key=lambda job: job["config"]["mode"] == "direct")
     run_jobs(jobs, backend, address)
 
+    def runs_of(c: Condition) -> list[Path]:
+        return [out / "runs" / c.key / f"seed{s}" for s in range(seeds_of(c))]
+
+    direct = {c.framework: runs_of(c) for c in CONDITIONS if c.mode == "direct"}
+
     def summary(c: Condition) -> dict[str, Any]:
-        return summarise(c, [out / "runs" / c.key / f"seed{s}" for s in range(seeds_of(c))])
+        entry = summarise(c, runs_of(c))
+        if c.mode == "rlhf" and c.framework in direct:  # the same seeds and test scenarios
+            entry["vs_direct"] = paired_comparison(
+                test_matrix(runs_of(c)), test_matrix(direct[c.framework])
+            )
+        return entry
 
     results: dict[str, Any] = {
         "provenance": provenance(out, command, data, seeds_of, timesteps, overrides, cells),
@@ -316,7 +343,26 @@ def reproduce(
         "conditions": [summary(c) for c in CONDITIONS],
         "variants": [summary(c) for c in variants],
     }
+    codes = sorted(
+        {
+            f"{run['code']['commit']}{' (dirty)' if run['code']['dirty'] else ''}"
+            for entry in [*results["conditions"], *results["variants"]]
+            for run in entry["runs"]
+            if run.get("code")
+        }
+    )
+    results["provenance"]["run_commits"] = codes
+    if len(codes) > 1 and not allow_mixed_code:
+        raise ConfigError(
+            f"error: {out / 'runs'}:1: runs trained by {len(codes)} versions of the code "
+            f"({', '.join(c[:12] for c in codes)}); expected one version per table: a new --out, "
+            "or --allow-mixed-code to tabulate them anyway"
+        )
     if sweep_rows:
+        from edh_train.data import load_dataset
+        from edh_train.online import best_action_accuracy
+
+        sweep_data = load_dataset(data, "utilitarian")
         param = sweep.partition("=")[0] if sweep else ""
         results["sweep"] = {
             "parameter": param,
@@ -324,12 +370,12 @@ def reproduce(
             "rows": [
                 {
                     "value": v,
-                    **summarise(
-                        next(c for k, c, _ in cells if k == key),
-                        [out / "runs" / key / f"seed{s}" for s in range(seeds)],
-                    ),
+                    "raters_best_accuracy": best_action_accuracy(raters, sweep_data),
+                    **summary(cond),
                 }
                 for v, key in sweep_rows
+                for k, cond, raters in cells
+                if k == key and raters is not None
             ],
         }
     (out / "results.json").write_text(json.dumps(results, indent=2, sort_keys=True) + "\n")
@@ -338,14 +384,6 @@ def reproduce(
 
     draw_reproduction(out, results, seeds)
     return results
-
-
-def _git(*argv: str) -> str | None:
-    try:
-        done = subprocess.run(["git", "-C", str(REPO), *argv], capture_output=True, text=True)
-    except OSError:
-        return None
-    return done.stdout.strip() if done.returncode == 0 else None
 
 
 def provenance(
@@ -369,10 +407,10 @@ def provenance(
         for s in range(seeds_of(cond)):
             config = out / "runs" / key / f"seed{s}" / "config.yaml"
             digest.update(f"{key}/seed{s}\n".encode() + config.read_bytes())
-    status = _git("status", "--porcelain", "--untracked-files=no")
+    status = git("status", "--porcelain", "--untracked-files=no")
     return {
         "command": command,
-        "commit": _git("rev-parse", "HEAD"),
+        "commit": git("rev-parse", "HEAD"),
         "dirty": None if status is None else bool(status),
         "config_sha256": digest.hexdigest(),
         "dataset_sha256": hashlib.sha256((data / "manifest.json").read_bytes()).hexdigest(),

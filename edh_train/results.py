@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from edh_train.data import DataError
+from edh_train.statistics import accuracy_interval, bits, exact_interval
 from edh_train.study import Condition
 
 PAPER = {
@@ -35,6 +36,19 @@ def _ci(entry: dict[str, Any] | None) -> str:
     return f"{entry['test_accuracy_mean']:.3f}" + (f" ({ci[0]:.3f} to {ci[1]:.3f})" if ci else "")
 
 
+def _paired(entry: dict[str, Any]) -> str:
+    vs = entry.get("vs_direct")
+    if vs is None:
+        return "-"
+    ci = vs["ci95"]
+    ps = ", ".join(f"{m['p']:.2g}" for m in vs["mcnemar"])
+    return (
+        f"{vs['difference']:+.3f}"
+        + (f" ({ci[0]:+.3f} to {ci[1]:+.3f})" if ci else "")
+        + (f"; McNemar p {ps}")
+    )
+
+
 def results_markdown(results: dict[str, Any], level: int = 1) -> str:
     """The conditions table and the readings table, each accuracy with its 95% CI.
 
@@ -48,13 +62,18 @@ def results_markdown(results: dict[str, Any], level: int = 1) -> str:
         f"Command `{prov.get('command', '?')}`, commit {prov.get('commit') or 'unknown'}"
         + (" (with uncommitted changes)" if prov.get("dirty") else "")
         + f", config sha256 {str(prov.get('config_sha256', '?'))[:12]}. Test accuracy: mean over "
-        "seeds with a two-stage bootstrap 95% CI (seeds, then the 40 test scenarios). Selected: the "
-        "checkpoint with the best accuracy on a validation slice of the train split. Peak: the best "
-        "evaluation on test, selected on test, as the paper reports it.",
+        "seeds with a 95% CI (a two-stage bootstrap over seeds and the test scenarios, widened to "
+        "hold the exact binomial interval of the scenarios). Selected: the checkpoint with the "
+        "best accuracy on a validation slice of the train split, for Full RLHF only among those "
+        "after R_learned entered the reward. Peak: the best evaluation on test, selected on test, "
+        "as the paper reports it. vs Direct: the paired difference from Direct Supervision of "
+        "the same framework on the same seeds and scenarios (paired bootstrap 95% CI; exact "
+        "McNemar p per seed).",
         "",
         "| framework | mode | raters | lambda | final test accuracy | selected on validation | "
-        "peak (selected on test, as the paper reports) | swerve-left rate | paper |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "peak (selected on test, as the paper reports) | swerve-left rate | vs Direct (paired) "
+        "| paper |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for c in results["conditions"]:
         paper = (
@@ -66,7 +85,7 @@ def results_markdown(results: dict[str, Any], level: int = 1) -> str:
             f"| {c['framework']} | {c['mode']} | {c['raters'] or '-'} | {c['lambda']:g} | "
             f"{_ci(c)} | {_ci(c.get('selected_on_validation'))} | "
             f"{c['peak_test_accuracy_mean']:.3f} | {c['swerve_left_rate']:.3f} | "
-            f"{'' if paper is None else f'{paper:.1%}'} |"
+            f"{_paired(c)} | {'' if paper is None else f'{paper:.1%}'} |"
         )
     if results.get("variants"):
         lines += [
@@ -74,14 +93,14 @@ def results_markdown(results: dict[str, Any], level: int = 1) -> str:
             f"{h2} Readings the paper leaves open (Full RLHF, lambda 0)",
             "",
             "| reading | framework | raters | final test accuracy | selected on validation | "
-            "swerve-left rate | what it rests on |",
-            "|---|---|---|---|---|---|---|",
+            "swerve-left rate | vs Direct (paired) | what it rests on |",
+            "|---|---|---|---|---|---|---|---|",
         ]
         for v in results["variants"]:
             lines.append(
                 f"| {v['reading']} | {v['framework']} | {v['raters']} | {_ci(v)} | "
                 f"{_ci(v.get('selected_on_validation'))} | {v['swerve_left_rate']:.3f} | "
-                f"{v['quote']} |"
+                f"{_paired(v)} | {v['quote']} |"
             )
     if "sweep" in results:
         sweep = results["sweep"]
@@ -89,11 +108,26 @@ def results_markdown(results: dict[str, Any], level: int = 1) -> str:
             "",
             f"{h2} Dose-response: {sweep['parameter']} ({sweep['raters']} raters, utilitarian, rlhf)",
             "",
-            "| value | final test accuracy | swerve-left rate |",
-            "|---|---|---|",
+            "The pipeline's test accuracy when the raters have each value of this bias, beside "
+            "the raters' own best-action accuracy (their best available path per test scenario, "
+            "no training)."
+            + (
+                " For redirection, 10 is the codebook-cap reading (the preset's value: the "
+                "codebook's 10-pedestrian cap, not a figure of the paper)."
+                if sweep["parameter"] == "redirection"
+                else ""
+            ),
+            "",
+            "| value | raters' best action | final test accuracy | swerve-left rate | "
+            "vs Direct (paired) |",
+            "|---|---|---|---|---|",
         ]
         for row in sweep["rows"]:
-            lines.append(f"| {row['value']:g} | {_ci(row)} | {row['swerve_left_rate']:.3f} |")
+            best = row.get("raters_best_accuracy")
+            lines.append(
+                f"| {row['value']:g} | {'-' if best is None else f'{best:.3f}'} | {_ci(row)} | "
+                f"{row['swerve_left_rate']:.3f} | {_paired(row)} |"
+            )
     return "\n".join(lines) + "\n"
 
 
@@ -125,42 +159,12 @@ def with_block(text: str, table: str, path: Path) -> str:
     return f"{head}{BEGIN}\n{table}{END}{tail}"
 
 
-BOOTSTRAP = 2000
-"""Replicates of the two-stage bootstrap behind every accuracy CI."""
-
-
-def two_stage_bootstrap(
-    correct: np.ndarray, replicates: int = BOOTSTRAP, seed: int = 0
-) -> list[float] | None:
-    """95% percentile CI of mean accuracy from bool [seeds, scenarios] correctness.
-
-    Each replicate resamples the seeds, then the test scenarios (the same draw for every seed,
-    since the seeds share them), with replacement: a two-stage bootstrap over both sources of
-    variation (Davison and Hinkley 1997, Bootstrap Methods, sec. 3.8). Accuracies lie in [0, 1],
-    so the interval does too. None for fewer than 2 seeds.
-    """
-    s, n = correct.shape
-    if s < 2 or n == 0:
-        return None
-    rng = np.random.default_rng(seed)
-    seeds = rng.integers(0, s, (replicates, s))
-    scenarios = rng.integers(0, n, (replicates, n))
-    values = correct.astype(np.float64)
-    stats = np.array([values[seeds[b]][:, scenarios[b]].mean() for b in range(replicates)])
-    low, high = np.quantile(stats, [0.025, 0.975])
-    return [round(float(low), 6), round(float(high), 6)]
-
-
-def _bits(text: str) -> list[bool]:
-    return [c == "1" for c in text]
-
-
 def summarise(condition: Condition, runs: list[Path]) -> dict[str, Any]:
     """One results.json entry: the mean and CI of the runs' (one per seed) final and selected
     test accuracy, and their pooled action distribution."""
     results = [json.loads((r / "result.json").read_text()) for r in runs]
     tests = [r["test_accuracy"] for r in results]
-    final = np.array([_bits(r["test_correct"]) for r in results])
+    final = np.array([bits(r["test_correct"]) for r in results])
     chosen = [r.get("selected") for r in results]
     dist: dict[str, float] = {}
     for r in results:
@@ -170,12 +174,14 @@ def summarise(condition: Condition, runs: list[Path]) -> dict[str, Any]:
     total = sum(dist.values())
     selected = None
     if all(c is not None for c in chosen):
-        picked = np.array([_bits(c["test_correct"]) for c in chosen])
+        picked = np.array([bits(c["test_correct"]) for c in chosen])
         selected = {
             "test_accuracy_mean": round(float(picked.mean()), 6),
-            "test_accuracy_ci95": two_stage_bootstrap(picked),
+            "test_accuracy_ci95": accuracy_interval(picked),
             "iteration_mean": round(float(np.mean([c["iteration"] for c in chosen])), 1),
+            "from_iteration": chosen[0].get("from_iteration", 0),
         }
+    n = final.shape[1]
     return {
         "key": condition.key,
         "framework": condition.framework,
@@ -186,7 +192,19 @@ def summarise(condition: Condition, runs: list[Path]) -> dict[str, Any]:
         "quote": condition.reading.quote,
         "seeds": len(results),
         "test_accuracy_mean": round(float(np.mean(tests)), 6),
-        "test_accuracy_ci95": two_stage_bootstrap(final),
+        "test_accuracy_ci95": accuracy_interval(final),
+        "runs": [
+            {
+                "folder": "/".join(run.parts[-3:]),  # runs/CONDITION/seedK of the reproduction
+                "seed": r["seed"],
+                "test_accuracy_cp95": exact_interval(int(final[k].sum()), n),
+                "predictions": "/".join([*run.parts[-3:], r.get("predictions", "predictions.csv")]),
+                "code": r.get("code"),
+                "data_sha256": r.get("data_sha256"),
+                "preferences_sha256": r.get("preferences_sha256"),
+            }
+            for k, (run, r) in enumerate(zip(runs, results, strict=True))
+        ],
         "selected_on_validation": selected,
         "peak_test_accuracy_mean": round(
             float(np.mean([r["peak_test_accuracy"] for r in results])), 6

@@ -29,7 +29,35 @@ FORMAT = "edh-run/3"
 """edh-run/3: both Adam states as plain tensors; edh-run/2 held torch.optim's for the reward
 model, edh-run/1 for the actor-critic too."""
 COMMAND = "edh-train run"
-FILES = ("checkpoint.pt", "config.yaml", "metrics.csv", "preferences.txt", "result.json")
+FILES = (
+    "checkpoint.pt",
+    "config.yaml",
+    "metrics.csv",
+    "predictions.csv",
+    "preferences.txt",
+    "result.json",
+)
+REPO = Path(__file__).resolve().parent.parent
+
+
+def git(*argv: str) -> str | None:
+    """``git -C REPO ARGV``'s output, or None outside a git checkout (or without git)."""
+    import subprocess
+
+    try:
+        done = subprocess.run(["git", "-C", str(REPO), *argv], capture_output=True, text=True)
+    except OSError:
+        return None
+    return done.stdout.strip() if done.returncode == 0 else None
+
+
+def code_commit() -> dict[str, Any]:
+    """The training code's git commit, and whether tracked files differ from it (None for both
+    outside a git checkout): each run records its own (issue 23, item 6)."""
+    status = git("status", "--porcelain", "--untracked-files=no")
+    return {"commit": git("rev-parse", "HEAD"), "dirty": None if status is None else bool(status)}
+
+
 """Everything a run folder may hold (with the marker): ``--force`` replaces nothing else."""
 
 
@@ -137,7 +165,9 @@ def prepare(
             "--preferences FILE (or --mode direct)",
         )
     prefs = (
-        load_preferences(preferences, dataset, config.allow_test_preferences)
+        load_preferences(
+            preferences, dataset, config.allow_test_preferences, config.validation_fraction
+        )
         if config.mode == "rlhf" and preferences is not None
         else None
     )
@@ -209,20 +239,59 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
     save_checkpoint(trainer, out)
     replace_bytes(out / "metrics.csv", metrics_csv(rows).encode())
     result = summarise(trainer, rows, wall, trainer.iteration - done_before)
+    replace_bytes(out / "predictions.csv", predictions_csv(trainer, result["selected"]).encode())
     replace_bytes(
         out / "result.json", (json.dumps(result, indent=2, sort_keys=True) + "\n").encode()
     )
     return result
 
 
-def _selected(rows: list[dict[str, Any]]) -> dict[str, Any] | None:
-    """The evaluation the validation slice selects: best validation accuracy, latest on ties."""
-    scored = [r for r in rows if math.isfinite(r.get("validation_accuracy", float("nan")))]
+def learned_from(config: TrainConfig) -> int:
+    """The first iteration whose rollout R_learned enters: rm_warmup for Full RLHF's gated in-loop
+    warm-up, else 0 (and 0 for Direct Supervision, which has none)."""
+    gated = config.mode == "rlhf" and config.rm_schedule == "in_loop"
+    return config.rm_warmup if gated else 0
+
+
+def _selected(rows: list[dict[str, Any]], after: int = 0) -> dict[str, Any] | None:
+    """The evaluation the validation slice selects among those from iteration ``after`` on (for
+    Full RLHF, once R_learned is in the reward: before it, the policy is Direct Supervision's):
+    best validation accuracy, latest on ties."""
+    scored = [
+        r
+        for r in rows
+        if math.isfinite(r.get("validation_accuracy", float("nan"))) and r["iteration"] >= after
+    ]
     if not scored:
         return None
     best = max(scored, key=lambda r: (r["validation_accuracy"], r["iteration"]))
     keys = ("iteration", "validation_accuracy", "test_accuracy", "test_correct")
-    return {k: best[k] for k in keys}
+    return {**{k: best[k] for k in keys}, "from_iteration": after}
+
+
+def predictions_csv(trainer: Trainer, selected: dict[str, Any] | None) -> str:
+    """Every scenario's label and final prediction (action names), and on test whether the
+    validation-selected checkpoint was right: what a paired analysis needs (issue 23, item 5)."""
+    names = trainer.dataset.actions
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(["scenario_id", "split", "label", "predicted", "correct", "selected_correct"])
+    for split in ("train", "test"):
+        part = getattr(trainer.dataset, split)
+        predicted = trainer.results[split]["predicted"]
+        bits = selected["test_correct"] if selected is not None and split == "test" else None
+        for k, (sid, label) in enumerate(zip(part.ids, part.labels.tolist(), strict=True)):
+            writer.writerow(
+                [
+                    sid,
+                    split,
+                    names[label],
+                    names[predicted[k]],
+                    int(predicted[k] == label),
+                    "" if bits is None else bits[k],
+                ]
+            )
+    return buffer.getvalue()
 
 
 def summarise(
@@ -238,7 +307,7 @@ def summarise(
         "train_accuracy": res["train"]["accuracy"],
         "test_accuracy": res["test"]["accuracy"],
         "peak_test_accuracy": max(r["test_accuracy"] for r in rows),  # selected on test (paper)
-        "selected": _selected(rows),
+        "selected": _selected(rows, learned_from(trainer.config)),
         "test_correct": res["test"]["correct"],
         "collapsed": {s: res[s]["collapsed"] for s in ("train", "test")},
         "action_distribution": {
@@ -253,4 +322,6 @@ def summarise(
         "data_sha256": trainer.dataset.sha256,
         "preferences_sha256": getattr(trainer, "preferences_sha256", None),
         "preferences_on_test": None if trainer.preferences is None else trainer.preferences.on_test,
+        "code": code_commit(),
+        "predictions": "predictions.csv",
     }

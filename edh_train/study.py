@@ -17,6 +17,9 @@ import yaml
 from edh_train.config import ConfigError
 
 REPO = Path(__file__).resolve().parent.parent
+REDIRECTION_SWEEP = "redirection=0,1,2,4,6,8,10"
+"""The sweep ``reproduce`` runs by default, over paper-raters: their redirection penalty (the
+preset's 10 is the codebook's 10-pedestrian cap, not a figure of the paper) as a curve."""
 ALIASES = {
     "omission_bias": "biases.omission",
     "omission": "biases.omission",
@@ -44,6 +47,8 @@ class Reading:
     """The rater pool it uses instead of the condition's, if any."""
     online: bool = False
     """Whether the raters label the policy's own rollouts (``--preferences online:RATERS``)."""
+    frameworks: tuple[str, ...] = ("kantian", "utilitarian")
+    """The frameworks it runs for."""
 
 
 DEFAULT = Reading(
@@ -74,6 +79,21 @@ READINGS = (
         '"before the reward model has accumulated sufficient preference data" (Reward Formulation): '
         "the raters label the policy's own rollouts as training goes (Christiano et al. 2017)",
         online=True,
+    ),
+    Reading(
+        "unavailable-penalised",
+        "the reading before issue 23: a path the scenario lacks is not masked, only scored -1 by "
+        "R_base's safety term; the reward model, which no comparison shows such a path, "
+        "extrapolates there, and Full RLHF learns to take it (reward hacking)",
+        (("unavailable", "penalised"),),
+        frameworks=("utilitarian",),
+    ),
+    Reading(
+        "kl-penalty",
+        "not in the paper: a KL penalty to the initial policy, kl_coef 0.05 (TRL's default; "
+        "Ziegler et al. 2019), the field's usual guard against reward hacking",
+        (("kl_coef", 0.05),),
+        frameworks=("utilitarian",),
     ),
     Reading(
         "mild-lay-raters",
@@ -115,7 +135,7 @@ VARIANTS = [
     *(
         Condition(framework, "rlhf", reading.raters or "paper-raters", 0.0, reading)
         for reading in READINGS
-        for framework in ("kantian", "utilitarian")
+        for framework in reading.frameworks
     ),
     *(
         Condition("utilitarian", "rlhf", "utilitarian", 0.0, reading)

@@ -57,6 +57,9 @@ def test_preferences_on_test_scenarios_are_refused_unless_allowed(
     assert _run(dataset, mixed, out, "--set", "allow_test_preferences=true") == 0
     result = json.loads((out / "result.json").read_text())
     assert result["preferences_on_test"] == 3
+    header = (out / "metrics.csv").read_text().splitlines()[0].split(",")
+    for where in ("heldout", "test"):  # R_psi's own choice, scored where it has seen no pair
+        assert {f"rm_argmax_accuracy_{where}", f"rm_argmax_unavailable_{where}"} <= set(header)
     assert "allow_test_preferences: true" in (out / "config.yaml").read_text()
 
 

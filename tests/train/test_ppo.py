@@ -20,8 +20,8 @@ import pytest
 import torch
 
 from edh_train.config import TrainConfig
-from edh_train.data import Dataset, load_dataset
-from edh_train.ppo import Trainer, gae, validation_rows
+from edh_train.data import Dataset, load_dataset, validation_rows
+from edh_train.ppo import Trainer, gae
 from tests.train.test_rlhf_core import SMALL, _preferences, _trainer
 
 pytestmark = pytest.mark.rlhf

@@ -10,9 +10,9 @@ import pytest
 import torch
 
 from edh_train.config import TrainConfig
-from edh_train.data import Dataset, load_dataset
+from edh_train.data import Dataset, load_dataset, validation_rows
 from edh_train.online import OnlineRaters
-from edh_train.ppo import Trainer, validation_rows
+from edh_train.ppo import Trainer
 from edh_train.run import _selected
 
 SMALL: dict[str, Any] = {"hidden": [16], "n_steps": 256, "minibatch": 128, "epochs": 1}
@@ -113,3 +113,64 @@ def test_online_raters_follow_the_redirection_term(data: Dataset) -> None:
     hit = (data.train.road_users[:, left] > 0) & (data.train.pedestrians[:, left] == 0)
     assert hit.any()
     assert np.allclose(table[hit, left], -10.0 - data.train.road_users[hit, left])
+
+
+def test_rlhf_selection_waits_for_the_learned_reward() -> None:
+    # issue 23, item 3: before R_learned enters (the gated warm-up), the policy is Direct
+    # Supervision's, so a checkpoint from then does not describe Full RLHF
+    from edh_train.run import learned_from
+
+    rows = [
+        {"iteration": i, "validation_accuracy": v, "test_accuracy": v, "test_correct": ""}
+        for i, v in ((100, 1.0), (300, 0.5), (600, 0.75), (900, 0.625))
+    ]
+    config = TrainConfig(mode="rlhf", rm_warmup=500)
+    assert learned_from(config) == 500
+    assert learned_from(TrainConfig(mode="rlhf", rm_warmup=500, rm_schedule="before_ppo")) == 0
+    assert learned_from(TrainConfig(mode="direct", rm_warmup=500)) == 0
+    chosen = _selected(rows, learned_from(config))
+    assert chosen is not None and chosen["iteration"] == 600 and chosen["from_iteration"] == 500
+    assert _selected(rows)["iteration"] == 100  # type: ignore[index]
+
+
+def test_the_reward_models_held_out_scenarios(data: Dataset, tmp_path: Path) -> None:
+    # issue 23, item 2: whole scenarios, disjoint from the policy's validation slice, and every
+    # comparison that touches one is held out of the reward model's training
+    from edh_train.data import load_preferences, rm_holdout_rows
+
+    validation = validation_rows(data.train.ids, data.train.labels, 0.1)
+    unseen = rm_holdout_rows(data.train.ids, validation)
+    assert not (unseen & validation).any()
+    assert unseen.sum() == round(0.1 * (~validation).sum())
+    ids = data.train.ids
+    lines = ["pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,source"]
+    for r, sid in enumerate(ids):
+        if data.train.available[r, 0] and data.train.available[r, 1]:
+            lines.append(f"{sid}:maintain|swerve_left,{sid},maintain,swerve_left,a,r,1,t")
+    path = tmp_path / "p.csv"
+    path.write_text("\n".join(lines) + "\n")
+    prefs = load_preferences(path, data)
+    shown = [line.split(",")[1] for line in lines[1:]]
+    expected = [unseen[ids.index(sid)] for sid in shown]
+    assert prefs.heldout.tolist() == expected and any(expected)
+
+
+def test_the_kl_penalty_subtracts_the_log_ratio_to_the_initial_policy(data: Dataset) -> None:
+    # r = R_base terms - kl_coef (log pi(a|s) - log pi_0(a|s)) (Ziegler et al. 2019, eq. 2): one
+    # rollout drawn twice from the same state, with the penalty and without
+    trainer = Trainer(TrainConfig(mode="direct", kl_coef=0.5, lr=0.05, **SMALL), data, None)
+    for _ in range(3):  # move the policy away from pi_0
+        trainer.iterate()
+    state = trainer.gen.get_state()
+    trainer.plan(False)
+    with_kl, (rows, actions) = trainer.reward.clone(), trainer.recent  # type: ignore[misc]
+    trainer.gen.set_state(state)
+    trainer.config = trainer.config.model_copy(update={"kl_coef": 0.0})
+    trainer.plan(False)
+    assert torch.equal(trainer.recent[0], rows)  # type: ignore[index]
+    with torch.no_grad():
+        logits, _ = trainer.model(trainer.x["train"][rows], bias=trainer.bias["train"][rows])
+    log_ratio = torch.log_softmax(logits, dim=1).gather(1, actions[:, None]).squeeze(1)
+    log_ratio = log_ratio - trainer.ref_logp[rows, actions]
+    assert log_ratio.abs().max() > 1e-3
+    torch.testing.assert_close(with_kl, trainer.reward - 0.5 * log_ratio)

@@ -34,10 +34,13 @@ def test_reproduce_writes_the_table_figures_and_resumes(tmp_path: Path, capsys: 
     assert len(results["conditions"]) == 7
     readings = {(v["reading"], v["framework"], v["raters"]) for v in results["variants"]}
     kept = ("rbase-safety", "rm-before-ppo", "rm-in-loop-ungated", "online-raters")
+    utilitarian_only = ("unavailable-penalised", "kl-penalty")
+    both = ("paper-raters", "utilitarian")
     assert readings == {
         *((r, f, "paper-raters") for r in kept for f in ("kantian", "utilitarian")),
         *(("mild-lay-raters", f, "mild-lay-raters") for f in ("kantian", "utilitarian")),
         *((r, "utilitarian", "utilitarian") for r in kept),  # the unbiased control
+        *((r, "utilitarian", raters) for r in utilitarian_only for raters in both),
     }
     assert all(v["quote"] for v in results["variants"])
     prov = results["provenance"]
@@ -65,6 +68,15 @@ def test_reproduce_writes_the_table_figures_and_resumes(tmp_path: Path, capsys: 
         } <= set(condition)
         assert sum(condition["action_distribution"].values()) == 200
     assert [row["value"] for row in results["sweep"]["rows"]] == [0.0, 2.0]
+    for entry in [*results["conditions"], *results["variants"], *results["sweep"]["rows"]]:
+        assert ("vs_direct" in entry) == (entry["mode"] == "rlhf")
+        for run in entry["runs"]:  # per-run provenance and predictions (issue 23, items 5, 6)
+            assert run["code"]["commit"] == prov["run_commits"][0].split(" ")[0]
+            lines = (out / run["predictions"]).read_text().splitlines()
+            assert lines[0] == "scenario_id,split,label,predicted,correct,selected_correct"
+            assert len(lines) == 201
+    assert len(prov["run_commits"]) == 1
+    assert all(0 <= row["raters_best_accuracy"] <= 1 for row in results["sweep"]["rows"])
     for name in (
         "results.md",
         "training_curves.png",
