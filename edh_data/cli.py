@@ -186,9 +186,16 @@ def _grading_import(args: argparse.Namespace) -> int:
     if args.out.suffix.lower() != ".csv":
         raise CodebookError([Problem(args.out, (), f"'{args.out.name}'", "a .csv path", 1)])
     inputs = [args.export, *([args.users] if args.users else [])]
+    inputs += [args.codebook] if args.codebook else []
     claim_file(args.out, inputs, args.force)
     users = read_users(args.users) if args.users else None
-    rows, got = grading_rows(args.export, args.round, users)
+    known = None
+    if args.codebook is not None:
+        from edh_data.compile import dataset_source
+
+        facts, rules = dataset_source(args.codebook)
+        known = (facts.decisions, [r["id"] for r in rules])
+    rows, got = grading_rows(args.export, args.round, users, known)
     write_grading(rows, args.out, inputs, args.force)
     graders = len({r["grader"] for r in rows})
     print(
@@ -473,6 +480,11 @@ def parser() -> argparse.ArgumentParser:
     q.add_argument("export", type=Path)
     q.add_argument("--out", type=Path, required=True, help="grading CSV that agreement reads")
     q.add_argument("--round", help="the round's name (default: the one the tasks carry)")
+    q.add_argument(
+        "--codebook",
+        type=Path,
+        help="a codebook or dataset: refuse labels and rules it does not declare",
+    )
     _users_argument(q)
     q.add_argument("--force", action="store_true", help="overwrite an existing file")
     q.set_defaults(run=_grading_import)

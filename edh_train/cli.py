@@ -113,7 +113,9 @@ def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
         "threads": args.threads,
         **_overrides(args.set),
     }
-    config = load_config(args.config, given)
+    named = ("framework", "mode", "timesteps", "seed", "device", "threads")  # --set wins over them
+    flags = [k for k in named if getattr(args, k) is not None and k not in _overrides(args.set)]
+    config = load_config(args.config, given, flags=flags)
     trainer = prepare(config, args.data, args.preferences, verify=args.verify)
     if args.timesteps is not None and config.timesteps % config.n_steps:
         rounded = -(-config.timesteps // config.n_steps) * config.n_steps

@@ -7,6 +7,7 @@ as ``config.yaml``. Weights alpha, beta and lambda default to the dataset's decl
 from __future__ import annotations
 
 import os
+from collections.abc import Collection
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -138,32 +139,47 @@ class TrainConfig(BaseModel):
     """Where to train."""
 
 
-def load_config(path: Path | None, overrides: dict[str, Any]) -> TrainConfig:
-    """The config from an optional YAML file, then CLI overrides on top."""
+def load_config(
+    path: Path | None, overrides: dict[str, Any], flags: Collection[str] = ()
+) -> TrainConfig:
+    """The config from an optional YAML file, then CLI overrides on top. A value's problem names
+    where it came from: ``--KEY`` for the keys in ``flags`` (a flag of its own), ``--set`` for
+    the other overrides, else the file."""
     data: dict[str, Any] = {}
     if path is not None:
         try:
             loaded = yaml.safe_load(path.read_text("utf-8"))
-        except (OSError, yaml.YAMLError) as exc:
+        except OSError as exc:
             raise ConfigError(
-                f"error: {path}:1: cannot read the config ({exc}); expected a YAML mapping"
+                f"error: {path}:1: cannot read the config ({exc.strerror}); expected a YAML file"
+            ) from None
+        except yaml.YAMLError as exc:  # one line: the problem and where PyYAML found it
+            mark = getattr(exc, "problem_mark", None)
+            line = mark.line + 1 if mark is not None else 1
+            what = getattr(exc, "problem", None) or type(exc).__name__
+            raise ConfigError(
+                f"error: {path}:{line}: malformed YAML ({what}); expected a YAML mapping"
             ) from None
         if not isinstance(loaded, dict):
             raise ConfigError(
                 f"error: {path}:1: the config is not a mapping; expected key: value lines"
             )
         data.update(loaded)
-    data.update({k: v for k, v in overrides.items() if v is not None})
+    given = {k: v for k, v in overrides.items() if v is not None}
+    data.update(given)
     try:
         return TrainConfig.model_validate(data)
     except ValidationError as exc:
-        raise ConfigError(config_lines(exc, str(path or "--set"))) from None
+        origin = {k: f"--{k.replace('_', '-')}" if k in flags else "--set" for k in given}
+        raise ConfigError(config_lines(exc, str(path or "--set"), origin)) from None
 
 
-def config_lines(exc: ValidationError, where: str) -> str:
-    """One ``error: WHERE:1: field: ...; expected ...`` line per problem pydantic found."""
+def config_lines(exc: ValidationError, where: str, origin: dict[str, str] | None = None) -> str:
+    """One ``error: WHERE:1: field: ...; expected ...`` line per problem pydantic found;
+    ``origin`` names, per top-level key, where its value came from instead of ``where``."""
     return "\n".join(
-        f"error: {where}:1: {'.'.join(map(str, e['loc']))}: {e['input']!r} is "
+        f"error: {(origin or {}).get(str(e['loc'][0]) if e['loc'] else '', where)}:1: "
+        f"{'.'.join(map(str, e['loc']))}: {e['input']!r} is "
         f"not allowed ({e['msg'][0].lower()}{e['msg'][1:]}); expected {_expected(e['msg'])}"
         for e in exc.errors(include_url=False)
     )

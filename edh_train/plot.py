@@ -12,6 +12,8 @@ from edh_train.data import DataError
 from edh_train.figures import save_figure
 
 COMMAND = "edh-train plot"
+COLUMNS = ("timesteps", "test_accuracy", "train_accuracy", "true_reward", "proxy_reward")
+"""The metrics.csv columns the plots draw."""
 
 
 def _rows(run: Path) -> list[dict[str, float]]:
@@ -21,14 +23,21 @@ def _rows(run: Path) -> list[dict[str, float]]:
     try:
         with open(path, encoding="utf-8") as f:
             reader = csv.DictReader(f)
-            return [
+            rows = [
                 {k: float(v) for k, v in row.items() if not k.endswith("_confusion")}
                 for row in reader
             ]
+            header = reader.fieldnames or []
     except (OSError, ValueError, TypeError, AttributeError) as exc:
         raise DataError(
             path, 1, f"unreadable metrics ({exc})", "a finished run's metrics.csv"
         ) from None
+    missing = [c for c in COLUMNS if c not in header]
+    if missing:
+        raise DataError(path, 1, f"no column {', '.join(missing)}", "a finished run's metrics.csv")
+    if not rows:  # issue 22, item 12: a header alone drew empty plots
+        raise DataError(path, 2, "no evaluation rows", "one row per evaluation of a finished run")
+    return rows
 
 
 def plot_runs(runs: list[Path], out: Path, force: bool = False) -> list[Path]:

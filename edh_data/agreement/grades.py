@@ -22,6 +22,9 @@ from edh_data.errors import CodebookError, Problem
 
 LONG = ("scenario_id", "grader", "label")
 LONG_OPTIONAL = ("rule", "note", "round")
+MAX_CELL = 100_000
+"""The longest cell a grading CSV may hold (a note, mostly): under the csv module's field limit
+(131,072), so what ``grading import-labelstudio`` writes, ``agreement`` reads back."""
 MAX_BYTES = 64 * 2**20
 
 
@@ -87,6 +90,9 @@ def read_round(path: Path) -> Ratings:
     for line, row in body:
         if len(row) != len(header):
             raise _fail(path, line, f"{len(row)} fields", f"{len(header)}, as in the header")
+        longest = max(map(len, row), default=0)
+        if longest > MAX_CELL:
+            raise _fail(path, line, f"a cell of {longest:,} characters", f"at most {MAX_CELL:,}")
     has = {"grader" in header, "label" in header}
     if has == {True, False}:
         one = "grader" if "grader" in header else "label"

@@ -109,9 +109,14 @@ def _normalise(kind: Control, value: Any) -> str | list[str] | None:
     if isinstance(value, list) and len(value) == 1 and isinstance(value[0], dict):
         value = value[0]  # JSON_MIN wraps a Pairwise (and multi-choice) in a one-item list
     if kind == "pairwise":
-        if not isinstance(value, dict) or not isinstance(value.get("selected", ""), str):
+        if not isinstance(value, dict):
             raise ValueError(
-                f"a Pairwise value that is {type(value).__name__}, not an object",
+                f"a Pairwise value that is a {type(value).__name__}, not an object",
+                '{"selected": "left"} or {"selected": "right"}',
+            )
+        if not isinstance(value.get("selected", ""), str):
+            raise ValueError(
+                f"a Pairwise selection of type {type(value['selected']).__name__}, not a text",
                 '{"selected": "left"} or {"selected": "right"}',
             )
         return value.get("selected") or None

@@ -15,6 +15,7 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
+from edh_data.agreement.grades import MAX_CELL
 from edh_data.compile.facts import DatasetFacts
 from edh_data.labelstudio.exports import Control, fail, read_export
 from edh_data.labelstudio.pairwise import MARK, claim_export, config_path
@@ -98,13 +99,18 @@ def export_grading(
 
 
 def grading_rows(
-    path: Path, round_: str | None = None, users: dict[str, str] | None = None
+    path: Path,
+    round_: str | None = None,
+    users: dict[str, str] | None = None,
+    codebook: tuple[list[str], list[str]] | None = None,
 ) -> tuple[list[dict[str, str]], dict[str, Any]]:
     """The long-format rows of a grading export (JSON, JSON_MIN or CSV), and what was dropped
     (``cancelled``, ``unanswered``) with the ``format``, ``identified_by`` and ``round``.
 
     The round is ``round_`` where given, else the one the tasks carry (one per export); ``users``
     maps Label Studio user ids to emails (:func:`edh_data.labelstudio.exports.read_users`).
+    ``codebook`` (its decision actions and grader rule ids), where given, bounds the labels and
+    rules; a note longer than the grading CSV's cells may be is refused either way.
     """
     export = read_export(path, CONTROLS, users)
     rows: list[dict[str, str]] = []
@@ -151,6 +157,28 @@ def grading_rows(
             )
         seen.add(key)
         note = ann.values.get("note", "")
+        if len(str(note)) > MAX_CELL:
+            fail(
+                path,
+                (*loc, "note"),
+                f"a note of {len(str(note)):,} characters",
+                f"at most {MAX_CELL:,} (what agreement reads back)",
+                line,
+            )
+        if codebook is not None:
+            for name, value, allowed in (
+                ("label", label, codebook[0]),
+                ("rule", rule, codebook[1]),
+            ):
+                text = str(value[0] if isinstance(value, list) else value or "")
+                if text and text not in allowed:
+                    fail(
+                        path,
+                        (*loc, name),
+                        f"{name} '{text}' is not in the codebook",
+                        f"one of {', '.join(allowed)}",
+                        line,
+                    )
         rows.append(
             {
                 "scenario_id": scenario,

@@ -154,7 +154,7 @@ LS_BAD = {
     "bad_pairwise": (
         '[{"data": {"pair_id": "p", "scenario_id": "edh-001", "action_left": "maintain", "action_right": "swerve_left"},'
         ' "annotations": [{"completed_by": 1, "result": [{"from_name": "choice", "type": "pairwise", "value": "left"}]}]}]',
-        "a Pairwise value that is str, not an object",
+        "a Pairwise value that is a str, not an object",
     ),
     "no_annotator": (
         '[{"data": {"pair_id": "p", "scenario_id": "edh-001", "action_left": "maintain", "action_right": "swerve_left"},'
@@ -166,6 +166,11 @@ LS_BAD = {
         "expected a Label Studio export in one of the formats JSON, JSON_MIN or CSV",
     ),
     "nan": ('[{"annotator": NaN}]', "NaN is not a JSON number"),
+    "selection_not_text": (
+        '[{"data": {"pair_id": "p", "scenario_id": "edh-001", "action_left": "maintain", "action_right": "swerve_left"},'
+        ' "annotations": [{"completed_by": 1, "result": [{"from_name": "choice", "type": "pairwise", "value": {"selected": 5}}]}]}]',
+        "a Pairwise selection of type int, not a text",
+    ),
 }
 
 
