@@ -85,13 +85,17 @@ def _sigmoid(eta: np.ndarray) -> np.ndarray:
     return np.asarray(0.5 * (1.0 + np.tanh(0.5 * eta)))
 
 
-def _likelihood(z: np.ndarray, y: np.ndarray, theta: np.ndarray) -> tuple[float, np.ndarray]:
+def _likelihood(
+    z: np.ndarray, y: np.ndarray, theta: np.ndarray, w: np.ndarray
+) -> tuple[float, np.ndarray]:
     """Log-likelihood of P(y = 1) = lapse / 2 + (1 - lapse) sigma(z beta) at theta = (beta, lapse),
-    and s = sigma(z beta), which :func:`_derivatives` at the same theta reuses."""
+    each distinct row counted w (float64 [m]) times, and s = sigma(z beta), which
+    :func:`_derivatives` at the same theta reuses."""
     s = _sigmoid(z @ theta[:-1])
     q = theta[-1] / 2 + (1 - theta[-1]) * s
     ll = np.sum(
-        y * np.log(np.clip(q, 1e-300, None)) + (1 - y) * np.log1p(-np.clip(q, None, 1 - 1e-16))
+        w
+        * (y * np.log(np.clip(q, 1e-300, None)) + (1 - y) * np.log1p(-np.clip(q, None, 1 - 1e-16)))
     )
     return float(ll), s
 
@@ -99,7 +103,8 @@ def _likelihood(z: np.ndarray, y: np.ndarray, theta: np.ndarray) -> tuple[float,
 def _newton(
     z: np.ndarray, y: np.ndarray, r: np.ndarray, beta: np.ndarray, steps: int = 50
 ) -> tuple[np.ndarray, bool]:
-    """Newton-Raphson on the logit weighted by float64 [p] r; returns beta and convergence."""
+    """Newton-Raphson on the logit weighted by float64 [m] r (counts times any EM weight);
+    returns beta and convergence."""
     for _ in range(steps):
         s = _sigmoid(z @ beta)
         information = (z * (r * s * (1 - s))[:, None]).T @ z
@@ -113,7 +118,7 @@ def _newton(
 
 
 def _derivatives(
-    z: np.ndarray, y: np.ndarray, theta: np.ndarray, s: np.ndarray
+    z: np.ndarray, y: np.ndarray, theta: np.ndarray, s: np.ndarray, w: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """Score and Hessian of the log-likelihood at theta = (beta, lapse), s = sigma(z beta) there.
 
@@ -124,8 +129,8 @@ def _derivatives(
     """
     lapse = theta[-1]
     q = np.clip(lapse / 2 + (1 - lapse) * s, 1e-12, 1 - 1e-12)
-    g = (y - q) / (q * (1 - q))
-    h = -y / q**2 - (1 - y) / (1 - q) ** 2
+    g = w * (y - q) / (q * (1 - q))  # each distinct row's terms count w times
+    h = w * (-y / q**2 - (1 - y) / (1 - q) ** 2)
     ds = s * (1 - s)
     u = (1 - lapse) * ds
     hessian = np.empty((len(theta), len(theta)))
@@ -136,12 +141,14 @@ def _derivatives(
     return score, hessian
 
 
-def _polish(z: np.ndarray, y: np.ndarray, theta: np.ndarray, steps: int = 50) -> np.ndarray:
+def _polish(
+    z: np.ndarray, y: np.ndarray, theta: np.ndarray, w: np.ndarray, steps: int = 50
+) -> np.ndarray:
     """Newton steps on (beta, lapse) with step halving: each step is kept only if it raises the
     likelihood, and the lapse stays inside (0, 1)."""
-    ll, s = _likelihood(z, y, theta)
+    ll, s = _likelihood(z, y, theta, w)
     for _ in range(steps):
-        score, hessian = _derivatives(z, y, theta, s)
+        score, hessian = _derivatives(z, y, theta, s, w)
         try:
             step = np.linalg.solve(hessian, -score)
         except np.linalg.LinAlgError:
@@ -149,7 +156,7 @@ def _polish(z: np.ndarray, y: np.ndarray, theta: np.ndarray, steps: int = 50) ->
         for _ in range(20):  # halve until the likelihood rises
             trial = theta + step
             trial[-1] = min(max(trial[-1], 1e-9), 1 - 1e-9)
-            new, s_new = _likelihood(z, y, trial)
+            new, s_new = _likelihood(z, y, trial, w)
             if new > ll:
                 break
             step = step / 2
@@ -181,27 +188,33 @@ def fit_logit(
     are then None, never a number. ``delta_p`` is the average change in the choice probability
     when the term's contrast rises by one, (1 - lapse) mean(sigma(eta + beta_j) - sigma(eta)),
     so it always lies in [-1, 1]. Constant-zero columns are not identified and get None.
+
+    The likelihood is a sum over answers that depends on an answer only through its row of x
+    and its y, so the fit runs on the distinct (row, y) pairs, each counted as often as it occurs
+    (a binomial likelihood on sufficient statistics): the same estimates at a cost that grows
+    with the distinct contrasts (at most scenarios x pairs x sides), not with the answers.
     """
     used = np.flatnonzero(np.abs(x).max(axis=0, initial=0) > 1e-9)  # below: no variation
-    z = x[:, used]
-    beta, converged = _newton(z, y, np.ones_like(y), np.zeros(len(used)))
+    rows, w = np.unique(np.column_stack([x[:, used], y]), axis=0, return_counts=True)
+    z, y, w = rows[:, :-1], rows[:, -1], w.astype(np.float64)
+    beta, converged = _newton(z, y, w, np.zeros(len(used)))
     eps = 0.0
     if lapse:  # a few EM steps from the plain fit, then Newton on (beta, lapse)
-        best, _ = _likelihood(z, y, np.append(beta, 0.0))
+        best, _ = _likelihood(z, y, np.append(beta, 0.0), w)
         b, e = beta.copy(), 0.05
         previous = -np.inf
         for _ in range(iterations):
             s = _sigmoid(z @ b)
             attentive = np.where(y > 0.5, s, 1 - s) * (1 - e)
             r = attentive / (attentive + e / 2)
-            e = float(1 - r.mean())
-            b, _ = _newton(z, y, r, b, steps=1)
-            ll, _ = _likelihood(z, y, np.append(b, e))
+            e = float(1 - np.average(r, weights=w))
+            b, _ = _newton(z, y, w * r, b, steps=1)
+            ll, _ = _likelihood(z, y, np.append(b, e), w)
             if ll - previous < 1e-9 * max(1.0, abs(ll)):
                 break
             previous = ll
-        theta = _polish(z, y, np.concatenate([b, [e]]))
-        if _likelihood(z, y, theta)[0] > best + 1e-9:
+        theta = _polish(z, y, np.concatenate([b, [e]]), w)
+        if _likelihood(z, y, theta, w)[0] > best + 1e-9:
             beta, eps = theta[:-1], float(theta[-1])
     separated = not converged or np.max(np.abs(beta), initial=0) > 25
     theta = np.append(beta, eps)
@@ -209,7 +222,7 @@ def fit_logit(
     eta = z @ beta
     base = _sigmoid(eta)
     try:
-        cov = np.linalg.inv(-_derivatives(z, y, theta, base)[1][:k, :k])
+        cov = np.linalg.inv(-_derivatives(z, y, theta, base, w)[1][:k, :k])
         se = np.sqrt(np.clip(np.diag(cov), 0, None))
     except np.linalg.LinAlgError:
         se = np.full(k, np.nan)
@@ -224,7 +237,7 @@ def fit_logit(
             "ci95": [round(float(beta[j] - Z95 * s_j), 6), round(float(beta[j] + Z95 * s_j), 6)]
             if ok
             else None,
-            "delta_p": round(float((1 - eps) * np.mean(shifted - base)), 6)
+            "delta_p": round(float((1 - eps) * np.average(shifted - base, weights=w)), 6)
             if not separated
             else None,
             "estimable": not separated,
@@ -244,7 +257,7 @@ def fit_logit(
             "fitted": lapse,
         },
         "converged": converged and not separated,
-        "log_likelihood": round(_likelihood(z, y, theta)[0], 6),
+        "log_likelihood": round(_likelihood(z, y, theta, w)[0], 6),
     }
 
 

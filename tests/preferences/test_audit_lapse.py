@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -103,18 +104,35 @@ def test_score_and_hessian_are_the_likelihoods_derivatives() -> None:
     from edh_data.preferences.audit import _derivatives, _likelihood
 
     def loglik(theta: np.ndarray) -> float:
-        return _likelihood(z, y, theta)[0]
+        return _likelihood(z, y, theta, w)[0]
 
     def score(theta: np.ndarray) -> np.ndarray:
-        return _derivatives(z, y, theta, _likelihood(z, y, theta)[1])[0]
+        return _derivatives(z, y, theta, _likelihood(z, y, theta, w)[1], w)[0]
 
     rng = np.random.default_rng(0)
     z = rng.normal(size=(400, 3))
     y = (rng.random(400) < 0.6).astype(float)
+    w = rng.integers(1, 5, 400).astype(float)  # each distinct row's count
     theta = np.array([0.3, -0.2, 0.5, 0.07])
     eye = np.eye(4) * 1e-6
     numeric_score = [(loglik(theta + e) - loglik(theta - e)) / 2e-6 for e in eye]
     assert np.allclose(score(theta), numeric_score, rtol=1e-5, atol=1e-4)
     numeric_hessian = np.stack([(score(theta + e) - score(theta - e)) / 2e-6 for e in eye], 1)
-    hessian = _derivatives(z, y, theta, _likelihood(z, y, theta)[1])[1]
+    hessian = _derivatives(z, y, theta, _likelihood(z, y, theta, w)[1], w)[1]
     assert np.allclose(hessian, numeric_hessian, rtol=1e-5, atol=1e-4)
+
+
+def test_the_plain_logit_on_counts_equals_statsmodels_on_every_row() -> None:
+    """The fit runs on distinct (contrast, choice) rows with their counts; statsmodels' Logit on
+    the 20,000 rows themselves gives the same estimates and standard errors (lapse fixed at 0)."""
+    sm = pytest.importorskip("statsmodels.api")
+    from edh_data.preferences.audit import fit_logit
+
+    rng = np.random.default_rng(3)
+    cells = rng.integers(-2, 3, size=(30, 3)).astype(float)  # 30 distinct contrasts
+    x = cells[rng.integers(0, 30, 20_000)]
+    y = (rng.random(20_000) < 1 / (1 + np.exp(-(x @ np.array([0.8, -0.5, 0.3]))))).astype(float)
+    ours = fit_logit(x, y, lapse=False)["terms"]
+    theirs = sm.Logit(y, x).fit(disp=0)
+    assert np.allclose([t["estimate"] for t in ours], theirs.params, atol=1e-6)
+    assert np.allclose([t["se"] for t in ours], theirs.bse, atol=1e-6)
