@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -138,3 +139,43 @@ def test_a_trajectory_past_the_bound_is_refused(
     assert _run(dataset, path, tmp_path / "r") == 2
     (problem,) = error_lines(capsys.readouterr().err)
     assert f"at most {MAX_STEPS} items" in problem["rest"] and problem["line"] == "1"
+
+
+def _rehashed(dataset: Path, tmp_path: Path, edit: Callable[[np.ndarray], None]) -> Path:
+    """A copy of the dataset whose available_train.npy ``edit`` changed, its hash updated, so only
+    the trainer's own value checks can see the change."""
+    import hashlib
+
+    copy = tmp_path / "edited"
+    shutil.copytree(dataset, copy)
+    path = copy / "available_train.npy"
+    available = np.load(path)
+    edit(available)
+    np.save(path, available)
+    manifest = json.loads((copy / "manifest.json").read_text())
+    manifest["files"]["outputs"][path.name] = hashlib.sha256(path.read_bytes()).hexdigest()
+    (copy / "manifest.json").write_text(json.dumps(manifest))
+    return copy
+
+
+@pytest.mark.parametrize("case", ["no_available_action", "label_unavailable"])
+def test_a_hash_consistent_dataset_with_impossible_rows(
+    case: str, dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # issue 22, item 12: a label naming a path the scenario lacks, or a scenario with no path
+    labels = np.load(dataset / "labels_utilitarian_train.npy")
+
+    def edit(available: np.ndarray) -> None:
+        if case == "no_available_action":
+            available[3, :] = False
+        else:
+            available[3, labels[3]] = False
+
+    edited = _rehashed(dataset, tmp_path, edit)
+    argv = ["run", "--data", str(edited), "--mode", "direct", "--out", str(tmp_path / "r")]
+    assert main(argv) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(edited / "available_train.npy") and "row 3 " in problem["rest"]
+    wanted = "has no available" if case == "no_available_action" else "labelled with a path"
+    assert wanted in problem["rest"]
+    assert not (tmp_path / "r").exists()
