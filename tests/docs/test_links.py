@@ -57,5 +57,5 @@ def test_a_broken_link_and_anchor_are_caught(tmp_path: Path) -> None:
     page.write_text("# A title\n\n[ok](#a-title) [gone](missing.md) [bad](#no-such)\n")
     assert links(page) == ["#a-title", "missing.md", "#no-such"]
     assert slugs(page) == {"a-title"}
-    with pytest.raises(AssertionError, match="no such file.*no heading"):
+    with pytest.raises(AssertionError, match=r"no such file.*no heading"):
         test_relative_links_resolve(page)
