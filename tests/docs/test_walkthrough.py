@@ -1,0 +1,47 @@
+"""The README's walk-through runs as written, in a fresh folder, on the shipped codebook (issue 25,
+item 4). Only the training budgets shrink, by the substitutions below; every command must exit 0.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+BLOCK = re.compile(
+    r"<!-- walkthrough:begin -->\n```bash\n(?P<body>.*?)```\n<!-- walkthrough:end -->", re.S
+)
+SMALLER = {
+    "--timesteps 200000": "--timesteps 4096",
+    "--quick": "--quick --no-variants --seeds 1 --timesteps 4096 --pairs 150",
+}
+"""What the test changes: the runs' budgets, so the walk-through takes seconds, not minutes."""
+
+
+def commands() -> list[str]:
+    match = BLOCK.search((REPO / "README.md").read_text(encoding="utf-8"))
+    assert match, "README.md has no walk-through block"
+    lines = [line.split("  #")[0].strip() for line in match["body"].splitlines()]
+    return [line for line in lines if line]
+
+
+def test_the_walkthrough_runs(tmp_path: Path) -> None:
+    shutil.copytree(REPO / "codebook", tmp_path / "codebook")
+    shutil.copytree(REPO / "examples", tmp_path / "examples")
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    steps = commands()
+    assert len(steps) >= 12 and steps[0].startswith("edh-codebook validate")
+    for step in steps:
+        command = step
+        for big, small in SMALLER.items():
+            command = command.replace(big, small)
+        done = subprocess.run(
+            ["bash", "-c", command], cwd=tmp_path, env=env, capture_output=True, text=True
+        )
+        assert done.returncode == 0, f"{step}\n{done.stderr[-2000:]}"
+    assert (tmp_path / "build" / "edh" / "manifest.json").is_file()
+    assert (tmp_path / "build" / "reproduction" / "results.json").is_file()
