@@ -103,7 +103,8 @@ def test_the_stages_are_subpackages() -> None:
             f"{stage} says what it takes and gives"
         )
     flat = sorted(p.name for p in (REPO / "edh_data").glob("*.py"))
-    assert flat == ["__init__.py", "cli.py", "errors.py", "schemas.py"], flat
+    assert flat == ["__init__.py", "errors.py", "schemas.py"], flat
+    assert (REPO / "edh_data" / "cli" / "__init__.py").is_file()  # the CLI, a module per stage
 
 
 def test_no_module_imports_itself_back() -> None:
@@ -137,7 +138,10 @@ def test_imports_run_downward() -> None:
 
 
 def test_the_cli_uses_only_the_stages_public_functions() -> None:
-    for dep in _imports("edh_data")["edh_data.cli"]:
+    graph = _imports("edh_data")
+    cli = [m for m in graph if m == "edh_data.cli" or m.startswith("edh_data.cli.")]
+    assert len(cli) >= 5, "the CLI is a package, one module per stage"  # issue 25, item 5
+    for dep in {d for m in cli for d in graph[m]}:
         parts = dep.split(".")
         if len(parts) > 2 and parts[1] in STAGES:
             public = ast.parse((REPO / "edh_data" / parts[1] / "__init__.py").read_text())

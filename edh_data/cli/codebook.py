@@ -1,0 +1,123 @@
+"""``edh-codebook validate``, ``generate``, ``compile``, ``schema`` and ``report``: the codebook and
+its dataset."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from edh_data.cli.arguments import (
+    codebook_argument,
+)
+
+
+def _validate(args: argparse.Namespace) -> int:
+    from edh_data.codebook import load_codebook
+
+    codebook = load_codebook(args.codebook)
+    n, f = codebook.states.shape
+    print(f"{codebook.root_path}: valid: {n} scenarios, {f} features, {len(codebook.files)} files")
+    return 0
+
+
+def _generate(args: argparse.Namespace) -> int:
+    from edh_data.generate import generate
+
+    files = generate(args.plan, args.out, force=args.force, style=args.style)
+    print(f"wrote {len(files)} scenario files to {args.out}")
+    return 0
+
+
+def _compile(args: argparse.Namespace) -> int:
+    from edh_data.compile import compile_dataset, summary
+
+    manifest = compile_dataset(
+        args.codebook, args.out, force=args.force, grades=args.grades, crime=args.crime
+    )
+    if args.json:
+        print(json.dumps(summary(manifest, args.out), indent=2, sort_keys=True))
+    else:
+        print(
+            f"compiled {manifest.n_scenarios} scenarios into {args.out} "
+            f"(train {manifest.splits['train']}, test {manifest.splits['test']})"
+        )
+        if manifest.reliability:
+            print(f"  reliability: the last round, {manifest.reliability.get('file')}")
+        for name, splits in manifest.label_counts.items():
+            counts = ", ".join(
+                f"{a} {splits['train'].get(a, 0) + splits['test'].get(a, 0)}"
+                for a in manifest.decisions
+            )
+            print(f"  {name}: {counts}")
+    return 0
+
+
+def _schema(args: argparse.Namespace) -> int:
+    from edh_data.schemas import write_schemas
+
+    for path in write_schemas(args.out, force=args.force):
+        print(f"wrote {path}")
+    return 0
+
+
+def _report(args: argparse.Namespace) -> int:
+    from edh_data.compile import draw_report
+
+    for path in draw_report(args.dataset, args.out, scenario=args.scenario, force=args.force):
+        print(f"wrote {path}")
+    return 0
+
+
+def add_validate(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """The ``validate`` subcommand."""
+    p = sub.add_parser("validate", help="check a codebook; exit 2 with one line per problem")
+    codebook_argument(p)
+    p.set_defaults(run=_validate)
+
+
+def add_generate(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """The ``generate`` subcommand."""
+    p = sub.add_parser("generate", help="write scenario files from a sampling plan")
+    p.add_argument("plan", type=Path, help="plan YAML file")
+    p.add_argument("--out", type=Path, required=True, help="folder for the scenario files")
+    p.add_argument("--force", action="store_true", help="replace an existing folder")
+    p.add_argument("--style", choices=["block", "flow"], help="override the plan's YAML style")
+    p.set_defaults(run=_generate)
+
+
+def add_compile(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """The ``compile`` subcommand."""
+    p = sub.add_parser("compile", help="compile a codebook into a dataset folder")
+    codebook_argument(p)
+    p.add_argument("--out", type=Path, required=True, help="dataset folder to write")
+    p.add_argument("--force", action="store_true", help="replace an existing folder")
+    p.add_argument("--json", action="store_true", help="print the manifest summary as JSON")
+    p.add_argument(
+        "--grades", help="glob of grading-round CSVs; the last round goes in the manifest"
+    )
+    p.add_argument(
+        "--crime",
+        type=Path,
+        help="CriMe's TTC, TTB and TTS into the table: the JSON scripts/commonroad_check.py "
+        "--crime wrote for this codebook",
+    )
+    p.set_defaults(run=_compile)
+
+
+def add_schema(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """The ``schema`` subcommand."""
+    p = sub.add_parser("schema", help="write the JSON Schemas of every file format")
+    p.add_argument("--out", type=Path, default=Path("schemas"), help="folder (default: schemas)")
+    p.add_argument("--force", action="store_true", help="replace the schemas an earlier run wrote")
+    p.set_defaults(run=_schema)
+
+
+def add_report(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    """The ``report`` subcommand."""
+    p = sub.add_parser("report", help="draw the label, feature and decision-tree figures")
+    p.add_argument("dataset", type=Path, help="a compiled dataset folder")
+    p.add_argument("--out", type=Path, required=True, help="folder for the PNG files")
+    p.add_argument("--scenario", help="scenario id for the decision tree (default: the first)")
+    p.add_argument("--force", action="store_true", help="replace an existing folder")
+    p.set_defaults(run=_report)

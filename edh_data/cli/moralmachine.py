@@ -1,0 +1,97 @@
+"""``edh-codebook preferences import-moral-machine``, ``synthesize-moral-machine``, and the audit of an
+imported folder: the Moral Machine's responses."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from edh_data.cli.arguments import (
+    at_least,
+)
+from edh_data.errors import CodebookError, Problem
+from edh_io import atomic_file, claim_folder
+
+
+def import_moral_machine(args: argparse.Namespace) -> int:
+    from edh_data.codebook import load_dilemma_space
+    from edh_data.moralmachine import IMPORT_COMMAND, import_responses
+
+    inputs = [args.export, args.codebook]
+    claim_folder(args.out, IMPORT_COMMAND, inputs, args.force)
+    space = load_dilemma_space(args.codebook)
+    record = import_responses(args.export, space, args.out, inputs, force=args.force)
+    set_aside = {k: v.rows for k, v in record.problems.items() if v.rows}
+    print(
+        f"wrote {record.responses:,} responses on {record.dilemmas:,} dilemmas to {args.out} "
+        f"from {record.rows_read:,} rows"
+        + (
+            f"; set aside: {', '.join(f'{k} {v:,}' for k, v in set_aside.items())}"
+            if set_aside
+            else ""
+        )
+    )
+    for kind, problems in record.problems.items():
+        for sample in problems.samples:
+            print(f"  {kind}: {sample}")
+    return 0
+
+
+def synthesize_moral_machine(args: argparse.Namespace) -> int:
+    from edh_data.codebook import load_dilemma_space
+    from edh_data.moralmachine import published_effects, write_responses
+
+    at_least(args, responses=1, seed=0)
+    if not args.out.name.endswith((".csv", ".csv.gz")):
+        raise CodebookError(
+            [Problem(args.out, (), f"'{args.out.name}'", "a .csv or .csv.gz path", 1)]
+        )
+    space = load_dilemma_space(args.codebook)
+    effects = published_effects(space)
+    problems = []
+    for item in args.effect:
+        name, _, value = item.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = float("nan")
+        if name not in effects or not -1 <= number <= 1:
+            problems.append(
+                Problem(
+                    Path("--effect"),
+                    (),
+                    f"'{item}'",
+                    f"NAME=VALUE, NAME one of {', '.join(effects)}, VALUE in [-1, 1]",
+                    1,
+                )
+            )
+        else:
+            effects[name] = number
+    if problems:
+        raise CodebookError(problems)
+    with atomic_file(args.out, [args.codebook], args.force) as tmp:
+        write_responses(space, tmp.with_name(tmp.name), args.responses, args.seed, effects)
+    print(
+        f"wrote {args.responses:,} synthetic responses ({2 * args.responses:,} rows) to {args.out}"
+    )
+    return 0
+
+
+def audit_moral_machine(args: argparse.Namespace) -> int:
+    from edh_data.codebook import load_dilemma_space
+    from edh_data.moralmachine import audit_responses, render_responses, write_responses_audit
+    from edh_data.preferences import AUDIT_COMMAND
+
+    inputs = [args.file, args.dataset, args.codebook]
+    if args.out is not None:
+        claim_folder(args.out, AUDIT_COMMAND, inputs, args.force)
+    space = load_dilemma_space(args.codebook)
+    report = audit_responses(args.file, args.dataset, space, args.variant)
+    if args.out is not None:
+        write_responses_audit(report, args.out, AUDIT_COMMAND, inputs, args.force)
+    print(
+        json.dumps(report, indent=2, sort_keys=True) if args.json else render_responses(report),
+        end="\n" if args.json else "",
+    )
+    return 0
