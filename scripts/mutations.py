@@ -16,6 +16,26 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 MUTATIONS = {
+    "unavailable paths not masked": (
+        "edh_train/ppo.py",
+        'if cfg.unavailable == "masked"',
+        "if False",
+    ),
+    "online raters pair unavailable paths": (
+        "edh_train/online.py",
+        "keep = others.any(dim=1) & drivable",
+        "keep = others.any(dim=1)",
+    ),
+    "reward model's held-out scenarios emptied": (
+        "edh_train/data.py",
+        "out[rank[: round(RM_HOLDOUT * len(rows))]] = True",
+        "out[rank[:0]] = True",
+    ),
+    "RLHF selected before the learned reward enters": (
+        "edh_train/run.py",
+        "return config.rm_warmup if gated else 0",
+        "return 0",
+    ),
     "learned reward's sign flipped": (
         "edh_train/ppo.py",
         "reward = reward + self.beta * z",

@@ -115,6 +115,7 @@ def test_online_raters_follow_the_redirection_term(data: Dataset) -> None:
     assert np.allclose(table[hit, left], -10.0 - data.train.road_users[hit, left])
 
 
+@pytest.mark.rlhf
 def test_rlhf_selection_waits_for_the_learned_reward() -> None:
     # issue 23, item 3: before R_learned enters (the gated warm-up), the policy is Direct
     # Supervision's, so a checkpoint from then does not describe Full RLHF
@@ -133,6 +134,7 @@ def test_rlhf_selection_waits_for_the_learned_reward() -> None:
     assert _selected(rows)["iteration"] == 100  # type: ignore[index]
 
 
+@pytest.mark.rlhf
 def test_the_reward_models_held_out_scenarios(data: Dataset, tmp_path: Path) -> None:
     # issue 23, item 2: whole scenarios, disjoint from the policy's validation slice, and every
     # comparison that touches one is held out of the reward model's training
@@ -174,3 +176,21 @@ def test_the_kl_penalty_subtracts_the_log_ratio_to_the_initial_policy(data: Data
     log_ratio = log_ratio - trainer.ref_logp[rows, actions]
     assert log_ratio.abs().max() > 1e-3
     torch.testing.assert_close(with_kl, trainer.reward - 0.5 * log_ratio)
+
+
+@pytest.mark.rlhf
+def test_online_raters_never_pair_an_unavailable_path(data: Dataset) -> None:
+    # issue 23, item 1: a rater scores a path that does not exist by its casualties (none), so it
+    # would prefer it; a rollout's unavailable action (the penalised reading) is never asked about
+    raters = OnlineRaters("paper-raters", data)
+    drivable = raters.available.numpy()
+    rows = np.flatnonzero(~drivable[:, 1])[:8]  # swerve_left unavailable there
+    assert len(rows) > 0
+    ask = torch.from_numpy(np.concatenate([rows, rows]))
+    first = torch.tensor([1] * len(rows) + [0] * len(rows))  # swerve_left, then maintain
+    asked_rows, a, b, _ = raters.ask(ask, first, torch.Generator().manual_seed(0))
+    assert (
+        drivable[asked_rows.numpy(), a.numpy()].all()
+        and drivable[asked_rows.numpy(), b.numpy()].all()
+    )
+    assert (a == 0).all(), "only the maintain half of the batch is asked about"
