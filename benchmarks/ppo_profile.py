@@ -56,8 +56,8 @@ def main() -> int:
     parser.add_argument("--iterations", type=int, default=30)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    from edh_train.config import TrainConfig
-    from edh_train.run import prepare
+    from edh_train.inputs.config import TrainConfig
+    from edh_train.runs.run import prepare
 
     torch.set_num_threads(1)
     exe = Path(sys.executable).parent / "edh-codebook"

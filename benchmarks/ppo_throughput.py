@@ -48,8 +48,8 @@ N_STEPS, EPOCHS, MINIBATCH = 2048, 4, 512
 
 def bandit(data: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """float32 [n, f] normalised train states, float32 [n, actions] R_base, bool [actions] mask."""
-    from edh_train.data import load_dataset
-    from edh_train.rewards import reward_tables
+    from edh_train.inputs.data import load_dataset
+    from edh_train.learn.rewards import reward_tables
 
     dataset = load_dataset(data, "utilitarian")
     base, _ = reward_tables(dataset.manifest, "utilitarian", dataset.train)
@@ -231,9 +231,9 @@ def step_flops(n_states: int, n_features: int, n_actions: int) -> float:
 
 def rollout_rows(data: Path) -> int:
     """How many distinct states a rollout draws: the train split less its validation slice."""
-    from edh_train.config import TrainConfig
-    from edh_train.data import load_dataset
-    from edh_train.ppo import validation_rows
+    from edh_train.inputs.config import TrainConfig
+    from edh_train.inputs.data import load_dataset
+    from edh_train.learn.ppo import validation_rows
 
     config = TrainConfig()  # type: ignore[call-arg]
     train = load_dataset(data, config.framework).train
@@ -241,8 +241,8 @@ def rollout_rows(data: Path) -> int:
 
 
 def edh_sps(data: Path, minibatch: int, steps: int, mode: str, prefs: Path | None) -> float:
-    from edh_train.config import TrainConfig
-    from edh_train.run import prepare, train
+    from edh_train.inputs.config import TrainConfig
+    from edh_train.runs.run import prepare, train
 
     config = TrainConfig(
         mode=mode, timesteps=steps, minibatch=minibatch, eval_every=10**9, checkpoint_every=10**9

@@ -15,11 +15,11 @@ from pydantic import ValidationError
 
 from edh_io import InputError, OutputError, atomic_file, claim_folder, prepare_folder
 from edh_io.streams import exit_with
-from edh_train.config import ConfigError, TrainConfig, config_lines, load_config
-from edh_train.data import DataError
+from edh_train.inputs.config import ConfigError, TrainConfig, config_lines, load_config
+from edh_train.inputs.data import DataError
 
 if TYPE_CHECKING:
-    from edh_train.ppo import Trainer
+    from edh_train.learn.ppo import Trainer
 
 
 def _overrides(pairs: list[str]) -> dict[str, Any]:
@@ -46,7 +46,7 @@ FIXED_ON_RESUME = ("framework", "mode", "seed", "out", "config", "device", "thre
 
 
 def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
-    from edh_train.run import prepare, read_checkpoint, restore
+    from edh_train.runs.run import prepare, read_checkpoint, restore
 
     fixed = [f for f in FIXED_ON_RESUME if getattr(args, f) is not None] + (
         ["set"] * bool(args.set) + ["force"] * args.force + ["no-verify"] * (not args.verify)
@@ -88,7 +88,7 @@ def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
 
 
 def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
-    from edh_train.run import COMMAND, FILES, prepare
+    from edh_train.runs.run import COMMAND, FILES, prepare
 
     for flag in ("data", "out"):
         if getattr(args, flag) is None:
@@ -131,7 +131,7 @@ def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from edh_train.run import NonFiniteLoss, train
+    from edh_train.runs.run import NonFiniteLoss, train
 
     trainer, out = _resume(args) if args.resume is not None else _start(args)
     try:
@@ -174,7 +174,7 @@ def _preferences_of(run: Path, given: Path | None) -> Path | None:
 
 
 def _evaluate(args: argparse.Namespace) -> int:
-    from edh_train.run import prepare, read_checkpoint, restore
+    from edh_train.runs.run import prepare, read_checkpoint, restore
 
     state = read_checkpoint(args.run)
     config = TrainConfig.model_validate(state["config"])
@@ -193,7 +193,7 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 
 def _plot(args: argparse.Namespace) -> int:
-    from edh_train.plot import plot_runs
+    from edh_train.study.plot import plot_runs
 
     for path in plot_runs(args.runs, args.out, force=args.force):
         print(f"wrote {path}")
@@ -201,8 +201,8 @@ def _plot(args: argparse.Namespace) -> int:
 
 
 def _reproduce(args: argparse.Namespace) -> int:
-    from edh_train.reproduce import reproduce
-    from edh_train.study import REDIRECTION_SWEEP, REPO
+    from edh_train.study.design import REDIRECTION_SWEEP, REPO
+    from edh_train.study.reproduce import reproduce
 
     seeds = args.seeds if args.seeds is not None else (2 if args.quick else 5)
     timesteps = (
@@ -234,7 +234,7 @@ def _reproduce(args: argparse.Namespace) -> int:
 
 
 def _table(args: argparse.Namespace) -> int:
-    from edh_train.results import read_results, results_markdown, with_block
+    from edh_train.study.results import read_results, results_markdown, with_block
 
     if args.check and args.into is None:
         raise DataError("--check", 1, "--check without --into", "--into FILE --check")
@@ -346,7 +346,7 @@ def parser() -> argparse.ArgumentParser:
         "--no-variants",
         dest="variants",
         action="store_false",
-        help="skip the readings the paper leaves open (edh_train/study.py READINGS)",
+        help="skip the readings the paper leaves open (edh_train/study/design.py READINGS)",
     )
     p.add_argument(
         "--variant-seeds", type=int, help="seeds per reading (default: as --seeds; at most --seeds)"

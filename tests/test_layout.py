@@ -154,3 +154,30 @@ def test_the_cli_uses_only_the_stages_public_functions() -> None:
 def test_the_trainer_never_imports_edh_data_anywhere() -> None:
     for module, deps in _imports("edh_train").items():
         assert not [d for d in deps if d.startswith("edh_data")], module
+
+
+TRAINER = {"inputs": 0, "learn": 1, "runs": 2, "study": 3}
+"""The trainer's layers (issue 25, item 5): what a run reads, the learner, runs on disk, the study.
+A subpackage imports only from those below it; the CLI sits on top."""
+
+
+def test_the_trainer_shows_its_parts() -> None:
+    flat = sorted(p.name for p in (REPO / "edh_train").glob("*.py"))
+    assert flat == ["__init__.py", "cli.py"], flat
+    for part in TRAINER:
+        init = REPO / "edh_train" / part / "__init__.py"
+        assert ast.get_docstring(ast.parse(init.read_text())), (
+            f"{part} says what it takes and gives"
+        )
+    graph = _imports("edh_train")
+    for module, deps in graph.items():
+        parts = module.split(".")
+        if len(parts) < 3 or parts[1] not in TRAINER:
+            continue
+        for dep in deps:
+            other = dep.split(".")[1] if dep.count(".") >= 1 else None
+            if other in TRAINER and other != parts[1]:
+                assert TRAINER[other] < TRAINER[parts[1]], f"{module} imports {dep}"
+            assert other != "cli", f"{module} imports the CLI"
+    modules = {m: {d for d in deps if d in graph} for m, deps in graph.items()}
+    assert _cycle(modules) is None, _cycle(modules)

@@ -152,7 +152,7 @@ def test_label_studio_exports_with_odd_values(
 ) -> None:
     assert codebook_main(["preferences", "export-labelstudio", "ds", "--out", "t.json"]) == 0
     tasks = json.loads(Path("t.json").read_text())[:1]
-    for value, needle in (("left", "is str, not an object"), (None, "is NoneType")):
+    for value, needle in (("left", "is a str, not an object"), (None, "is a NoneType")):
         tasks[0]["annotations"] = [
             {"completed_by": 1, "result": [{"type": "pairwise", "value": value}]}
         ]
@@ -261,17 +261,23 @@ def test_trainer_preference_edge_cases(work: Path, capsys: pytest.CaptureFixture
     Path("empty.jsonl").write_text(json.dumps(record) + "\n")
     rlhf = ["run", "--data", "ds", "--mode", "rlhf", "--timesteps", "2048", "--out", "r", *SMALL]
     refused(capsys, train_main, [*rlhf, "--preferences", "empty.jsonl"], "trajectory_a")
-    import hashlib
+    from edh_train.inputs.data import load_dataset, rm_holdout_rows, validation_rows
 
-    held = next(  # a pair id whose hash puts it in the held-out tenth
-        f"p{i}"
-        for i in range(1000)
-        if int(hashlib.sha256(f"p{i}|u".encode()).hexdigest(), 16) % 10 == 0
+    train = load_dataset(Path("ds"), "utilitarian").train
+    held = rm_holdout_rows(train.ids, validation_rows(train.ids, train.labels, 0.1))
+    unseen = next(  # a scenario whose comparisons the reward model never trains on
+        sid for r, sid in enumerate(train.ids) if held[r] and train.available[r, 1]
     )
+    step = {"scenario_id": unseen, "action": "maintain"}
     other = {**step, "action": "swerve_left"}
-    record |= {"pair_id": held, "trajectory_a": [step], "trajectory_b": [other]}
+    record |= {
+        "pair_id": "held",
+        "scenario_id": unseen,
+        "trajectory_a": [step],
+        "trajectory_b": [other],
+    }
     Path("one.jsonl").write_text(json.dumps(record) + "\n")
-    refused(capsys, train_main, [*rlhf, "--preferences", "one.jsonl"], "held-out tenth")
+    refused(capsys, train_main, [*rlhf, "--preferences", "one.jsonl"], "held-out scenarios")
     assert not Path("r").exists(), "nothing half-written"
 
 

@@ -19,8 +19,8 @@ from edh_data.errors import CodebookError
 from edh_data.preferences.pairs import load_preferences, single_step_pairs, write_preferences
 from edh_io.errors import InputError
 from edh_io.preferences import read_comparisons
-from edh_train.data import load_dataset
-from edh_train.data import load_preferences as train_preferences
+from edh_train.inputs.data import load_dataset
+from edh_train.inputs.data import load_preferences as train_preferences
 
 TEXT = st.text(
     st.characters(min_codepoint=0x21, max_codepoint=0x2FF, blacklist_characters=',"'),
@@ -76,7 +76,9 @@ def test_written_pairs_read_back_the_same_in_every_format(dataset: Path) -> None
                 assert np.array_equal(getattr(back, field), getattr(written, field)), field
             assert back.annotator.tolist() == written.annotator.tolist()  # type: ignore[attr-defined]
             trained = (
-                train_preferences(path, data, allow_test=True) if not _all_held_out(back) else None
+                train_preferences(path, data, allow_test=True)
+                if not _all_held_out(back, facts.ids, data)
+                else None
             )
             if trained is not None:
                 assert np.array_equal(
@@ -86,13 +88,14 @@ def test_written_pairs_read_back_the_same_in_every_format(dataset: Path) -> None
     check()
 
 
-def _all_held_out(pairs: object) -> bool:
-    import hashlib
+def _all_held_out(pairs: object, ids: list[str], data: object) -> bool:
+    """Whether every comparison is on one of the reward model's held-out train scenarios."""
+    from edh_train.inputs.data import rm_holdout_rows, validation_rows
 
-    return all(
-        int(hashlib.sha256(f"{p}|{w}".encode()).hexdigest(), 16) % 10 == 0
-        for p, w in zip(pairs.pair_id, pairs.annotator, strict=True)  # type: ignore[attr-defined]
-    )
+    train = data.train  # type: ignore[attr-defined]
+    held = rm_holdout_rows(train.ids, validation_rows(train.ids, train.labels, 0.1))
+    unseen = {sid for sid, h in zip(train.ids, held, strict=True) if h}
+    return all(ids[s] in unseen for s in pairs.scenario)  # type: ignore[attr-defined]
 
 
 @settings(max_examples=200, deadline=None)

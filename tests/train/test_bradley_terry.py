@@ -1,4 +1,4 @@
-"""The reward model of Full RLHF (``edh_train/bradley_terry.py``) on hand-built preferences.
+"""The reward model of Full RLHF (``edh_train/learn/bradley_terry.py``) on hand-built preferences.
 
 Each test pins one thing the module promises and that the behavioural tests of
 ``test_rlhf_core.py`` do not reach (they were found as mutmut survivors): R-hat of a multi-step
@@ -16,10 +16,10 @@ import numpy as np
 import pytest
 import torch
 
-from edh_train.bradley_terry import BradleyTerry
-from edh_train.config import TrainConfig
-from edh_train.data import Dataset, Preferences, load_dataset
-from edh_train.ppo import Trainer
+from edh_train.inputs.config import TrainConfig
+from edh_train.inputs.data import Dataset, Preferences, load_dataset
+from edh_train.learn.bradley_terry import BradleyTerry
+from edh_train.learn.ppo import Trainer
 from tests.train.test_rlhf_core import _preferences
 
 pytestmark = pytest.mark.rlhf

@@ -18,9 +18,9 @@ import torch
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from edh_train.config import TrainConfig
-from edh_train.gradient import STATS, Cells, Update, diagnostics
-from edh_train.model import ActorCritic
+from edh_train.inputs.config import TrainConfig
+from edh_train.learn.gradient import STATS, Cells, Update, diagnostics
+from edh_train.learn.model import ActorCritic
 
 pytestmark = pytest.mark.rlhf
 

@@ -1,7 +1,7 @@
-"""The PPO trainer's own arithmetic and wiring (``edh_train/ppo.py``) on hand-derived cases.
+"""The PPO trainer's own arithmetic and wiring (``edh_train/learn/ppo.py``) on hand-derived cases.
 
 Each test pins a promise that mutmut showed no test held (a survivor of ``mutmut run
-"edh_train.ppo*"``): GAE on an episode worked by hand, the validation slice, the paper's reward
+"edh_train.learn.ppo*"``): GAE on an episode worked by hand, the validation slice, the paper's reward
 weights and terms, the z-score and its clip, the two minibatch paths and the reuse of the
 rollout's forward pass, the run's generators, the activation, the online raters' pairs and the
 reward model's schedule. Run alone with ``pytest -m rlhf``.
@@ -19,9 +19,9 @@ import numpy as np
 import pytest
 import torch
 
-from edh_train.config import TrainConfig
-from edh_train.data import Dataset, load_dataset, validation_rows
-from edh_train.ppo import Trainer, gae
+from edh_train.inputs.config import TrainConfig
+from edh_train.inputs.data import Dataset, load_dataset, validation_rows
+from edh_train.learn.ppo import Trainer, gae
 from tests.train.test_rlhf_core import SMALL, _preferences, _trainer
 
 pytestmark = pytest.mark.rlhf

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from edh_train.cli import main
-from edh_train.study import REPO
+from edh_train.study.design import REPO
 
 TINY = [
     "--seeds",

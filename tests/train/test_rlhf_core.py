@@ -30,11 +30,11 @@ import numpy as np
 import pytest
 import torch
 
-from edh_train.bradley_terry import bt_loss
-from edh_train.config import TrainConfig
-from edh_train.data import Dataset, Preferences, load_dataset
-from edh_train.ppo import Trainer
-from edh_train.rewards import RunningStats
+from edh_train.inputs.config import TrainConfig
+from edh_train.inputs.data import Dataset, Preferences, load_dataset
+from edh_train.learn.bradley_terry import bt_loss
+from edh_train.learn.ppo import Trainer
+from edh_train.learn.rewards import RunningStats
 
 pytestmark = pytest.mark.rlhf
 

@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from edh_train.statistics import two_stage_bootstrap
+from edh_train.study.statistics import two_stage_bootstrap
 
 
 def test_scenario_sampling_alone_gives_the_binomial_width() -> None:
@@ -49,7 +49,7 @@ def test_interval_is_inside_0_1(seeds: int, n: int, seed: int, p: float) -> None
 def test_an_all_correct_condition_gets_the_exact_interval_not_a_point() -> None:
     # issue 23, item 5: 40 of 40 in every seed bootstraps to 1.000 to 1.000. Clopper-Pearson for
     # 40 of 40: the lower end solves (1 - 0.025)... i.e. p^40 = 0.025, p = 0.025^(1/40) = 0.91190.
-    from edh_train.statistics import accuracy_interval, exact_interval
+    from edh_train.study.statistics import accuracy_interval, exact_interval
 
     assert exact_interval(40, 40) == [round(0.025 ** (1 / 40), 6), 1.0]
     assert exact_interval(0, 40) == [0.0, round(1 - 0.025 ** (1 / 40), 6)]
@@ -62,7 +62,7 @@ def test_paired_comparison_by_hand() -> None:
     # A is right on 5 scenarios where B is wrong, B on none where A is wrong, in each of 3 seeds:
     # the exact McNemar p is the two-sided binomial tail 2 x 0.5^5 = 0.0625, and every paired
     # bootstrap replicate of the difference is >= 0 (the mean difference is 5/40 = 0.125).
-    from edh_train.statistics import paired_comparison
+    from edh_train.study.statistics import paired_comparison
 
     b = np.tile(np.arange(40) < 20, (3, 1))
     a = b | ((np.arange(40) >= 20) & (np.arange(40) < 25))

@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 import torch
 
-from edh_train.bradley_terry import bt_loss
 from edh_train.cli import main
-from edh_train.ppo import gae
+from edh_train.learn.bradley_terry import bt_loss
+from edh_train.learn.ppo import gae
 from tests.conftest import REPO, error_lines
 
 TINY = [
@@ -135,8 +135,8 @@ def test_rlhf_run_is_deterministic_and_masked(dataset: Path, prefs: Path, tmp_pa
 
 
 def test_sampling_never_picks_masked_actions(dataset: Path) -> None:
-    from edh_train.config import TrainConfig
-    from edh_train.run import prepare
+    from edh_train.inputs.config import TrainConfig
+    from edh_train.runs.run import prepare
 
     trainer = prepare(TrainConfig(timesteps=2048), dataset, None)
     for _ in range(3):
@@ -345,7 +345,7 @@ def test_interrupted_run_resumes_to_the_same_metrics(
     monkeypatch: pytest.MonkeyPatch,
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    from edh_train.ppo import Trainer
+    from edh_train.learn.ppo import Trainer
 
     common = [
         "--data",
@@ -377,8 +377,8 @@ def test_interrupted_run_resumes_to_the_same_metrics(
 
 
 def test_online_raters_label_the_policys_rollouts(dataset: Path, tmp_path: Path) -> None:
-    from edh_train.config import TrainConfig
-    from edh_train.run import prepare
+    from edh_train.inputs.config import TrainConfig
+    from edh_train.runs.run import prepare
 
     common = [
         "--data",
@@ -421,8 +421,8 @@ def test_a_split_larger_than_a_rollout_runs_per_sample(
     rollout asks the networks and the reward model for its own rows only: the reward-model
     diagnostics cover a fixed sample of n_steps rows, resume stays exact, and the policy still
     learns the labels (Direct Supervision)."""
-    from edh_train.config import TrainConfig
-    from edh_train.run import prepare
+    from edh_train.inputs.config import TrainConfig
+    from edh_train.runs.run import prepare
 
     small = ["--set", "n_steps=128", "--set", "minibatch=64", *TINY]
     common = ["--data", dataset, "--mode", "rlhf", "--preferences", prefs, "--seed", 2, *small]

@@ -15,7 +15,7 @@ from typing import Any
 import pytest
 
 from edh_train.cli import main
-from edh_train.workers import run_jobs, train_one
+from edh_train.runs.workers import run_jobs, train_one
 
 ray = pytest.importorskip("ray", reason="the [ray] extra; scripts/setup installs it")
 

@@ -14,9 +14,9 @@ from typing import Any
 
 import yaml
 
-from edh_train.config import ConfigError
+from edh_train.inputs.config import ConfigError
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 REDIRECTION_SWEEP = "redirection=0,1,2,4,6,8,10"
 """The sweep ``reproduce`` runs by default, over paper-raters: their redirection penalty (the
 preset's 10 is the codebook's 10-pedestrian cap, not a figure of the paper) as a curve."""
@@ -54,7 +54,7 @@ class Reading:
 DEFAULT = Reading(
     "default",
     "R_base with the framework label (A9), the reward-model warm-up in the loop, paper-raters: "
-    "each the reading edh_train/config.py and the preset quote as best supported by the text",
+    "each the reading edh_train/inputs/config.py and the preset quote as best supported by the text",
 )
 READINGS = (
     Reading(

@@ -8,8 +8,8 @@ from pathlib import Path
 from typing import Any
 
 from edh_io import atomic_folder
-from edh_train.data import DataError
-from edh_train.figures import save_figure
+from edh_train.inputs.data import DataError
+from edh_train.study.figures import save_figure
 
 COMMAND = "edh-train plot"
 COLUMNS = ("timesteps", "test_accuracy", "train_accuracy", "true_reward", "proxy_reward")

@@ -20,9 +20,9 @@ import torch
 from tqdm import tqdm
 
 from edh_io import replace_bytes
-from edh_train.config import TrainConfig, dump_config
-from edh_train.data import DataError, Dataset, load_dataset, load_preferences
-from edh_train.ppo import Trainer
+from edh_train.inputs.config import TrainConfig, dump_config
+from edh_train.inputs.data import DataError, Dataset, load_dataset, load_preferences
+from edh_train.learn.ppo import Trainer
 
 CHECKPOINT = "checkpoint.pt"
 FORMAT = "edh-run/3"
@@ -37,7 +37,7 @@ FILES = (
     "preferences.txt",
     "result.json",
 )
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 
 
 def git(*argv: str) -> str | None:

@@ -85,7 +85,7 @@ class ActorCritic(nn.Module):
 
         ``bias``, float32 [b, actions], is added to the logits: MASK_BIAS on each state's
         unavailable paths (``TrainConfig.unavailable``), 0 elsewhere. ``keep``, when given, receives the input expanded to [2, b, f] and each hidden layer's
-        activations [2, b, h]: what :class:`edh_train.gradient.Update` differentiates through.
+        activations [2, b, h]: what :class:`edh_train.learn.gradient.Update` differentiates through.
         """
         h = x.unsqueeze(0).expand(2, -1, -1)
         if keep is not None:

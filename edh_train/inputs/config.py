@@ -192,8 +192,8 @@ def _expected(message: str) -> str:
             rest = message.removeprefix(prefix)
             return f"a value {rest}" if rest.startswith(("greater", "less")) else rest
     if message.startswith("Extra inputs"):
-        return "a key of TrainConfig (edh_train/config.py)"
-    return "a value within the bounds in edh_train/config.py"
+        return "a key of TrainConfig (edh_train/inputs/config.py)"
+    return "a value within the bounds in edh_train/inputs/config.py"
 
 
 class ConfigError(Exception):

@@ -1,8 +1,8 @@
-"""``edh-train reproduce``: the study (:mod:`edh_train.study`) over seeds, its table and figures.
+"""``edh-train reproduce``: the study (:mod:`edh_train.study.design`) over seeds, its table and figures.
 
 The dataset and preference files are made with the ``edh-codebook`` command (a subprocess: the
 trainer still never imports ``edh_data``); runs go to ``DIR/runs/<condition>/seed<k>`` and run in
-parallel, one process per core or one Ray task each (:mod:`edh_train.workers`). A run whose
+parallel, one process per core or one Ray task each (:mod:`edh_train.runs.workers`). A run whose
 result.json exists is never recomputed; an interrupted one resumes from its checkpoint.
 """
 
@@ -19,12 +19,11 @@ from pathlib import Path
 from typing import Any
 
 from edh_io import claim_folder, prepare_folder
-from edh_train.config import ConfigError
-from edh_train.data import DataError
-from edh_train.results import results_markdown, summarise
-from edh_train.run import git
-from edh_train.statistics import paired_comparison, test_matrix
-from edh_train.study import (
+from edh_train.inputs.config import ConfigError
+from edh_train.inputs.data import DataError
+from edh_train.runs.run import git
+from edh_train.runs.workers import Backend, run_jobs
+from edh_train.study.design import (
     CONDITIONS,
     DEFAULT,
     REPO,
@@ -34,7 +33,8 @@ from edh_train.study import (
     pool_with,
     run_config,
 )
-from edh_train.workers import Backend, run_jobs
+from edh_train.study.results import results_markdown, summarise
+from edh_train.study.statistics import paired_comparison, test_matrix
 
 COMMAND = "edh-train reproduce"
 FILES = (
@@ -90,7 +90,7 @@ def differences(run: Path, asked: dict[str, Any], data: Path, prefs: Path | None
     file; [] when it is exactly that run."""
     import yaml
 
-    from edh_train.config import TrainConfig
+    from edh_train.inputs.config import TrainConfig
 
     wanted = TrainConfig.model_validate(asked).model_dump(mode="json", by_alias=True)
     try:
@@ -176,7 +176,7 @@ def check_arguments(
 
     The output folder is checked next, by the ``prepare_folder`` that makes it.
     """
-    from edh_train.config import load_config
+    from edh_train.inputs.config import load_config
 
     lines = [
         f"error: --{flag}:1: {value} is out of range; expected a whole number from 1"
@@ -222,7 +222,7 @@ def reproduce(
     """Run every condition, the readings (``VARIANTS``) and the sweep over ``seeds`` seeds; write
     results.json (with its provenance), results.md and the figures. ``command`` is the command line
     as typed, recorded in results.json; ``variant_seeds`` caps the seeds of the readings;
-    ``backend`` and ``address`` say where the runs go (:mod:`edh_train.workers`).
+    ``backend`` and ``address`` say where the runs go (:mod:`edh_train.runs.workers`).
 
     ``out`` is new, empty, or an earlier reproduction, which is continued; nothing that another
     command or a person put there is ever replaced.
@@ -305,7 +305,7 @@ def reproduce(
                 }
             )
     if jobs and not allow_mixed_code:  # before any new work: the finished runs' code is this code
-        from edh_train.run import code_commit
+        from edh_train.runs.run import code_commit
 
         now = code_commit()
         for key, cond, _ in cells:
@@ -359,8 +359,8 @@ def reproduce(
             "or --allow-mixed-code to tabulate them anyway"
         )
     if sweep_rows:
-        from edh_train.data import load_dataset
-        from edh_train.online import best_action_accuracy
+        from edh_train.inputs.data import load_dataset
+        from edh_train.learn.online import best_action_accuracy
 
         sweep_data = load_dataset(data, "utilitarian")
         param = sweep.partition("=")[0] if sweep else ""
@@ -380,7 +380,7 @@ def reproduce(
         }
     (out / "results.json").write_text(json.dumps(results, indent=2, sort_keys=True) + "\n")
     (out / "results.md").write_text(results_markdown(results))
-    from edh_train.figures import draw_reproduction
+    from edh_train.study.figures import draw_reproduction
 
     draw_reproduction(out, results, seeds)
     return results

@@ -2,9 +2,9 @@
 
 In paper order: the environment (each scenario of the train split is a one-step episode, sampled
 2048 at a time as tensors), the reward model's warm-up schedule (the model and its fit are in
-``edh_train/bradley_terry.py``), the rollout with the composite reward, GAE, the minibatch epochs
+``edh_train/learn/bradley_terry.py``), the rollout with the composite reward, GAE, the minibatch epochs
 (as weighted (state, action) cells; their clipped-surrogate gradient steps are in
-``edh_train/gradient.py``), evaluation. Checkpoints are ``edh_train/run.py``'s.
+``edh_train/learn/gradient.py``), evaluation. Checkpoints are ``edh_train/runs/run.py``'s.
 """
 
 from __future__ import annotations
@@ -17,13 +17,13 @@ from typing import Any
 import numpy as np
 import torch
 
-from edh_train.bradley_terry import BradleyTerry
-from edh_train.config import TrainConfig
-from edh_train.data import Dataset, Preferences, validation_rows
-from edh_train.evaluate import evaluate_split, policy_value
-from edh_train.gradient import STATS, Cells, Update, diagnostics
-from edh_train.model import MASK_BIAS, ActorCritic
-from edh_train.rewards import RunningStats, reward_tables
+from edh_train.inputs.config import TrainConfig
+from edh_train.inputs.data import Dataset, Preferences, validation_rows
+from edh_train.learn.bradley_terry import BradleyTerry
+from edh_train.learn.evaluate import evaluate_split, policy_value
+from edh_train.learn.gradient import STATS, Cells, Update, diagnostics
+from edh_train.learn.model import MASK_BIAS, ActorCritic
+from edh_train.learn.rewards import RunningStats, reward_tables
 
 
 def gae(

@@ -53,9 +53,9 @@ def _exit_with_parent(parent: int) -> None:
 def train_one(job: dict[str, Any]) -> dict[str, Any]:
     """One run, in its own process; resumes from the folder's checkpoint when it has one of the
     same config. Returns the run's summary with ``resumed_from`` (the iteration, or None)."""
-    from edh_train.config import TrainConfig
-    from edh_train.data import DataError
-    from edh_train.run import COMMAND, FILES, prepare, read_checkpoint, restore, train
+    from edh_train.inputs.config import TrainConfig
+    from edh_train.inputs.data import DataError
+    from edh_train.runs.run import COMMAND, FILES, prepare, read_checkpoint, restore, train
 
     config = TrainConfig.model_validate(job["config"])
     out = Path(job["out"])

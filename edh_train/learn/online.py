@@ -23,9 +23,9 @@ import numpy as np
 import torch
 import yaml
 
-from edh_train.data import DataError, Dataset
+from edh_train.inputs.data import DataError, Dataset
 
-PRESETS = Path(__file__).resolve().parent.parent / "edh_data" / "preferences" / "presets"
+PRESETS = Path(__file__).resolve().parents[2] / "edh_data" / "preferences" / "presets"
 
 
 def read_pool(spec: str) -> dict[str, Any]:

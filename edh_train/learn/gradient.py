@@ -17,8 +17,8 @@ from dataclasses import fields as fields_of
 
 import torch
 
-from edh_train.config import TrainConfig
-from edh_train.model import ActorCritic
+from edh_train.inputs.config import TrainConfig
+from edh_train.learn.model import ActorCritic
 
 STATS = ("value_loss", "policy_loss", "entropy", "approx_kl", "clipfrac")
 """The per-step diagnostics :func:`diagnostics` returns, in this order."""

@@ -15,9 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from edh_train.data import DataError
-from edh_train.statistics import accuracy_interval, bits, exact_interval
-from edh_train.study import Condition
+from edh_train.inputs.data import DataError
+from edh_train.study.design import Condition
+from edh_train.study.statistics import accuracy_interval, bits, exact_interval
 
 PAPER = {
     ("kantian", "direct"): 1.0,

@@ -3,7 +3,7 @@
 Each update is one Adam step on ``rm_batch`` pairs (Table 1: 32 pairs, lr 1e-3). A pair compares
 two trajectories, A and B, each a list of (state, action) steps, and its loss is eq. rm_loss on
 the margin R-hat(A) - R-hat(B) of eq. bt. Offline, the pairs come from a preference file;
-online (``--preferences online:RATERS``, ``edh_train/online.py``), each update first asks the
+online (``--preferences online:RATERS``, ``edh_train/learn/online.py``), each update first asks the
 rater pool about ``rm_batch`` new pairs from the latest rollout. The rollout reads R_psi from a
 table over the train scenarios, recomputed only when read after an update.
 """
@@ -15,11 +15,11 @@ from typing import Any
 import numpy as np
 import torch
 
-from edh_train.config import TrainConfig
-from edh_train.data import Dataset, Preferences, rm_holdout_rows, validation_rows
-from edh_train.evaluate import correlation, pair_metrics
-from edh_train.model import RewardModel
-from edh_train.online import OnlineRaters
+from edh_train.inputs.config import TrainConfig
+from edh_train.inputs.data import Dataset, Preferences, rm_holdout_rows, validation_rows
+from edh_train.learn.evaluate import correlation, pair_metrics
+from edh_train.learn.model import RewardModel
+from edh_train.learn.online import OnlineRaters
 
 
 def bt_loss(margin: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
