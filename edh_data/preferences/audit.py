@@ -169,6 +169,26 @@ def _polish(
     return theta
 
 
+def _distinct(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct rows of float64 [n, k] ``rows`` and how often each occurs (int64 [m]).
+
+    Each column's values are coded 0..c-1 and the codes combined into one int64 key (mixed radix),
+    so one 1-D sort finds the rows: ``np.unique(axis=0)``'s row-wise sort took 2 s per fit on a
+    million comparisons. Past 2^62 combinations it falls back to that sort.
+    """
+    key = np.zeros(len(rows), dtype=np.int64)
+    radix = 1
+    for column in rows.T:
+        values, code = np.unique(column, return_inverse=True)
+        if radix * len(values) > 2**62:
+            distinct, counts = np.unique(rows, axis=0, return_counts=True)
+            return distinct, counts
+        key += code.reshape(-1) * radix
+        radix *= len(values)
+    _, first, counts = np.unique(key, return_index=True, return_counts=True)
+    return rows[first], counts
+
+
 def fit_logit(
     x: np.ndarray, y: np.ndarray, lapse: bool = True, iterations: int = 3
 ) -> dict[str, Any]:
@@ -195,7 +215,7 @@ def fit_logit(
     with the distinct contrasts (at most scenarios x pairs x sides), not with the answers.
     """
     used = np.flatnonzero(np.abs(x).max(axis=0, initial=0) > 1e-9)  # below: no variation
-    rows, w = np.unique(np.column_stack([x[:, used], y]), axis=0, return_counts=True)
+    rows, w = _distinct(np.column_stack([x[:, used], y]))
     z, y, w = rows[:, :-1], rows[:, -1], w.astype(np.float64)
     beta, converged = _newton(z, y, w, np.zeros(len(used)))
     eps = 0.0
