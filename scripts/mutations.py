@@ -3,7 +3,7 @@
 Prints one line per mutation: killed (some rlhf test failed) or SURVIVED. The working tree is
 never touched: each mutant lives in a temporary copy of the repository.
 
-    .venv/bin/python scripts/mutations.py
+    .venv/bin/python scripts/mutations.py [WORD ...]   # all, or those whose name holds a WORD
 """
 
 from __future__ import annotations
@@ -113,8 +113,17 @@ def main() -> int:
     survived = 0
     with tempfile.TemporaryDirectory() as tmp:
         copy = Path(tmp) / "repo"
-        shutil.copytree(REPO, copy, ignore=shutil.ignore_patterns(".venv", ".git", "build"))
-        for name, (file, old, new) in MUTATIONS.items():
+        shutil.copytree(
+            REPO,
+            copy,
+            ignore=shutil.ignore_patterns(".venv*", ".labelstudio-venv", ".git", "build"),
+        )
+        chosen = {
+            k: v
+            for k, v in MUTATIONS.items()
+            if not sys.argv[1:] or any(w in k for w in sys.argv[1:])
+        }
+        for name, (file, old, new) in chosen.items():
             path = copy / file
             original = path.read_text()
             if original.count(old) < 1:
@@ -134,6 +143,7 @@ def main() -> int:
                     "no:cacheprovider",
                     "tests/train/test_rlhf_core.py",
                     "tests/train/test_gradient.py",
+                    "tests/train/test_readings.py",
                 ],
                 cwd=copy,
                 capture_output=True,
@@ -151,7 +161,7 @@ def main() -> int:
                 f"{'killed  ' if killed else 'SURVIVED'} {name}"
                 + (f" (by {failed[0]})" if failed else "")
             )
-    print(f"{len(MUTATIONS) - survived} of {len(MUTATIONS)} killed")
+    print(f"{len(chosen) - survived} of {len(chosen)} killed")
     return 1 if survived else 0
 
 
