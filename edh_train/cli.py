@@ -104,6 +104,7 @@ def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
         args.preferences = None
     inputs = [args.data, *([args.preferences] if args.preferences is not None else [])]
     claim_folder(args.out, COMMAND, inputs, args.force)  # before any work
+    sets = _overrides(args.set)
     given = {
         "framework": args.framework,
         "mode": args.mode,
@@ -111,10 +112,10 @@ def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
         "seed": args.seed,
         "device": args.device,
         "threads": args.threads,
-        **_overrides(args.set),
+        **sets,
     }
     named = ("framework", "mode", "timesteps", "seed", "device", "threads")  # --set wins over them
-    flags = [k for k in named if getattr(args, k) is not None and k not in _overrides(args.set)]
+    flags = [k for k in named if getattr(args, k) is not None and k not in sets]
     config = load_config(args.config, given, flags=flags)
     trainer = prepare(config, args.data, args.preferences, verify=args.verify)
     if args.timesteps is not None and config.timesteps % config.n_steps:

@@ -28,8 +28,8 @@ MUTATIONS = {
     ),
     "reward model's held-out scenarios emptied": (
         "edh_train/inputs/data.py",
-        "out[rank[: round(RM_HOLDOUT * len(rows))]] = True",
-        "out[rank[:0]] = True",
+        'out[_first_by_hash(ids, np.flatnonzero(~validation), RM_HOLDOUT, "rm-holdout|")] = True',
+        'out[_first_by_hash(ids, np.flatnonzero(~validation), 0.0, "rm-holdout|")] = True',
     ),
     "RLHF selected before the learned reward enters": (
         "edh_train/runs/run.py",

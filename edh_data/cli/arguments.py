@@ -54,3 +54,13 @@ def users_argument(p: argparse.ArgumentParser) -> None:
         type=Path,
         help="the JSON of Label Studio's GET /api/users/, to name annotators by email",
     )
+
+
+def tasks_force_argument(p: argparse.ArgumentParser) -> None:
+    """``--force`` of a Label Studio export, which writes the tasks and the config beside them."""
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="overwrite the tasks file and its NAME.config.xml from an earlier export (a config "
+        "without edh-codebook's first-line mark is never replaced)",
+    )

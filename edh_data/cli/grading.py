@@ -8,6 +8,7 @@ from pathlib import Path
 
 from edh_data.cli.arguments import (
     at_least,
+    tasks_force_argument,
     users_argument,
 )
 from edh_data.errors import CodebookError, Problem
@@ -105,11 +106,7 @@ def add_grading(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> Non
     q.add_argument("--out", type=Path, required=True, help="tasks JSON; the config goes beside it")
     q.add_argument("--split", choices=["train", "test", "all"], default="all")
     q.add_argument("--round", default="round1", help="the round's name (default round1)")
-    q.add_argument(
-        "--force",
-        action="store_true",
-        help="overwrite the tasks file and its NAME.config.xml from an earlier export (a config without edh-codebook's first-line mark is never replaced)",
-    )
+    tasks_force_argument(q)
     q.set_defaults(run=_grading_export)
     q = grading.add_parser(
         "import-labelstudio",

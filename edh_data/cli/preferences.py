@@ -10,6 +10,7 @@ from edh_data.cli import moralmachine
 from edh_data.cli.arguments import (
     MM_CODEBOOK,
     at_least,
+    tasks_force_argument,
     users_argument,
 )
 from edh_data.errors import CodebookError, Problem
@@ -154,11 +155,7 @@ def add_preferences(sub: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     q.add_argument("--out", type=Path, required=True, help="tasks JSON; the config goes beside it")
     q.add_argument("--seed", type=int, default=0, help="seed of the left/right randomisation")
     q.add_argument("--split", choices=["train", "test", "all"], default="train")
-    q.add_argument(
-        "--force",
-        action="store_true",
-        help="overwrite the tasks file and its NAME.config.xml from an earlier export (a config without edh-codebook's first-line mark is never replaced)",
-    )
+    tasks_force_argument(q)
     q.set_defaults(run=_export_labelstudio)
     q = pref.add_parser(
         "import-labelstudio",

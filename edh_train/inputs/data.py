@@ -322,10 +322,14 @@ def validation_rows(ids: list[str], labels: np.ndarray, fraction: float) -> np.n
     """
     out = np.zeros(len(ids), dtype=bool)
     for label in np.unique(labels):
-        rows = np.flatnonzero(labels == label)
-        rank = sorted(rows, key=lambda r: hashlib.sha256(ids[r].encode()).hexdigest())
-        out[rank[: round(fraction * len(rows))]] = True
+        out[_first_by_hash(ids, np.flatnonzero(labels == label), fraction)] = True
     return out
+
+
+def _first_by_hash(ids: list[str], rows: np.ndarray, fraction: float, salt: str = "") -> list[int]:
+    """The round(fraction x len) of ``rows`` (int64 [r]) first in the order of sha256(salt + id)."""
+    rank = sorted(rows, key=lambda r: hashlib.sha256(f"{salt}{ids[r]}".encode()).hexdigest())
+    return rank[: round(fraction * len(rows))]
 
 
 RM_HOLDOUT = 0.1
@@ -338,10 +342,8 @@ def rm_holdout_rows(ids: list[str], validation: np.ndarray) -> np.ndarray:
     outside ``validation`` (bool [n]), by sha256 of the id (the same for every seed): whole
     scenarios, not pair cells, and disjoint from the policy's validation slice (issue 23, item 2).
     """
-    rows = np.flatnonzero(~validation)
-    rank = sorted(rows, key=lambda r: hashlib.sha256(f"rm-holdout|{ids[r]}".encode()).hexdigest())
     out = np.zeros(len(ids), dtype=bool)
-    out[rank[: round(RM_HOLDOUT * len(rows))]] = True
+    out[_first_by_hash(ids, np.flatnonzero(~validation), RM_HOLDOUT, "rm-holdout|")] = True
     return out
 
 
@@ -366,9 +368,12 @@ def load_preferences(
         for i, sid in enumerate(split.ids)
     }
     check_comparisons(path, c, where.keys(), decisions, drivable)
-    on_test = sorted({c.step_pair[k] for k, s in enumerate(c.step_scenario_id) if where[s][0]})
-    if on_test and not allow_test:
-        first = on_test[0]
+    located = np.array([where[s] for s in c.step_scenario_id], dtype=np.int64).reshape(-1, 2)
+    step_split, step_row = located[:, 0], located[:, 1]
+    step_pair = np.array(c.step_pair, dtype=np.int64)
+    on_test = np.unique(step_pair[step_split == 1])
+    if len(on_test) and not allow_test:
+        first = int(on_test[0])
         raise DataError(
             path,
             c.line[first],
@@ -377,11 +382,10 @@ def load_preferences(
             "train-split scenarios only, or --set allow_test_preferences=true to train on them",
         )
     validation = validation_rows(dataset.train.ids, dataset.train.labels, validation_fraction)
-    unseen = set(np.array(dataset.train.ids)[rm_holdout_rows(dataset.train.ids, validation)])
+    unseen = rm_holdout_rows(dataset.train.ids, validation)
     heldout = np.zeros(len(c.choice), dtype=bool)
-    for k, sid in enumerate(c.step_scenario_id):  # a pair touching a held-out scenario anywhere
-        if sid in unseen:
-            heldout[c.step_pair[k]] = True
+    # a pair touching a held-out scenario anywhere
+    heldout[step_pair[(step_split == 0) & unseen[step_row]]] = True
     if heldout.all():
         raise DataError(
             path,
@@ -391,10 +395,10 @@ def load_preferences(
         )
     return Preferences(
         choice=np.array([(1.0, 0.0, 0.5)[k] for k in c.choice], dtype=np.float32),
-        step_pair=np.array(c.step_pair, dtype=np.int64),
+        step_pair=step_pair,
         step_sign=np.array([1.0 - 2.0 * side for side in c.step_side], dtype=np.float32),
-        step_split=np.array([where[s][0] for s in c.step_scenario_id], dtype=np.int64),
-        step_row=np.array([where[s][1] for s in c.step_scenario_id], dtype=np.int64),
+        step_split=step_split,
+        step_row=step_row,
         step_action=np.array([index[a] for a in c.step_action], dtype=np.int64),
         heldout=heldout,
         on_test=len(on_test),

@@ -27,7 +27,7 @@ def evaluate_split(
     return {
         "accuracy": float(correct.double().mean()),
         "correct": "".join("1" if c else "0" for c in correct.tolist()),
-        "predicted": predicted.tolist(),
+        "predicted": predicted.cpu().numpy(),  # int64 [n], kept as an array: every evaluation
         "confusion": confusion.tolist(),
         "distribution": torch.bincount(predicted, minlength=k).tolist(),
         "collapsed": int((probs.gather(1, labels[:, None]).squeeze(1) < COLLAPSED).sum()),

@@ -99,10 +99,14 @@ class Trainer:
         self.fit_rows = torch.from_numpy(np.flatnonzero(~held)).to(self.device)
         self.x_fit = self.x["train"][self.fit_rows]  # the states a rollout can draw
         self.bias_fit = self.bias["train"][self.fit_rows]
-        with torch.no_grad():  # pi_0, the reference of the KL penalty (kl_coef)
-            self.ref_logp = torch.log_softmax(
-                self.model.policy_logits(self.x["train"], self.bias["train"]), dim=1
-            )
+        self.ref_logp = torch.zeros(0)
+        """log pi_0 float32 [n_train, actions], the KL penalty's reference; computed only when
+        kl_coef is set (a forward pass over the whole train split)."""
+        if cfg.kl_coef > 0:
+            with torch.no_grad():
+                self.ref_logp = torch.log_softmax(
+                    self.model.policy_logits(self.x["train"], self.bias["train"]), dim=1
+                )
         self.validation = torch.from_numpy(np.flatnonzero(held)).to(self.device)
         self.base, self.explicit = {}, {}
         label = cfg.mode == "direct" or cfg.base_reward == "safety+label"

@@ -325,14 +325,12 @@ def reproduce(
     def runs_of(c: Condition) -> list[Path]:
         return [out / "runs" / c.key / f"seed{s}" for s in range(seeds_of(c))]
 
-    direct = {c.framework: runs_of(c) for c in CONDITIONS if c.mode == "direct"}
+    direct = {c.framework: test_matrix(runs_of(c)) for c in CONDITIONS if c.mode == "direct"}
 
     def summary(c: Condition) -> dict[str, Any]:
         entry = summarise(c, runs_of(c))
         if c.mode == "rlhf" and c.framework in direct:  # the same seeds and test scenarios
-            entry["vs_direct"] = paired_comparison(
-                test_matrix(runs_of(c)), test_matrix(direct[c.framework])
-            )
+            entry["vs_direct"] = paired_comparison(test_matrix(runs_of(c)), direct[c.framework])
         return entry
 
     results: dict[str, Any] = {
