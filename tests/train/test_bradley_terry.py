@@ -67,8 +67,10 @@ STEPS = [
 CHOICE = [1.0, 0.0, 0.5]
 
 
-def _hand_built(heldout: list[bool]) -> Preferences:
-    pair, sign, split, row, action = (np.array(c) for c in zip(*STEPS, strict=True))
+def _hand_built(heldout: list[bool], repeats: int = 1) -> Preferences:
+    """STEPS as preferences, each step listed ``repeats`` times in a row."""
+    steps = [s for s in STEPS for _ in range(repeats)]
+    pair, sign, split, row, action = (np.array(c) for c in zip(*steps, strict=True))
     return Preferences(
         choice=np.array(CHOICE, dtype=np.float32),
         step_pair=pair.astype(np.int64),
@@ -239,20 +241,11 @@ def test_a_checkpointed_reward_model_resumes_its_adam_exactly(
 def test_a_long_trajectory_costs_its_distinct_cells_not_its_steps(data: Dataset) -> None:
     # issue 22, item 22: the reward model ran once per step (1.39 GB at 10,000 steps). A pair that
     # repeats each step k times has k times the margin, and no more cells than the k = 1 pair.
-    def repeated(k: int) -> Preferences:
-        steps = [s for s in STEPS for _ in range(k)]
-        pair, sign, split, row, action = (np.array(c) for c in zip(*steps, strict=True))
-        return Preferences(
-            choice=np.array(CHOICE, dtype=np.float32),
-            step_pair=pair.astype(np.int64),
-            step_sign=sign.astype(np.float32),
-            step_split=split.astype(np.int64),
-            step_row=row.astype(np.int64),
-            step_action=action.astype(np.int64),
-            heldout=np.array([False, False, False]),
-        )
-
-    once, many = _bt(_trainer(data, repeated(1))), _bt(_trainer(data, repeated(1000)))
+    kept = [False, False, False]
+    once, many = (
+        _bt(_trainer(data, _hand_built(kept))),
+        _bt(_trainer(data, _hand_built(kept, 1000))),
+    )
     assert len(many.cell_state) == len(once.cell_state) == len(STEPS)
     pairs = torch.arange(3)
     for got, want in zip(many.margins(pairs), once.margins(pairs), strict=True):

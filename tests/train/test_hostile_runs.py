@@ -4,10 +4,12 @@ trajectory past the reader's bound (item 22)."""
 
 from __future__ import annotations
 
+import hashlib
 import json
 import shutil
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -39,6 +41,28 @@ def mixed(dataset: Path, tmp_path: Path) -> Path:
         HEADER + "".join(_pair_rows(dataset, "train", 40) + _pair_rows(dataset, "test", 3))
     )
     return path
+
+
+def _edited(
+    dataset: Path,
+    tmp_path: Path,
+    arrays: dict[str, Callable[[np.ndarray], np.ndarray]] | None = None,
+    manifest: Callable[[dict[str, Any]], None] | None = None,
+) -> Path:
+    """A copy of the dataset with some arrays changed (their shapes and sha256 in the manifest
+    updated, so only the trainer's own checks can see the change) and the manifest edited."""
+    copy = tmp_path / "edited"
+    shutil.copytree(dataset, copy)
+    recorded = json.loads((copy / "manifest.json").read_text())
+    for name, edit in (arrays or {}).items():
+        changed = np.ascontiguousarray(edit(np.load(copy / name)))
+        np.save(copy / name, changed)
+        recorded["arrays"][name]["shape"] = list(changed.shape)
+        recorded["files"]["outputs"][name] = hashlib.sha256((copy / name).read_bytes()).hexdigest()
+    if manifest is not None:
+        manifest(recorded)
+    (copy / "manifest.json").write_text(json.dumps(recorded))
+    return copy
 
 
 def _run(dataset: Path, prefs: Path, out: Path, *more: str) -> int:
@@ -81,11 +105,10 @@ def test_a_network_too_large_is_refused_before_any_work(
 def test_a_manifest_whose_actions_were_cut(
     dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    cut = tmp_path / "cut"
-    shutil.copytree(dataset, cut)
-    manifest = json.loads((cut / "manifest.json").read_text())
-    manifest["actions"] = manifest["actions"][:-1]
-    (cut / "manifest.json").write_text(json.dumps(manifest))
+    def cut_actions(manifest: dict[str, Any]) -> None:
+        manifest["actions"] = manifest["actions"][:-1]
+
+    cut = _edited(dataset, tmp_path, manifest=cut_actions)
     assert main(["run", "--data", str(cut), "--mode", "direct", "--out", str(tmp_path / "r")]) == 2
     (problem,) = error_lines(capsys.readouterr().err)
     assert problem["file"] == str(cut / "manifest.json")
@@ -95,23 +118,19 @@ def test_a_manifest_whose_actions_were_cut(
 def test_evaluate_on_a_dataset_the_run_does_not_fit(
     dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    import hashlib
-
     run = tmp_path / "run"
     argv = ["run", "--data", str(dataset), "--mode", "direct", "--out", str(run), *SMALL]
     assert main(argv) == 0
-    narrow = tmp_path / "narrow"  # a consistent dataset of 39 features, hashes and all
-    shutil.copytree(dataset, narrow)
-    manifest = json.loads((narrow / "manifest.json").read_text())
-    manifest["features"] = manifest["features"][:-1]
-    for split in ("train", "test"):
-        name = f"states_{split}.npy"
-        np.save(narrow / name, np.ascontiguousarray(np.load(narrow / name)[:, :39]))
-        manifest["arrays"][name]["shape"][1] = 39
-        manifest["files"]["outputs"][name] = hashlib.sha256(
-            (narrow / name).read_bytes()
-        ).hexdigest()
-    (narrow / "manifest.json").write_text(json.dumps(manifest))
+
+    def one_feature_fewer(manifest: dict[str, Any]) -> None:
+        manifest["features"] = manifest["features"][:-1]
+
+    narrow = _edited(  # a consistent dataset of 39 features, hashes and all
+        dataset,
+        tmp_path,
+        {f"states_{s}.npy": lambda a: a[:, :39] for s in ("train", "test")},
+        one_feature_fewer,
+    )
     capsys.readouterr()
     assert main(["evaluate", str(run), "--data", str(narrow)]) == 2
     (problem,) = error_lines(capsys.readouterr().err)
@@ -141,23 +160,6 @@ def test_a_trajectory_past_the_bound_is_refused(
     assert f"at most {MAX_STEPS} items" in problem["rest"] and problem["line"] == "1"
 
 
-def _rehashed(dataset: Path, tmp_path: Path, edit: Callable[[np.ndarray], None]) -> Path:
-    """A copy of the dataset whose available_train.npy ``edit`` changed, its hash updated, so only
-    the trainer's own value checks can see the change."""
-    import hashlib
-
-    copy = tmp_path / "edited"
-    shutil.copytree(dataset, copy)
-    path = copy / "available_train.npy"
-    available = np.load(path)
-    edit(available)
-    np.save(path, available)
-    manifest = json.loads((copy / "manifest.json").read_text())
-    manifest["files"]["outputs"][path.name] = hashlib.sha256(path.read_bytes()).hexdigest()
-    (copy / "manifest.json").write_text(json.dumps(manifest))
-    return copy
-
-
 @pytest.mark.parametrize("case", ["no_available_action", "label_unavailable"])
 def test_a_hash_consistent_dataset_with_impossible_rows(
     case: str, dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
@@ -165,13 +167,14 @@ def test_a_hash_consistent_dataset_with_impossible_rows(
     # issue 22, item 12: a label naming a path the scenario lacks, or a scenario with no path
     labels = np.load(dataset / "labels_utilitarian_train.npy")
 
-    def edit(available: np.ndarray) -> None:
+    def edit(available: np.ndarray) -> np.ndarray:
         if case == "no_available_action":
             available[3, :] = False
         else:
             available[3, labels[3]] = False
+        return available
 
-    edited = _rehashed(dataset, tmp_path, edit)
+    edited = _edited(dataset, tmp_path, {"available_train.npy": edit})
     argv = ["run", "--data", str(edited), "--mode", "direct", "--out", str(tmp_path / "r")]
     assert main(argv) == 2
     (problem,) = error_lines(capsys.readouterr().err)
