@@ -241,13 +241,13 @@ def _table(args: argparse.Namespace) -> int:
         raise DataError("--check", 1, "--check without --into", "--into FILE --check")
     results = read_results(args.results)
     if args.into is None:
-        print(results_markdown(results, args.level), end="")
+        print(results_markdown(results, args.level, args.conditions_only), end="")
         return 0
     try:
         text = args.into.read_text("utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise DataError(args.into, 1, f"unreadable ({exc})", "a UTF-8 text file") from None
-    new = with_block(text, results_markdown(results, args.level), args.into)
+    new = with_block(text, results_markdown(results, args.level, args.conditions_only), args.into)
     if args.check:
         if new != text:
             print(
@@ -372,6 +372,11 @@ def parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--check", action="store_true", help="with --into: exit 1 if it differs")
     p.add_argument("--level", type=int, default=1, choices=range(1, 6), help="title level")
+    p.add_argument(
+        "--conditions-only",
+        action="store_true",
+        help="the paper's conditions alone, without the readings and the sweep",
+    )
     p.set_defaults(handler=_table)
 
     p = sub.add_parser("evaluate", help="re-evaluate a run's checkpoint on a dataset")

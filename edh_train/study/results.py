@@ -49,8 +49,9 @@ def _paired(entry: dict[str, Any]) -> str:
     )
 
 
-def results_markdown(results: dict[str, Any], level: int = 1) -> str:
-    """The conditions table and the readings table, each accuracy with its 95% CI.
+def results_markdown(results: dict[str, Any], level: int = 1, conditions_only: bool = False) -> str:
+    """The conditions table, the readings table and the sweep, each accuracy with its 95% CI;
+    ``conditions_only``: the first alone (the README's).
 
     ``level`` is the Markdown level of the title; the sections sit one below it.
     """
@@ -87,7 +88,7 @@ def results_markdown(results: dict[str, Any], level: int = 1) -> str:
             f"{c['peak_test_accuracy_mean']:.3f} | {c['swerve_left_rate']:.3f} | "
             f"{_paired(c)} | {'' if paper is None else f'{paper:.1%}'} |"
         )
-    if results.get("variants"):
+    if results.get("variants") and not conditions_only:
         lines += [
             "",
             f"{h2} Readings the paper leaves open (Full RLHF, lambda 0)",
@@ -102,7 +103,7 @@ def results_markdown(results: dict[str, Any], level: int = 1) -> str:
                 f"{_ci(v.get('selected_on_validation'))} | {v['swerve_left_rate']:.3f} | "
                 f"{_paired(v)} | {v['quote']} |"
             )
-    if "sweep" in results:
+    if "sweep" in results and not conditions_only:
         sweep = results["sweep"]
         lines += [
             "",
