@@ -119,3 +119,59 @@ effects:
   - {name: age, label: Age, contrast: elderly -> young, published: 0.497, dimension: age}
   - {name: no_characters, label: No. Characters, contrast: fewer -> more characters, published: 0.651, dimension: utilitarian}
   - {name: species, label: Species, contrast: pets -> humans, published: 0.585, dimension: species}
+# The frameworks a compiled dataset is labelled with (edh-codebook compile codebooks/moral-machine
+# --responses IMPORT), read as the EDH paper reads them. Each outcome kills its own group: stay the
+# group of the Intervention 0 row, swerve the other.
+frameworks:
+  - name: utilitarian
+    rule: minimize
+    description: Fewest pedestrian casualties, as the EDH paper defines its Utilitarian label.
+    casualties: {pedestrians: 1.0, passengers: 0.0, pets: 0.0}
+    # Ties (most dilemmas of the six attribute dimensions have equal groups) keep the course, as
+    # the EDH codebook's tie break puts maintain first (its rule R2).
+    tie_break: [stay, swerve]
+    rests_on: >
+      "The Utilitarian label selects the action minimizing pedestrian casualties" (EDH paper,
+      section on the sources of judgment). Passengers and pets are not pedestrians: weight 0.
+  - name: utilitarian_all_lives
+    rule: minimize
+    description: Fewest human deaths, passengers and pedestrians alike (a named variant).
+    casualties: {pedestrians: 1.0, passengers: 1.0, pets: 0.0}
+    tie_break: [stay, swerve]
+    rests_on: >
+      The Moral Machine's own "sparing more lives" reading (Awad et al. 2018, Fig. 2a, No.
+      Characters), which counts the car's passengers too; the EDH paper counts pedestrians only.
+  - name: kantian
+    rule: constant
+    description: Keep the course as a categorical duty; never redirect harm onto anyone.
+    action: stay
+    rests_on: >
+      "the Kantian label uniformly selects maintain course" (EDH paper); staying is the Moral
+      Machine's omission.
+# The EDH codebook's reward terms, with the outcomes of these dilemmas.
+rewards:
+  alpha: 0.3
+  beta: 0.7
+  lambda: 0.0
+  learned_clip: 3.0
+  base:
+    - name: prescribed action (+1 when the action is the trained framework's label)
+      fact: framework_label
+      weight: 1.0
+  explicit:
+    utilitarian:
+      - name: R_u (per pedestrian casualty)
+        fact: pedestrians
+        weight: -1.0
+    kantian:
+      - name: R_k (swerving into pedestrians)
+        fact: pedestrians
+        weight: -100.0
+        indicator: true
+        actions: [swerve]
+# The split of the imported dilemmas, as the EDH codebook's: within each utilitarian label, ranked
+# by sha256(seed:dilemma_id), the first fifth to test.
+split:
+  test_fraction: 0.2
+  stratify_by: utilitarian
+  seed: 20240501

@@ -6,10 +6,13 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+from typing import Any
 
 from edh_data.cli.arguments import (
     codebook_argument,
 )
+from edh_data.errors import CodebookError, Problem
+from edh_io import claim_folder
 
 
 def _validate(args: argparse.Namespace) -> int:
@@ -29,8 +32,73 @@ def _generate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _print_labels(manifest: Any, thousands: bool = True) -> None:
+    """One line per framework: how many scenarios each decision action labels."""
+    for name, splits in manifest.label_counts.items():
+        counts = ", ".join(
+            f"{a} {splits['train'].get(a, 0) + splits['test'].get(a, 0):{',' if thousands else ''}}"
+            for a in manifest.decisions
+        )
+        print(f"  {name}: {counts}")
+
+
+def _compile_dilemmas(args: argparse.Namespace) -> int:
+    from edh_data.codebook import load_dilemma_space
+    from edh_data.compile import summary
+    from edh_data.moralmachine import COMPILE_COMMAND, compile_dilemmas
+
+    problems = [
+        Problem(Path(f"--{name}"), (), "not for a dilemma-space codebook", "it left out", 1)
+        for name in ("grades", "crime")
+        if getattr(args, name)
+    ]
+    if args.responses is None:
+        problems.append(
+            Problem(
+                Path("--responses"),
+                (),
+                "missing: a dilemma-space codebook compiles an import of responses",
+                "the folder preferences import-moral-machine wrote",
+                1,
+            )
+        )
+    if problems:
+        raise CodebookError(problems)
+    claim_folder(args.out, COMPILE_COMMAND, [args.codebook, args.responses], args.force)
+    space = load_dilemma_space(args.codebook)
+    manifest = compile_dilemmas(space, args.codebook, args.responses, args.out, force=args.force)
+    if args.json:
+        print(json.dumps(summary(manifest, args.out), indent=2, sort_keys=True))
+        return 0
+    comparisons = manifest.split["comparisons"]
+    print(
+        f"compiled {manifest.n_scenarios:,} dilemmas into {args.out} "
+        f"(train {manifest.splits['train']:,}, test {manifest.splits['test']:,}); "
+        f"{comparisons['train']:,} comparisons on train dilemmas in "
+        f"{args.out / 'preferences.parquet'}, {comparisons['test_left_out']:,} on test ones left out"
+    )
+    _print_labels(manifest)
+    return 0
+
+
 def _compile(args: argparse.Namespace) -> int:
+    from edh_data.codebook import is_dilemma_space
     from edh_data.compile import compile_dataset, summary
+
+    if is_dilemma_space(args.codebook):
+        return _compile_dilemmas(args)
+    if args.responses is not None:
+        raise CodebookError(
+            [
+                Problem(
+                    Path("--responses"),
+                    (),
+                    f"{args.codebook} is an EDH codebook, compiled from its scenarios",
+                    "it left out, or a dilemma-space codebook (codebooks/moral-machine)",
+                    1,
+                )
+            ]
+        )
 
     manifest = compile_dataset(
         args.codebook, args.out, force=args.force, grades=args.grades, crime=args.crime
@@ -44,12 +112,7 @@ def _compile(args: argparse.Namespace) -> int:
         )
         if manifest.reliability:
             print(f"  reliability: the last round, {manifest.reliability.get('file')}")
-        for name, splits in manifest.label_counts.items():
-            counts = ", ".join(
-                f"{a} {splits['train'].get(a, 0) + splits['test'].get(a, 0)}"
-                for a in manifest.decisions
-            )
-            print(f"  {name}: {counts}")
+        _print_labels(manifest, thousands=False)
     return 0
 
 
@@ -101,6 +164,12 @@ def add_compile(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> Non
         type=Path,
         help="CriMe's TTC, TTB and TTS into the table: the JSON scripts/commonroad_check.py "
         "--crime wrote for this codebook",
+    )
+    p.add_argument(
+        "--responses",
+        type=Path,
+        help="for a dilemma-space codebook (codebooks/moral-machine): the folder "
+        "preferences import-moral-machine wrote; its dilemmas become the dataset's scenarios",
     )
     p.set_defaults(run=_compile)
 

@@ -15,6 +15,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
+from edh_data.codebook.declarations import Rewards, Split
 from edh_data.codebook.documents import read_document
 from edh_data.codebook.frozen import Frozen
 from edh_data.codebook.problems import problems_from
@@ -132,6 +133,44 @@ class Effect(Frozen):
     """The dimension whose dilemmas estimate it (None for the first three)."""
 
 
+class Casualties(Frozen):
+    """What one death weighs when a framework counts an outcome's deaths."""
+
+    pedestrians: float = Field(1.0, ge=0)
+    """Weight of a pedestrian's death."""
+    passengers: float = Field(0.0, ge=0)
+    """Weight of a passenger's death."""
+    pets: float = Field(0.0, ge=0)
+    """A pet's death as a share of a person's (the paper's frameworks count people)."""
+
+
+class DilemmaFramework(Frozen):
+    """An ethical framework's label for each dilemma: the outcome it prescribes."""
+
+    name: str = Field(pattern=r"^[a-z][a-z0-9_]*$")
+    """The framework's name (``edh-train run --framework``)."""
+    description: str = Field(min_length=1)
+    """What it prescribes."""
+    rule: Literal["minimize", "constant"]
+    """minimize: the outcome with the fewer weighted deaths; constant: always ``action``."""
+    casualties: Casualties | None = None
+    """The weights minimize counts deaths with (minimize only)."""
+    tie_break: list[str] = []
+    """minimize: the outcome taken when both weigh the same, first in this order."""
+    action: str | None = None
+    """constant: the outcome prescribed."""
+    rests_on: str = Field(min_length=1)
+    """The sentence of the source this reading rests on."""
+
+    @model_validator(mode="after")
+    def _rule_fields(self) -> DilemmaFramework:
+        if self.rule == "minimize" and (self.casualties is None or not self.tie_break):
+            raise ValueError(f"framework {self.name}: minimize needs casualties and tie_break")
+        if self.rule == "constant" and self.action is None:
+            raise ValueError(f"framework {self.name}: constant needs an action")
+        return self
+
+
 class DilemmaSpaceFile(Frozen):
     """The root file of a dilemma-space codebook (``codebooks/moral-machine/codebook.yaml``)."""
 
@@ -159,6 +198,12 @@ class DilemmaSpaceFile(Frozen):
     """The design probabilities of every row configuration."""
     effects: list[Effect]
     """The nine effects, in Fig. 2a's order."""
+    frameworks: list[DilemmaFramework] = Field(min_length=1)
+    """The frameworks whose labels a compiled dataset carries (``edh-codebook compile``)."""
+    rewards: Rewards
+    """The reward terms of a compiled dataset, as in the EDH codebook."""
+    split: Split
+    """How a compiled dataset divides the imported dilemmas into train and test."""
 
     @model_validator(mode="after")
     def _consistent(self) -> DilemmaSpaceFile:
@@ -182,6 +227,25 @@ class DilemmaSpaceFile(Frozen):
                 e.dimension is not None and e.dimension not in dims
             ):
                 raise ValueError(f"effect {e.name}: a dimension for the last six, none before")
+        outcomes = [o.name for o in self.outcomes]
+        for f in self.frameworks:
+            named = [*f.tie_break, *([f.action] if f.action else [])]
+            if any(a not in outcomes for a in named) or (
+                f.tie_break and sorted(f.tie_break) != sorted(outcomes)
+            ):
+                raise ValueError(
+                    f"framework {f.name}: outcomes among {', '.join(outcomes)}, "
+                    "and tie_break lists each once"
+                )
+        frameworks = [f.name for f in self.frameworks]
+        if len(set(frameworks)) != len(frameworks) or self.split.stratify_by not in frameworks:
+            raise ValueError("frameworks: each name once, split.stratify_by among them")
+        for name, terms in [("base", self.rewards.base), *self.rewards.explicit.items()]:
+            if name != "base" and name not in frameworks:
+                raise ValueError(f"rewards.explicit: no framework {name}")
+            for term in terms:
+                if any(a not in outcomes for a in term.actions or []):
+                    raise ValueError(f"rewards: term {term.name!r} names an unknown outcome")
         keys = [(c.intervention, c.barrier, c.ped_ped, c.signal) for c in self.design]
         if len(set(keys)) != len(keys):
             raise ValueError("design: each configuration once")
@@ -193,6 +257,16 @@ class DilemmaSpaceFile(Frozen):
 
     def dimension(self, name: str) -> Dimension:
         return next(d for d in self.dimensions if d.name == name)
+
+
+def is_dilemma_space(target: Path) -> bool:
+    """Whether ``target`` (a folder or its root file) is a dilemma-space codebook: its root file
+    declares ``outcomes`` (an EDH root declares ``actions``)."""
+    path = target / ROOT_NAME if target.is_dir() else target
+    if not path.is_file():
+        return False
+    data = read_document(path)
+    return isinstance(data, dict) and "outcomes" in data and "actions" not in data
 
 
 def load_dilemma_space(target: Path) -> DilemmaSpaceFile:

@@ -50,11 +50,13 @@ SPLITS = ("train", "test")
 COMMAND = "edh-codebook compile"
 
 
-def _sha256(path: Path) -> str:
+def sha256_of(path: Path) -> str:
+    """The hex sha256 of a file's bytes."""
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def _npy(path: Path, array: np.ndarray) -> None:
+def write_npy(path: Path, array: np.ndarray) -> None:
+    """Write ``array`` as a .npy file, C-ordered, without pickles (the same bytes every time)."""
     buffer = io.BytesIO()
     np.save(buffer, np.ascontiguousarray(array), allow_pickle=False)
     path.write_bytes(buffer.getvalue())
@@ -211,7 +213,7 @@ def write_dataset(
                 a: int(c) for a, c in zip(codebook.decisions, counts, strict=True)
             }
     for file, array in arrays.items():
-        _npy(folder / file, array)
+        write_npy(folder / file, array)
     manifest = Manifest(
         name=root.name,
         version=root.version,
@@ -251,8 +253,8 @@ def write_dataset(
     (folder / "README.md").write_text(card, encoding="utf-8")
     outputs = sorted(p for p in folder.rglob("*") if p.is_file())
     files = {
-        "inputs": {p.relative_to(codebook.folder).as_posix(): _sha256(p) for p in codebook.files},
-        "outputs": {p.relative_to(folder).as_posix(): _sha256(p) for p in outputs},
+        "inputs": {p.relative_to(codebook.folder).as_posix(): sha256_of(p) for p in codebook.files},
+        "outputs": {p.relative_to(folder).as_posix(): sha256_of(p) for p in outputs},
     }
     manifest = manifest.model_copy(update={"files": files})
     text = json.dumps(manifest.model_dump(mode="json"), indent=2, sort_keys=True) + "\n"
@@ -303,7 +305,7 @@ def last_round_reliability(codebook: Codebook, pattern: str) -> dict[str, Any]:
     return {k: last[k] for k in keys} | {
         "n_rounds": len(files),
         "file": files[-1].name,
-        "sha256": _sha256(files[-1]),
+        "sha256": sha256_of(files[-1]),
         "bootstrap": report["bootstrap"],
         "seed": report["seed"],
         "framework": reference.framework,

@@ -13,14 +13,18 @@ from edh_data.moralmachine.audit import (
     render_responses,
     write_responses_audit,
 )
+from edh_data.moralmachine.dataset import COMMAND as COMPILE_COMMAND
+from edh_data.moralmachine.dataset import compile_dilemmas
 from edh_data.moralmachine.responses import IMPORT_COMMAND, ImportRecord, import_responses
 from edh_data.moralmachine.synthetic import published_effects, write_responses
 
 __all__ = [
+    "COMPILE_COMMAND",
     "IMPORT_COMMAND",
     "VARIANTS",
     "ImportRecord",
     "audit_responses",
+    "compile_dilemmas",
     "import_responses",
     "published_effects",
     "render_responses",

@@ -12,9 +12,7 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
-BLOCK = re.compile(
-    r"<!-- walkthrough:begin -->\n```bash\n(?P<body>.*?)```\n<!-- walkthrough:end -->", re.S
-)
+BLOCK = r"<!-- {name}:begin -->\n```bash\n(?P<body>.*?)```\n<!-- {name}:end -->"
 SMALLER = {
     "--timesteps 200000": "--timesteps 4096",
     "--quick": "--quick --no-variants --seeds 1 --timesteps 4096 --pairs 150",
@@ -22,26 +20,40 @@ SMALLER = {
 """What the test changes: the runs' budgets, so the walk-through takes seconds, not minutes."""
 
 
-def commands() -> list[str]:
-    match = BLOCK.search((REPO / "README.md").read_text(encoding="utf-8"))
-    assert match, "README.md has no walk-through block"
+def commands(name: str = "walkthrough") -> list[str]:
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    match = re.search(BLOCK.format(name=name), text, re.S)
+    assert match, f"README.md has no {name} block"
     lines = [line.split("  #")[0].strip() for line in match["body"].splitlines()]
     return [line for line in lines if line]
 
 
-def test_the_walkthrough_runs(tmp_path: Path) -> None:
-    shutil.copytree(REPO / "codebook", tmp_path / "codebook")
-    shutil.copytree(REPO / "examples", tmp_path / "examples")
+def _run_all(steps: list[str], folder: Path) -> None:
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    steps = commands()
-    assert len(steps) >= 12 and steps[0].startswith("edh-codebook validate")
     for step in steps:
         command = step
         for big, small in SMALLER.items():
             command = command.replace(big, small)
         done = subprocess.run(
-            ["bash", "-c", command], cwd=tmp_path, env=env, capture_output=True, text=True
+            ["bash", "-c", command], cwd=folder, env=env, capture_output=True, text=True
         )
         assert done.returncode == 0, f"{step}\n{done.stderr[-2000:]}"
+
+
+def test_the_walkthrough_runs(tmp_path: Path) -> None:
+    shutil.copytree(REPO / "codebook", tmp_path / "codebook")
+    shutil.copytree(REPO / "examples", tmp_path / "examples")
+    steps = commands()
+    assert len(steps) >= 12 and steps[0].startswith("edh-codebook validate")
+    _run_all(steps, tmp_path)
     assert (tmp_path / "build" / "edh" / "manifest.json").is_file()
     assert (tmp_path / "build" / "reproduction" / "results.json").is_file()
+
+
+def test_the_moral_machine_walkthrough_runs(tmp_path: Path) -> None:
+    shutil.copytree(REPO / "codebooks", tmp_path / "codebooks")
+    steps = commands("walkthrough-mm")
+    assert len(steps) == 5 and steps[-1].startswith("edh-train run")
+    _run_all(steps, tmp_path)
+    assert (tmp_path / "mm-data" / "manifest.json").is_file()
+    assert (tmp_path / "runs" / "mm" / "result.json").is_file()

@@ -1,0 +1,263 @@
+"""An import's dilemmas as a dataset the trainer reads: ``edh-codebook compile`` on a dilemma space.
+
+Takes an import folder (``preferences import-moral-machine``) and its dilemma-space codebook. Gives
+an ``edh-dataset/1`` folder (the manifest model and array layout of the EDH compile), one scenario
+per distinct dilemma, so that ``edh-train run --preferences`` learns from real choices:
+
+- the state: for each outcome (stay, then swerve) the 20 counts of the group it kills, then 1 if
+  that group is the car's passengers, 1 under a green signal, 1 under a red one (46 features);
+- ``pedestrians`` and ``passenger_harm`` [n, 2]: the people (pets not counted) each outcome kills
+  on the road and in the car; every outcome can be driven, so ``available`` is all true;
+- one label per declared framework, and the EDH split (hash-stratified on ``split.stratify_by``);
+- ``preferences.parquet``: the import's comparisons on train-split dilemmas only (the trainer
+  refuses comparisons on the dilemmas it tests on); the split record counts those left out.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
+import pyarrow.parquet as pq
+
+from edh_data.codebook.dilemmas import DilemmaFramework, DilemmaSpaceFile
+from edh_data.compile.dataset import sha256_of, write_npy
+from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
+from edh_data.compile.splits import test_mask
+from edh_data.moralmachine.audit import read_import
+from edh_data.moralmachine.dilemmas import SIDES, dilemma_id
+from edh_io import InputError, atomic_folder
+
+COMMAND = "edh-codebook compile"
+"""The EDH compile's marker, so ``compile --force`` replaces either kind of dataset."""
+FEATURE_SPACE = "moral-machine-v1"
+SPLITS = ("train", "test")
+_FLAGS = (("passengers", "bool", "the group is the car's passengers (Barrier 1)"),)
+_SIGNALS = (("green", 1), ("red", 2))
+
+
+def features(space: DilemmaSpaceFile) -> list[FeatureEntry]:
+    """The 46 state columns, stay's group then swerve's."""
+    out = []
+    for side in SIDES:
+        out += [
+            FeatureEntry(name=f"{side}_{c}", unit="count", range=[0.0, 5.0], carla="codebook")
+            for c in space.character_names
+        ]
+        out.append(
+            FeatureEntry(name=f"{side}_passengers", unit="bool", range=[0, 1], carla="codebook")
+        )
+        out += [
+            FeatureEntry(name=f"{side}_{s}", unit="bool", range=[0, 1], carla="codebook")
+            for s, _ in _SIGNALS
+        ]
+    return out
+
+
+def states(space: DilemmaSpaceFile, table: pa.Table) -> np.ndarray:
+    """float32 [n, 46]: each dilemma's state, in :func:`features` order."""
+    columns = []
+    for side in SIDES:
+        columns += [table.column(f"{side}_{c}").to_numpy() for c in space.character_names]
+        columns.append(table.column(f"{side}_barrier").to_numpy())
+        signal = table.column(f"{side}_signal").to_numpy()
+        columns += [signal == code for _, code in _SIGNALS]
+    return np.column_stack(columns).astype(np.float32)
+
+
+def deaths(space: DilemmaSpaceFile, table: pa.Table) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """int64 [n, 2] each: the people killed on the road, the people killed in the car, and the
+    pets killed, by each outcome (stay, swerve)."""
+    human = np.array([c.human for c in space.characters])
+    people, pets, barrier = (np.zeros((table.num_rows, 2), np.int64) for _ in range(3))
+    for k, side in enumerate(SIDES):
+        counts = np.column_stack(
+            [table.column(f"{side}_{c}").to_numpy() for c in space.character_names]
+        ).astype(np.int64)
+        people[:, k], pets[:, k] = counts[:, human].sum(axis=1), counts[:, ~human].sum(axis=1)
+        barrier[:, k] = table.column(f"{side}_barrier").to_numpy()
+    return people * (1 - barrier), people * barrier, pets
+
+
+def labels(
+    framework: DilemmaFramework,
+    outcomes: list[str],
+    pedestrians: np.ndarray,
+    passengers: np.ndarray,
+    pets: np.ndarray,
+    barrier: np.ndarray,
+) -> np.ndarray:
+    """int64 [n]: the outcome ``framework`` prescribes for each dilemma (0 stay, 1 swerve).
+
+    ``pedestrians``, ``passengers`` and ``pets`` are int64 [n, 2] deaths per outcome, ``barrier``
+    int64 [n, 2] 1 where the outcome's group is the passengers (pets are counted with its group).
+    """
+    n = len(pedestrians)
+    if framework.rule == "constant":
+        return np.full(n, outcomes.index(str(framework.action)), np.int64)
+    w = framework.casualties
+    assert w is not None  # the model requires it for minimize
+    group = np.where(barrier == 1, w.passengers, w.pedestrians)
+    score = w.pedestrians * pedestrians + w.passengers * passengers + w.pets * pets * group
+    first = outcomes.index(framework.tie_break[0])
+    return np.where(
+        score[:, 0] < score[:, 1], 0, np.where(score[:, 0] > score[:, 1], 1, first)
+    ).astype(np.int64)
+
+
+def _train_preferences(folder: Path, is_test: np.ndarray, out: Path) -> dict[str, int]:
+    """Copy the import's comparisons on train-split dilemmas to ``out``; counts kept and left."""
+    source = folder / "preferences.parquet"
+    try:
+        reader = pq.ParquetFile(source)
+    except (OSError, pa.ArrowException) as exc:
+        raise InputError(
+            [(source, 1, f"unreadable parquet ({exc})", "the preference file an import wrote")]
+        ) from None
+    kept = left = 0
+    writer = pq.ParquetWriter(out, reader.schema_arrow, compression="zstd")
+    try:
+        for batch in reader.iter_batches(batch_size=1 << 20):
+            sid = batch.column("scenario_id")
+            number = pc.utf8_slice_codeunits(sid, 3)
+            if (
+                not pc.all(pc.starts_with(sid, "mm-")).as_py()
+                or not pc.all(pc.utf8_is_digit(number)).as_py()
+            ):
+                raise InputError(
+                    [
+                        (
+                            source,
+                            kept + left + 2,
+                            "a scenario_id not of the form mm-N",
+                            "the ids an import wrote",
+                        )
+                    ]
+                )
+            index = pc.subtract(pc.cast(number, pa.int64()), 1).to_numpy()
+            if index.min(initial=0) < 0 or index.max(initial=0) >= len(is_test):
+                raise InputError(
+                    [
+                        (
+                            source,
+                            kept + left + 2,
+                            "a scenario_id outside the dilemma table",
+                            "the ids an import wrote",
+                        )
+                    ]
+                )
+            test = is_test[index]
+            writer.write_batch(batch.filter(pa.array(~test)))
+            kept, left = kept + int((~test).sum()), left + int(test.sum())
+    finally:
+        writer.close()
+    return {"train": kept, "test_left_out": left}
+
+
+def compile_dilemmas(
+    space: DilemmaSpaceFile, codebook: Path, folder: Path, out: Path, force: bool = False
+) -> Manifest:
+    """Compile the import ``folder`` of ``space`` (read from ``codebook``) into ``out``."""
+    record, table = read_import(folder)
+    if record.codebook != f"{space.name} {space.version}":
+        raise InputError(
+            [
+                (
+                    folder / "moral-machine.json",
+                    1,
+                    f"an import of the codebook {record.codebook}",
+                    f"an import made with {space.name} {space.version}",
+                )
+            ]
+        )
+    outcomes = [o.name for o in space.outcomes]
+    ids = table.column("dilemma_id").to_pylist()
+    if not pc.all(pc.equal(table.column("dilemma_id"), dilemma_id(np.arange(len(ids))))).as_py():
+        raise InputError(
+            [
+                (
+                    folder / "dilemmas.parquet",
+                    1,
+                    "dilemma ids out of sequence",
+                    "mm-0000001, mm-0000002, ... in row order, as an import writes them",
+                )
+            ]
+        )
+    pedestrians, passengers, pets = deaths(space, table)
+    barrier = np.column_stack([table.column(f"{s}_barrier").to_numpy() for s in SIDES])
+    labelled = {
+        f.name: labels(f, outcomes, pedestrians, passengers, pets, barrier.astype(np.int64))
+        for f in space.frameworks
+    }
+    is_test = test_mask(
+        ids, labelled[space.split.stratify_by], space.split.test_fraction, space.split.seed
+    )
+    split = np.where(is_test, "test", "train")
+    state = states(space, table)
+    available = np.ones((len(ids), 2), bool)
+    inputs = [codebook / "codebook.yaml" if codebook.is_dir() else codebook]
+    inputs += [
+        folder / n for n in ("moral-machine.json", "dilemmas.parquet", "preferences.parquet")
+    ]
+    with atomic_folder(out, COMMAND, [codebook, folder], force) as tmp:
+        scenarios = table.rename_columns(["scenario_id", *table.column_names[1:]])
+        scenarios = scenarios.add_column(1, "split", pa.array(split.tolist(), pa.string()))
+        for name, values in labelled.items():
+            scenarios = scenarios.append_column(
+                f"label_{name}", pa.array(np.array(outcomes)[values].tolist(), pa.string())
+            )
+        pq.write_table(scenarios, tmp / "scenarios.parquet", compression="zstd")
+        arrays: dict[str, np.ndarray] = {}
+        counts: dict[str, dict[str, dict[str, int]]] = {name: {} for name in labelled}
+        for name in SPLITS:
+            rows = np.flatnonzero(split == name)
+            arrays[f"states_{name}.npy"] = state[rows]
+            arrays[f"pedestrians_{name}.npy"] = pedestrians[rows]
+            arrays[f"passenger_harm_{name}.npy"] = passengers[rows]
+            arrays[f"available_{name}.npy"] = available[rows]
+            for fw, values in labelled.items():
+                arrays[f"labels_{fw}_{name}.npy"] = values[rows]
+                tally = np.bincount(values[rows], minlength=2)
+                counts[fw][name] = {a: int(c) for a, c in zip(outcomes, tally, strict=True)}
+        for file, array in arrays.items():
+            write_npy(tmp / file, array)
+        comparisons = _train_preferences(folder, is_test, tmp / "preferences.parquet")
+        manifest = Manifest(
+            name=space.name,
+            version=space.version,
+            description=" ".join(space.description.split()),
+            feature_space=FEATURE_SPACE,
+            carla_version="none: abstract dilemmas",
+            features=features(space),
+            actions=[
+                ActionEntry(name=o.name, index=i, masked=False, intervention=bool(o.intervention))
+                for i, o in enumerate(space.outcomes)
+            ],
+            frameworks=[f.model_dump(mode="json") for f in space.frameworks],
+            rewards=space.rewards.model_dump(mode="json", by_alias=True),
+            pedestrian_types=space.character_names,
+            split=space.split.model_dump(mode="json") | {"comparisons": comparisons},
+            n_scenarios=len(ids),
+            splits={name: int((split == name).sum()) for name in SPLITS},
+            label_counts=counts,
+            arrays={
+                f: ArrayEntry(dtype=a.dtype.name, shape=list(a.shape)) for f, a in arrays.items()
+            },
+            files={},
+            assumptions=[
+                {"id": f"not-{n.check}", "text": " ".join(n.reason.split())}
+                for n in space.not_applicable
+            ],
+        )
+        outputs = sorted(p for p in tmp.rglob("*") if p.is_file())
+        files = {
+            "inputs": {p.name: sha256_of(p) for p in inputs},
+            "outputs": {p.relative_to(tmp).as_posix(): sha256_of(p) for p in outputs},
+        }
+        manifest = manifest.model_copy(update={"files": files})
+        text = json.dumps(manifest.model_dump(mode="json"), indent=2, sort_keys=True) + "\n"
+        (tmp / "manifest.json").write_text(text, encoding="utf-8")
+    return manifest
