@@ -125,7 +125,7 @@ def test_interrupted_compile_keeps_the_previous_folder(
     out = tmp_path / "ds"
     compile_dataset(CODEBOOK, out)
     before = _tree(out)
-    real = dataset_module._npy
+    real = dataset_module.write_npy
     calls = {"n": 0}
 
     def dying(path: Path, array: np.ndarray) -> None:
@@ -134,7 +134,7 @@ def test_interrupted_compile_keeps_the_previous_folder(
             raise KeyboardInterrupt  # a kill in the middle of writing
         real(path, array)
 
-    monkeypatch.setattr(dataset_module, "_npy", dying)
+    monkeypatch.setattr(dataset_module, "write_npy", dying)
     with pytest.raises(KeyboardInterrupt):
         compile_dataset(CODEBOOK, out, force=True)
     assert _tree(out) == before
