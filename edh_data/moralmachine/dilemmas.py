@@ -57,11 +57,87 @@ def dilemma_id(index: np.ndarray) -> pa.Array:
     return pc.binary_join_element_wise(pa.scalar("mm-"), digits, "")
 
 
+_EMPTY = np.int64(-1)
+
+
+def _slots(keys: np.ndarray, mask: int) -> np.ndarray:
+    """int64 [m]: the home slot of each int64 [m, 3] key (splitmix64's finaliser over the words)."""
+    h = np.zeros(len(keys), np.uint64)
+    for j in range(keys.shape[1]):
+        h = (h ^ keys[:, j].view(np.uint64)) * np.uint64(0xBF58476D1CE4E5B9)
+        h ^= h >> np.uint64(31)
+    return (h & np.uint64(mask)).astype(np.int64)
+
+
+class KeyIndex:
+    """Ids 0, 1, ... for int64 [3] keys in the order they are first added: an open-addressing hash
+    table with linear probing, every probe round vectorised over a batch of keys.
+
+    Equal slots are confirmed on the keys themselves, so the ids are exact whatever the hash does.
+    """
+
+    def __init__(self, capacity: int = 1 << 16) -> None:
+        self.table = np.full(capacity, _EMPTY, np.int64)
+        """int64 [capacity]: the id in each slot, -1 where empty (at most half full)."""
+        self._keys = np.zeros((1024, 3), np.int64)
+        self.n = 0
+        """How many ids there are."""
+
+    @property
+    def keys(self) -> np.ndarray:
+        """int64 [n, 3]: the key of each id."""
+        return self._keys[: self.n]
+
+    def __len__(self) -> int:
+        return self.n
+
+    def _insert(self, ids: np.ndarray) -> None:
+        """Put int64 [m] ids of distinct keys not in the table yet into empty slots."""
+        mask = len(self.table) - 1
+        slot = _slots(self.keys[ids], mask)
+        while len(ids):
+            free = self.table[slot] == _EMPTY
+            first = np.unique(slot[free], return_index=True)[1]  # one winner per empty slot
+            won = np.flatnonzero(free)[first]
+            self.table[slot[won]] = ids[won]
+            left = np.ones(len(ids), bool)
+            left[won] = False
+            ids, slot = ids[left], (slot[left] + 1) & mask
+
+    def add(self, keys: np.ndarray) -> np.ndarray:
+        """int64 [m]: the id of each distinct int64 [m, 3] key, new ones numbered in batch order."""
+        m = len(keys)
+        while 2 * (self.n + m) > len(self.table):  # grow, then put every id back
+            self.table = np.full(2 * len(self.table), _EMPTY, np.int64)
+            self._insert(np.arange(self.n))
+        mask = len(self.table) - 1
+        out = np.full(m, _EMPTY, np.int64)
+        todo, slot = np.arange(m), _slots(keys, mask)
+        while len(todo):  # look up: stop at the key or at an empty slot
+            occupant = self.table[slot]
+            empty = occupant == _EMPTY
+            same = ~empty
+            same[same] = (self.keys[occupant[same]] == keys[todo[same]]).all(axis=1)
+            out[todo[same]] = occupant[same]
+            go = ~empty & ~same
+            todo, slot = todo[go], (slot[go] + 1) & mask
+        new = np.flatnonzero(out == _EMPTY)
+        out[new] = self.n + np.arange(len(new))
+        if self.n + len(new) > len(self._keys):
+            grown = np.zeros((2 * (self.n + len(new)), 3), np.int64)
+            grown[: self.n] = self.keys
+            self._keys = grown
+        self._keys[self.n : self.n + len(new)] = keys[new]
+        self.n += len(new)
+        self._insert(out[new])
+        return out
+
+
 class Dilemmas:
     """The distinct dilemmas seen so far, and how often each outcome was chosen."""
 
     def __init__(self) -> None:
-        self.index: dict[bytes, int] = {}
+        self.index = KeyIndex()
         self.chosen = np.zeros((0, 2), np.int64)
 
     def add(self, stay: Rows, swerve: Rows, choice: np.ndarray) -> np.ndarray:
@@ -69,16 +145,12 @@ class Dilemmas:
         int64 [n] choice 0 = stay, 1 = swerve)."""
         keys = np.column_stack([outcome_keys(stay), outcome_keys(swerve), context_keys(stay)])
         keys = np.ascontiguousarray(keys)
-        unique, first, inverse = np.unique(
+        _, first, inverse = np.unique(
             keys.view("V24").ravel(), return_index=True, return_inverse=True
         )
-        local = np.empty(len(unique), np.int64)
-        for u in np.argsort(first):  # new ids in order of first appearance
-            raw = unique[u].tobytes()
-            found = self.index.get(raw)
-            if found is None:
-                found = self.index[raw] = len(self.index)
-            local[u] = found
+        order = np.argsort(first)  # new ids in order of first appearance
+        local = np.empty(len(first), np.int64)
+        local[order] = self.index.add(keys[first[order]])
         idx = local[inverse.ravel()]
         if len(self.index) > len(self.chosen):
             grown = np.zeros((max(len(self.index), 2 * len(self.chosen)), 2), np.int64)
@@ -89,8 +161,8 @@ class Dilemmas:
 
     def table(self, space: DilemmaSpaceFile) -> pa.Table:
         """The dilemma table: one row per dilemma, in id order."""
-        n = len(self.index)  # a dict keeps insertion order: the ids' order
-        keys = np.frombuffer(b"".join(self.index), np.int64).reshape(n, 3)
+        n = len(self.index)
+        keys = self.index.keys
         columns: dict[str, pa.Array] = {"dilemma_id": dilemma_id(np.arange(n))}
         context = keys[:, 2].copy()
         fields = {}

@@ -28,6 +28,10 @@ from edh_io import InputError
 
 PENDING_LIMIT = 1_000_000
 """The most rows waiting for their partner at one time."""
+MAX_TEXT = 64
+"""The longest ResponseID, ExtendedSessionID, UserID or UserCountry3 kept, in bytes (the real
+file's are 3 to about 30); a longer cell is out of range, so a block's text stays fixed-width."""
+TEXT = ("ResponseID", "ExtendedSessionID", "UserID", "UserCountry3")
 CLASSES = ("out_of_range", "partner_dropped", "contradictory", "duplicate", "unpaired")
 SAMPLES = 5
 CHARACTER_COLUMNS = np.array([column_index(c) for c in CHARACTERS])
@@ -56,12 +60,24 @@ class Rows(NamedTuple):
     line: np.ndarray
     """int64 [n]: the row's line in the file."""
     text: np.ndarray
-    """object [n, 4]: ResponseID, ExtendedSessionID, UserID, UserCountry3."""
+    """bytes S{w} [n, 4]: ResponseID, ExtendedSessionID, UserID, UserCountry3 in UTF-8, w at most
+    MAX_TEXT (numpy drops trailing NUL bytes)."""
     codes: np.ndarray
     """int16 [n, 37]: the coded columns (CODED order); -1 missing, -2 outside the codes."""
+    long: np.ndarray
+    """bool [n]: a text cell longer than MAX_TEXT."""
 
     def take(self, index: np.ndarray) -> Rows:
-        return Rows(self.line[index], self.text[index], self.codes[index])
+        return Rows(self.line[index], self.text[index], self.codes[index], self.long[index])
+
+    @staticmethod
+    def empty() -> Rows:
+        return Rows(
+            np.empty(0, np.int64),
+            np.empty((0, 4), "S1"),
+            np.empty((0, len(CODED)), np.int16),
+            np.empty(0, bool),
+        )
 
 
 @dataclass
@@ -105,6 +121,39 @@ def _code(array: pa.Array, column: str) -> np.ndarray:
     return table[index.to_numpy()]
 
 
+def text(cell: bytes) -> str:
+    """A text cell for a message."""
+    return cell.decode("utf-8", "replace")
+
+
+def fixed_width(array: pa.Array | pa.ChunkedArray) -> tuple[np.ndarray, np.ndarray]:
+    """(bytes S{w} [n], bool [n] too long): a string column as fixed-width bytes, cut to MAX_TEXT,
+    copied straight from its buffers (no Python object per cell)."""
+    array = array.combine_chunks() if isinstance(array, pa.ChunkedArray) else array
+    n = len(array)
+    offsets = np.frombuffer(array.buffers()[1], np.int32, n + 1, array.offset * 4).astype(np.int64)
+    lengths = np.diff(offsets)
+    long = lengths > MAX_TEXT
+    width = max(int(lengths.max(initial=0)), 1)
+    if n and pc.all(pc.string_is_ascii(array)).as_py():  # the real file: pad with NULs, reshape
+        if long.any():
+            array = pc.utf8_slice_codeunits(array, 0, MAX_TEXT)
+            width = MAX_TEXT
+        padded = pc.utf8_rpad(array, width, "\x00")
+        start = int(np.frombuffer(padded.buffers()[1], np.int32, 1, padded.offset * 4)[0])
+        data = np.frombuffer(padded.buffers()[2], np.uint8, n * width, start)
+        return data.view(f"S{width}").copy(), long
+    kept = np.minimum(lengths, MAX_TEXT)
+    width = max(int(kept.max(initial=0)), 1)  # UTF-8 beyond ASCII: copy byte by byte
+    out = np.zeros((n, width), np.uint8)
+    if kept.sum():
+        data = np.frombuffer(array.buffers()[2], np.uint8)
+        row = np.repeat(np.arange(n), kept)
+        column = np.arange(len(row)) - np.repeat(np.cumsum(kept) - kept, kept)
+        out[row, column] = data[offsets[:-1][row] + column]
+    return out.view(f"S{width}").ravel(), long
+
+
 def code_rows(first_line: int, batch: pa.RecordBatch) -> Rows:
     """Code a block of rows; out-of-range cells become -2 (checked by :func:`bad_rows`)."""
     codes = np.empty((batch.num_rows, len(CODED)), np.int16)
@@ -114,14 +163,9 @@ def code_rows(first_line: int, batch: pa.RecordBatch) -> Rows:
         if values[0].isdigit():  # digits outside the column's range
             low, high = int(values[0]), int(values[len(values) // 2 - 1])
             codes[(codes[:, j] >= 0) & ((codes[:, j] < low) | (codes[:, j] > high)), j] = -2
-    text = np.column_stack(
-        [
-            batch.column(c).to_numpy(zero_copy_only=False)
-            for c in ("ResponseID", "ExtendedSessionID", "UserID", "UserCountry3")
-        ]
-    )
+    columns, long = zip(*(fixed_width(batch.column(c)) for c in TEXT), strict=True)
     line = np.arange(first_line, first_line + batch.num_rows, dtype=np.int64)
-    return Rows(line, text, codes)
+    return Rows(line, np.column_stack(columns), codes, np.any(long, axis=0))
 
 
 def bad_rows(rows: Rows, batch: pa.RecordBatch, first: int, tally: Tally) -> np.ndarray:
@@ -132,13 +176,15 @@ def bad_rows(rows: Rows, batch: pa.RecordBatch, first: int, tally: Tally) -> np.
     barrier = (c[:, COL["Barrier"]] == 1) & (
         (c[:, COL["PedPed"]] == 1) | (c[:, COL["CrossingSignal"]] != 0)
     )
-    missing = (rows.text[:, 0] == "") | (rows.text[:, 2] == "")
-    bad = outside | sums | barrier | missing
+    missing = (rows.text[:, 0] == b"") | (rows.text[:, 2] == b"")
+    bad = outside | sums | barrier | missing | rows.long
     for i in np.flatnonzero(bad)[:SAMPLES]:
         if outside[i]:
             j = int(np.argmax(c[i] == -2))
             value = str(batch.column(CODED[j])[i].as_py())[:30]
             what = f"{CODED[j]} '{value}'; expected {expected(CODED[j])}"
+        elif rows.long[i]:
+            what = f"a text cell over {MAX_TEXT} bytes; expected {', '.join(TEXT)} that short"
         elif missing[i]:
             what = "an empty ResponseID or UserID; expected both on every row"
         elif sums[i]:
@@ -181,11 +227,13 @@ class Pairer:
         first, second = [two], [two + 1]
         for s, k in zip(starts[lengths > 2], lengths[lengths > 2], strict=True):
             good = int(k - bad[s : s + k].sum())  # bad rows are tallied out_of_range already
-            self.tally.add("duplicate", good, int(rows.line[s]), f"{k} rows of ResponseID {ids[s]}")
+            self.tally.add(
+                "duplicate", good, int(rows.line[s]), f"{k} rows of ResponseID {text(ids[s])}"
+            )
         extra: list[tuple[Rows, Rows, bool, bool]] = []
         for s in starts[lengths == 1]:
             rid = ids[s]
-            if rid == "":
+            if rid == b"":
                 continue  # tallied out_of_range already
             if rid in self.pending:
                 other, other_bad = self.pending.pop(rid)
@@ -219,7 +267,9 @@ class Pairer:
         """Tally the rows still waiting for a partner (at the end of the file)."""
         for rows, was_bad in sorted(self.pending.values(), key=lambda r: int(r[0].line[0])):
             if not was_bad:
-                self.tally.add("unpaired", 1, int(rows.line[0]), f"ResponseID {rows.text[0, 0]}")
+                self.tally.add(
+                    "unpaired", 1, int(rows.line[0]), f"ResponseID {text(rows.text[0, 0])}"
+                )
         self.pending.clear()
 
 
@@ -256,7 +306,9 @@ def check_pairs(
     for failed, message in checks:
         new = failed & ~wrong & ~either_bad
         for i in np.flatnonzero(new)[: SAMPLES - len(tally.samples["contradictory"])]:
-            tally.add("contradictory", 0, int(a.line[i]), f"ResponseID {a.text[i, 0]}: {message}")
+            tally.add(
+                "contradictory", 0, int(a.line[i]), f"ResponseID {text(a.text[i, 0])}: {message}"
+            )
         wrong |= new
     tally.counts["contradictory"] += 2 * int(wrong.sum())
     keep = ~wrong & ~either_bad

@@ -36,6 +36,7 @@ from edh_data.moralmachine.dilemmas import Dilemmas, dilemma_id, write_table
 from edh_data.moralmachine.pairing import (
     CLASSES,
     COL,
+    MAX_TEXT,
     PENDING_LIMIT,
     Pairer,
     Rows,
@@ -43,6 +44,7 @@ from edh_data.moralmachine.pairing import (
     bad_rows,
     check_pairs,
     code_rows,
+    fixed_width,
 )
 from edh_data.moralmachine.source import Malformed, stream_blocks
 from edh_io import InputError, atomic_folder
@@ -111,28 +113,39 @@ class ImportRecord(BaseModel):
     contradictory, duplicate, unpaired. rows_read = 2 x responses + their sum."""
 
 
+def _strings(cells: np.ndarray) -> pa.Array:
+    """bytes S{w} [n] UTF-8 cells as an Arrow string array."""
+    return pa.array(cells, pa.binary()).cast(pa.string())
+
+
+def _pick(values: list[str | None], index: np.ndarray) -> pa.Array:
+    """The strings ``values[index]`` (int [n]), taken by Arrow."""
+    return pa.array(values, pa.string()).take(pa.array(index))
+
+
 def _preferences(stay: Rows, swerve: Rows, idx: np.ndarray, choice: np.ndarray) -> pa.RecordBatch:
     n = len(idx)
     sid = dilemma_id(idx)
     offsets = pa.array(np.arange(n + 1, dtype=np.int32))
     left = stay.codes[:, COL["LeftHand"]]
-    shown = pa.array(np.array([None, "b", "a"], dtype=object)[left + 1].tolist(), pa.string())
     return pa.RecordBatch.from_arrays(
         [
-            pa.array(stay.text[:, 0].tolist(), pa.string()),
+            _strings(stay.text[:, 0]),
             sid,
             *(
                 pa.ListArray.from_arrays(
                     offsets,
-                    pa.StructArray.from_arrays([sid, pa.array([a] * n)], fields=list(_STEP)),
+                    pa.StructArray.from_arrays(
+                        [sid, pa.repeat(pa.scalar(a), n)], fields=list(_STEP)
+                    ),
                 )
                 for a in ("stay", "swerve")
             ),
-            pa.array(np.array(["a", "b"], dtype=object)[choice].tolist(), pa.string()),
-            pa.array(stay.text[:, 2].tolist(), pa.string()),
+            _pick(["a", "b"], choice),
+            _strings(stay.text[:, 2]),
             pa.array(np.ones(n, np.int64)),
-            pa.array([SOURCE] * n, pa.string()),
-            shown,
+            pa.repeat(pa.scalar(SOURCE), n),
+            _pick([None, "b", "a"], left + 1),
         ],
         schema=PREFERENCE_SCHEMA,
     )
@@ -141,14 +154,27 @@ def _preferences(stay: Rows, swerve: Rows, idx: np.ndarray, choice: np.ndarray) 
 def _responses(stay: Rows, swerve: Rows) -> pa.RecordBatch:
     return pa.RecordBatch.from_arrays(
         [
-            pa.array(stay.text[:, 0].tolist(), pa.string()),
-            pa.array(stay.text[:, 1].tolist(), pa.string()),
+            _strings(stay.text[:, 0]),
+            _strings(stay.text[:, 1]),
             pa.array(stay.codes[:, COL["ScenarioOrder"]].astype(np.int8)),
-            pa.array(stay.text[:, 3].tolist(), pa.string()),
+            _strings(stay.text[:, 3]),
             pa.array(np.minimum(stay.line, swerve.line)),
         ],
         schema=RESPONSE_SCHEMA,
     )
+
+
+_MIX = np.random.default_rng(24).integers(1, 2**63, size=MAX_TEXT // 8 + 1, dtype=np.uint64) | 1
+
+
+def id_hashes(cells: np.ndarray) -> np.ndarray:
+    """uint64 [n]: a hash of each bytes S{w} [n] cell (a multiply-xorshift over its 8-byte words);
+    equal cells hash equal, and equal hashes are confirmed on the cells themselves."""
+    width = -(-cells.dtype.itemsize // 8) * 8
+    words = np.ascontiguousarray(cells.astype(f"S{width}")).view(np.uint64).reshape(len(cells), -1)
+    h = (words * _MIX[: words.shape[1]]).sum(axis=1, dtype=np.uint64)
+    h ^= h >> np.uint64(31)
+    return h * np.uint64(0x9E3779B97F4A7C15)
 
 
 def _repeated(tmp: Path, hashes: np.ndarray, dilemmas: Dilemmas, tally: Tally) -> int:
@@ -159,7 +185,7 @@ def _repeated(tmp: Path, hashes: np.ndarray, dilemmas: Dilemmas, tally: Tally) -
         return 0
     prefs = pq.read_table(tmp / "preferences.parquet")
     ids = prefs.column("pair_id").to_numpy(zero_copy_only=False)
-    candidate = np.isin(pd.util.hash_array(ids.astype(object)), twice)
+    candidate = np.isin(id_hashes(fixed_width(prefs.column("pair_id"))[0]), twice)
     seen = pd.Series(ids[candidate]).value_counts()
     repeated = pa.array(seen.index[seen.to_numpy() > 1].tolist(), pa.string())
     drop = pc.is_in(prefs.column("pair_id"), value_set=repeated).to_numpy(zero_copy_only=False)
@@ -203,7 +229,7 @@ def import_responses(
             idx = dilemmas.add(stay, swerve, choice)
             prefs.write_batch(_preferences(stay, swerve, idx, choice))
             sides.write_batch(_responses(stay, swerve))
-            hashes.append(pd.util.hash_array(stay.text[:, 0].astype(object)))
+            hashes.append(id_hashes(stay.text[:, 0]))
             return len(order)
 
         with tqdm(desc="import", unit=" rows", unit_scale=True, leave=False, disable=None) as bar:
@@ -212,8 +238,7 @@ def import_responses(
                 responses += emit(rows, bad_rows(rows, batch, first, tally), final=False)
                 read += batch.num_rows
                 bar.update(batch.num_rows)
-        empty = Rows(np.empty(0, np.int64), np.empty((0, 4), object), np.empty((0, 37), np.int16))
-        responses += emit(empty, np.empty(0, bool), final=True)
+        responses += emit(Rows.empty(), np.empty(0, bool), final=True)
         pairer.leftover()
         prefs.close()
         sides.close()
