@@ -24,7 +24,7 @@ from tqdm import tqdm
 
 from edh_data.codebook.dilemmas import DilemmaSpaceFile
 from edh_data.moralmachine.columns import LEVELS, TYPES
-from edh_data.moralmachine.dilemmas import SIDES
+from edh_data.moralmachine.dilemmas import SIDES, dilemma_id
 from edh_data.moralmachine.effects import VARIANTS, EffectSums, amce, regressors
 from edh_data.moralmachine.responses import FORMAT, ImportRecord
 from edh_io import InputError, atomic_folder
@@ -65,24 +65,50 @@ def read_import(folder: Path) -> tuple[ImportRecord, pa.Table]:
         raise InputError(
             [(table_path, 1, f"no column {missing[0]}", "the dilemma table an import wrote")]
         )
+    ids = table.column("dilemma_id")
+    if not pc.all(pc.equal(ids, dilemma_id(np.arange(table.num_rows)))).as_py():
+        raise InputError(
+            [
+                (
+                    table_path,
+                    1,
+                    "dilemma ids out of sequence",
+                    "mm-0000001, mm-0000002, ... in row order, as an import writes them",
+                )
+            ]
+        )
     return record, table
 
 
-def code(values: np.ndarray, names: tuple[str, ...]) -> np.ndarray:
-    """int64 [n]: each value's position in ``names`` (-1 where absent)."""
-    return np.array([names.index(v) if v in names else -1 for v in values], np.int64)
+def code(values: pa.Array | pa.ChunkedArray, names: tuple[str, ...]) -> np.ndarray:
+    """int64 [n]: each string's position in ``names`` (-1 where absent)."""
+    found = pc.index_in(values, value_set=pa.array(names, pa.string())).fill_null(-1)
+    return np.asarray(found.to_numpy(), np.int64)
+
+
+def dilemma_index(ids: pa.Array | pa.ChunkedArray, n: int) -> np.ndarray:
+    """int64 [m]: the row of each ``mm-N`` id in a table of ``n`` dilemmas (N - 1), -1 where the id
+    is not one of them."""
+    number = pc.utf8_slice_codeunits(ids, 3)
+    ok = pc.and_(pc.starts_with(ids, "mm-"), pc.utf8_is_digit(number)).fill_null(False)
+    ok = pc.and_(ok, pc.less_equal(pc.utf8_length(number), 18))
+    digits = pc.if_else(ok, number, "0")
+    index = pc.subtract(pc.cast(digits, pa.int64()), 1).to_numpy()
+    good = ok.to_numpy(zero_copy_only=False) & (index >= 0) & (index < n)
+    return np.where(good, index, -1)
 
 
 def _design(space: DilemmaSpaceFile, table: pa.Table) -> tuple[np.ndarray, np.ndarray]:
     """int8 [d, 2, 9] x and float64 [d, 2] inverse-probability weights of every dilemma's rows."""
     col = {c: table.column(c).to_numpy(zero_copy_only=False) for c in table.column_names}
-    strict, kind = code(col["scenario_type_strict"], TYPES), code(col["scenario_type"], TYPES)
+    strict = code(table.column("scenario_type_strict"), TYPES)
+    kind = code(table.column("scenario_type"), TYPES)
     x, w = [], []
     for s, side in enumerate(SIDES):
         fields = {
             "barrier": col[f"{side}_barrier"].astype(np.int64),
             "signal": col[f"{side}_signal"].astype(np.int64),
-            "level": code(col[f"{side}_level"], LEVELS),
+            "level": code(table.column(f"{side}_level"), LEVELS),
         }
         x.append(regressors(space, fields, s, col["ped_ped"].astype(np.int64), strict, kind))
         w.append(1 / col[f"{side}_p"].astype(np.float64))
@@ -154,28 +180,33 @@ def audit_responses(
     x, w = _design(space, table)
     if variant == "unweighted":
         w = np.ones_like(w)
-    ids = table.column("dilemma_id")
     stay, swerve = (o.name for o in space.outcomes)
     sums, users = EffectSums(), {}  # type: ignore[var-annotated]
     n = ties = 0
     for row, b in tqdm(_batches(path), desc="audit", unit=" batches", leave=False, disable=None):
         problems: list[tuple[Path, int, str, str]] = []
-        idx = pc.index_in(b["scenario_id"], value_set=ids).to_numpy(zero_copy_only=False)
-        step = pc.index_in(b["step_a"], value_set=ids).to_numpy(zero_copy_only=False)
-        a = b["action_a"].to_numpy(zero_copy_only=False)
-        bb = b["action_b"].to_numpy(zero_copy_only=False)
-        choice = b["choice"].to_numpy(zero_copy_only=False)
+        idx = dilemma_index(b["scenario_id"], table.num_rows)
+        step = dilemma_index(b["step_a"], table.num_rows)
+        a_stay, a_swerve, b_stay, b_swerve = (
+            pc.equal(b[side], name).fill_null(False).to_numpy(zero_copy_only=False)
+            for side in ("action_a", "action_b")
+            for name in (stay, swerve)
+        )
+        choice = {
+            k: pc.equal(b["choice"], k).fill_null(False).to_numpy(zero_copy_only=False)
+            for k in ("a", "tie")
+        }
         single = b["steps"].to_numpy(zero_copy_only=False) == 1
         for what, bad, expected in (
             ("more than one step", ~single, "single-step comparisons, one dilemma each"),
             (
                 "unknown dilemma",
-                np.isnan(idx.astype(float)) | (single & (step != idx)),
+                (idx < 0) | (single & (step != idx)),
                 f"an id of {folder / 'dilemmas.parquet'}",
             ),
             (
                 "actions other than the two outcomes",
-                ~(((a == stay) & (bb == swerve)) | ((a == swerve) & (bb == stay))),
+                ~((a_stay & b_swerve) | (a_swerve & b_stay)),
                 f"{stay} against {swerve}",
             ),
         ):
@@ -185,18 +216,20 @@ def audit_responses(
         if problems:
             problems.sort(key=lambda p: p[1])
             raise InputError(problems[:MAX_PROBLEMS])
-        idx = idx.astype(np.int64)
-        decided = choice != "tie"
+        decided = ~choice["tie"]
         ties += int((~decided).sum())
-        names = pc.unique(b["annotator"])
-        local = np.array([users.setdefault(u, len(users)) for u in names.to_pylist()], np.int64)
-        user = local[pc.index_in(b["annotator"], value_set=names).to_numpy()][decided]
-        chose_stay = ((choice == "a") == (a == stay))[decided]
+        encoded = pc.dictionary_encode(b["annotator"])
+        if isinstance(encoded, pa.ChunkedArray):
+            encoded = encoded.combine_chunks()
+        names = encoded.dictionary.to_pylist()
+        local = np.array([users.setdefault(u, len(users)) for u in names], np.int64)
+        user = local[encoded.indices.to_numpy()][decided]
+        chose_stay = (choice["a"] == a_stay)[decided]
         idx = idx[decided]
         for s in (0, 1):  # the chosen outcome's group dies: y = Saved of this outcome's row
             y = (~chose_stay if s == 0 else chose_stay).astype(np.float64)
             sums.add(user, x[idx, s], w[idx, s], y)
-        n += len(choice)
+        n += len(decided)
     if n - ties == 0:
         raise InputError([(path, 1, "no decided comparisons", "some choices of a or b")])
     return {

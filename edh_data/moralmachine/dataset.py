@@ -28,7 +28,7 @@ from edh_data.compile.dataset import sha256_of, write_npy
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
 from edh_data.moralmachine.audit import read_import
-from edh_data.moralmachine.dilemmas import SIDES, dilemma_id
+from edh_data.moralmachine.dilemmas import SIDES
 from edh_io import InputError, atomic_folder
 
 COMMAND = "edh-codebook compile"
@@ -175,17 +175,6 @@ def compile_dilemmas(
         )
     outcomes = [o.name for o in space.outcomes]
     ids = table.column("dilemma_id").to_pylist()
-    if not pc.all(pc.equal(table.column("dilemma_id"), dilemma_id(np.arange(len(ids))))).as_py():
-        raise InputError(
-            [
-                (
-                    folder / "dilemmas.parquet",
-                    1,
-                    "dilemma ids out of sequence",
-                    "mm-0000001, mm-0000002, ... in row order, as an import writes them",
-                )
-            ]
-        )
     pedestrians, passengers, pets = deaths(space, table)
     barrier = np.column_stack([table.column(f"{s}_barrier").to_numpy() for s in SIDES])
     labelled = {
