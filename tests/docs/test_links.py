@@ -18,10 +18,11 @@ FENCE = re.compile(r"^```.*?^```", re.M | re.S)
 
 
 def slugs(page: Path) -> set[str]:
-    """The anchors GitHub gives the headings of ``page``."""
+    """The anchors GitHub gives the headings of ``page``, and its ``<a id="...">`` anchors."""
     seen: dict[str, int] = {}
     out = set()
     for line in FENCE.sub("", page.read_text(encoding="utf-8")).splitlines():
+        out.update(re.findall(r'<a id="([^"]+)"></a>', line))
         if not line.startswith("#"):
             continue
         text = line.lstrip("#").strip().lower()
