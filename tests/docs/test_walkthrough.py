@@ -1,5 +1,6 @@
-"""The README's walk-through runs as written, in a fresh folder, on the shipped codebook (issue 25,
-item 4). Only the training budgets shrink, by the substitutions below; every command must exit 0.
+"""The walk-throughs run as written, in a fresh folder, on the shipped codebook (issue 25, item 4):
+README's study and its Moral Machine block, and the tutorial page (docs/tutorial.md). Only the
+training budgets shrink, by the substitutions below; every command must exit 0.
 """
 
 from __future__ import annotations
@@ -20,10 +21,10 @@ SMALLER = {
 """What the test changes: the runs' budgets, so the walk-through takes seconds, not minutes."""
 
 
-def commands(name: str = "walkthrough") -> list[str]:
-    text = (REPO / "README.md").read_text(encoding="utf-8")
+def commands(name: str = "walkthrough", page: str = "README.md") -> list[str]:
+    text = (REPO / page).read_text(encoding="utf-8")
     match = re.search(BLOCK.format(name=name), text, re.S)
-    assert match, f"README.md has no {name} block"
+    assert match, f"{page} has no {name} block"
     lines = [line.split("  #")[0].strip() for line in match["body"].splitlines()]
     return [line for line in lines if line]
 
@@ -57,3 +58,16 @@ def test_the_moral_machine_walkthrough_runs(tmp_path: Path) -> None:
     _run_all(steps, tmp_path)
     assert (tmp_path / "mm-data" / "manifest.json").is_file()
     assert (tmp_path / "runs" / "mm" / "result.json").is_file()
+
+
+def test_the_tutorial_runs(tmp_path: Path) -> None:
+    shutil.copytree(REPO / "codebook", tmp_path / "codebook")
+    steps = commands("walkthrough-tutorial", "docs/tutorial.md")
+    assert len(steps) >= 12 and steps[0].startswith("cp -r codebook mine")
+    _run_all(steps, tmp_path)
+    manifest = (tmp_path / "build" / "mine" / "manifest.json").read_text()
+    shipped = (REPO / "codebook" / "scenarios").glob("*.yaml")
+    mine = sorted(p.read_bytes() for p in (tmp_path / "mine" / "scenarios").glob("*.yaml"))
+    assert mine != sorted(p.read_bytes() for p in shipped)  # the new seed drew new scenarios
+    assert '"deontological"' in manifest
+    assert (tmp_path / "build" / "mine-study" / "results.json").is_file()
