@@ -100,7 +100,8 @@ def dilemma_index(ids: pa.Array | pa.ChunkedArray, n: int) -> np.ndarray:
 
 def _design(space: DilemmaSpaceFile, table: pa.Table) -> tuple[np.ndarray, np.ndarray]:
     """int8 [d, 2, 9] x and float64 [d, 2] inverse-probability weights of every dilemma's rows."""
-    col = {c: table.column(c).to_numpy(zero_copy_only=False) for c in table.column_names}
+    numeric = ["ped_ped"] + [f"{s}_{c}" for s in SIDES for c in ("barrier", "signal", "p")]
+    col = {c: table.column(c).to_numpy() for c in numeric}
     strict = code(table.column("scenario_type_strict"), TYPES)
     kind = code(table.column("scenario_type"), TYPES)
     x, w = [], []

@@ -86,9 +86,13 @@ class EffectSums:
         inside = x >= 0
         self.rows += inside.sum(axis=0)
         r, e = np.nonzero(inside)
-        cell = (user[r] * E + e) * 2 + x[r, e]
-        size = len(self.sums) * E * 2
-        flat = self.sums.reshape(size, 2)
+        if not len(r):
+            return
+        # only the respondents of these rows: a file grouped by respondent gives a narrow range
+        low, high = int(user[r].min()), int(user[r].max()) + 1
+        cell = ((user[r] - low) * E + e) * 2 + x[r, e]
+        size = (high - low) * E * 2
+        flat = self.sums[low:high].reshape(size, 2)  # a view: the sums are C-ordered
         flat[:, 0] += np.bincount(cell, weights=w[r], minlength=size)
         flat[:, 1] += np.bincount(cell, weights=w[r] * y[r], minlength=size)
 
