@@ -189,9 +189,9 @@ class Dilemmas:
         columns["default_choice_is_omission"] = pa.array(
             fields["default_choice_is_omission"].astype(np.int8)
         )
-        design: dict[tuple[int, int, int, int], float] = {
-            (d.intervention, d.barrier, d.ped_ped, d.signal): d.p for d in space.design
-        }
+        design = np.full((2, 2, 2, 3), np.nan)  # [intervention, barrier, ped_ped, signal]: p
+        for d in space.design:
+            design[d.intervention, d.barrier, d.ped_ped, d.signal] = d.p
         for s, side in enumerate(SIDES):
             key = keys[:, s].copy()
             level, key = key % 16, key // 16
@@ -199,14 +199,8 @@ class Dilemmas:
             barrier, counts = key % 2, key // 2
             columns[f"{side}_barrier"] = pa.array(barrier.astype(np.int8))
             columns[f"{side}_signal"] = pa.array(signal.astype(np.int8))
-            columns[f"{side}_level"] = pa.array(np.array(LEVELS, dtype=object)[level].tolist())
-            columns[f"{side}_p"] = pa.array(
-                [
-                    design.get((s, int(b), int(p), int(g)), np.nan)
-                    for b, p, g in zip(barrier, context, signal, strict=True)
-                ],
-                pa.float64(),
-            )
+            columns[f"{side}_level"] = pa.array(LEVELS, pa.string()).take(pa.array(level))
+            columns[f"{side}_p"] = pa.array(design[s, barrier, context, signal])
             total = np.zeros(n, np.int64)
             for k, name in enumerate(CHARACTERS):
                 count = (counts // _BASE6[k]) % 6
