@@ -22,6 +22,7 @@ pairs are removed in a second pass over the written files.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -67,6 +68,18 @@ PREFERENCE_SCHEMA = pa.schema(
         ("shown_left", pa.string()),
     ]
 )
+WRITE: dict[str, dict[str, Any]] = {
+    name: {"compression": "zstd", "write_statistics": False, "use_dictionary": repeated}
+    for name, repeated in (
+        (
+            "preferences",
+            ["scenario_id", "trajectory_a", "trajectory_b", "choice", "source", "shown_left"],
+        ),
+        ("responses", ["user_country"]),
+    )
+}
+"""Parquet options: no column statistics (nothing filters on them) and dictionaries only where
+values repeat; writing took half the time it did with the defaults."""
 RESPONSE_SCHEMA = pa.schema(
     [
         ("pair_id", pa.string()),
@@ -202,7 +215,7 @@ def _repeated(tmp: Path, hashes: np.ndarray, dilemmas: Dilemmas, tally: Tally) -
     keep = pa.array(~drop)
     for name in ("preferences.parquet", "responses.parquet"):
         table = pq.read_table(tmp / name).filter(keep)
-        pq.write_table(table, tmp / name, compression="zstd")
+        pq.write_table(table, tmp / name, **WRITE[name.removesuffix(".parquet")])
     return int(drop.sum())
 
 
@@ -215,8 +228,10 @@ def import_responses(
     hashes: list[np.ndarray] = []
     responses = read = 0
     with atomic_folder(out, IMPORT_COMMAND, inputs, force) as tmp:
-        prefs = pq.ParquetWriter(tmp / "preferences.parquet", PREFERENCE_SCHEMA, compression="zstd")
-        sides = pq.ParquetWriter(tmp / "responses.parquet", RESPONSE_SCHEMA, compression="zstd")
+        prefs = pq.ParquetWriter(
+            tmp / "preferences.parquet", PREFERENCE_SCHEMA, **WRITE["preferences"]
+        )
+        sides = pq.ParquetWriter(tmp / "responses.parquet", RESPONSE_SCHEMA, **WRITE["responses"])
 
         def emit(rows: Rows, bad: np.ndarray, final: bool) -> int:
             a, b, bad_a, bad_b = pairer.pair(rows, bad, final)
