@@ -12,10 +12,12 @@ from __future__ import annotations
 
 import gzip
 import io
+import queue
 import tarfile
+import threading
 import zlib
-from collections.abc import Iterator
-from contextlib import ExitStack
+from collections.abc import Generator, Iterator
+from contextlib import ExitStack, closing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any
@@ -168,6 +170,48 @@ def _reader(source: Any, skip: int, malformed: Malformed) -> pacsv.CSVStreamingR
     )
 
 
+def prefetched(
+    batches: Iterator[pa.RecordBatch], depth: int = 2
+) -> Generator[pa.RecordBatch, None, None]:
+    """Yield what ``batches`` yields, read up to ``depth`` blocks ahead by a thread: pyarrow parses
+    the next block (without the GIL) while the caller works on this one, one core each. Whatever
+    the reading raises is raised here; closing the generator stops the thread and waits for it."""
+    ahead: queue.Queue[tuple[str, Any]] = queue.Queue(depth)
+    stop = threading.Event()
+
+    def put(item: tuple[str, Any]) -> bool:
+        while not stop.is_set():
+            try:
+                ahead.put(item, timeout=0.05)
+                return True
+            except queue.Full:
+                continue
+        return False
+
+    def read() -> None:
+        try:
+            for batch in batches:
+                if not put(("batch", batch)):
+                    return
+            put(("end", None))
+        except BaseException as exc:  # handed to the caller, which raises it
+            put(("error", exc))
+
+    worker = threading.Thread(target=read, name="csv-prefetch", daemon=True)
+    worker.start()
+    try:
+        while True:
+            kind, value = ahead.get()
+            if kind == "end":
+                return
+            if kind == "error":
+                raise value
+            yield value
+    finally:
+        stop.set()
+        worker.join()
+
+
 def stream_blocks(path: Path, malformed: Malformed) -> Iterator[tuple[int, pa.RecordBatch]]:
     """Yield (line of the block's first row, the rows) from an export; InputError on a file that
     is missing, not an export, or truncated. Lines count one per record, the header being line 1."""
@@ -188,7 +232,7 @@ def stream_blocks(path: Path, malformed: Malformed) -> Iterator[tuple[int, pa.Re
                 source = stack.enter_context(pa.input_stream(str(path), compression=compression))
                 skip = 1
             reader = _reader(source, skip, malformed)
-            for batch in reader:
+            for batch in stack.enter_context(closing(prefetched(reader))):
                 yield line, batch
                 line += batch.num_rows
         except (EOFError, zlib.error, tarfile.TarError, gzip.BadGzipFile) as exc:

@@ -7,10 +7,12 @@ Each is checked, on hypothesis' inputs, against what a dict or a list comprehens
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -40,7 +42,7 @@ def test_fixed_width_cells_are_the_strings_cut_to_max_text(values: list[str], st
     )
 )
 def test_key_ids_are_first_appearance_order(batches: list[list[tuple[int, int, int]]]) -> None:
-    index, seen = KeyIndex(capacity=4), {}  # capacity 4: every batch grows the table
+    index, seen = KeyIndex(capacity=4), dict[tuple[int, int, int], int]()  # capacity 4: grows
     for batch in batches:
         distinct = list(dict.fromkeys(batch))
         keys = np.array(distinct, np.int64).reshape(-1, 3)
@@ -85,3 +87,25 @@ def test_a_text_cell_over_max_text_is_out_of_range(tmp_path: Path, run: Run) -> 
         in record["problems"]["out_of_range"]["samples"][0]
     )
     assert 2 * record["responses"] + sum(p["rows"] for p in record["problems"].values()) == 32
+
+
+def test_prefetching_keeps_order_raises_and_leaves_no_thread() -> None:
+    import threading
+
+    from edh_data.moralmachine.source import prefetched
+
+    assert list(prefetched(iter(range(50)), depth=2)) == list(range(50))
+
+    def failing() -> Iterator[int]:
+        yield 1
+        raise EOFError("truncated")
+
+    got = []
+    with pytest.raises(EOFError, match="truncated"):
+        for item in prefetched(failing()):
+            got.append(item)
+    assert got == [1]
+    early = prefetched(iter(range(1000)), depth=1)
+    assert next(early) == 0
+    early.close()  # the reader is blocked on a full queue: closing must still end it
+    assert not [t for t in threading.enumerate() if t.name == "csv-prefetch"]
