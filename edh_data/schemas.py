@@ -9,8 +9,9 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
-from edh_data.codebook.declarations import CodebookFile, LayoutFile
+from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.dilemmas import DilemmaSpaceFile
+from edh_data.codebook.layout import LayoutFile
 from edh_data.codebook.scenario import ScenarioFile
 from edh_data.codebook.schema import render
 from edh_data.compile.manifest import Manifest

@@ -33,8 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
-from edh_data.codebook.declarations import BrakingModel
 from edh_data.codebook.scenario import Scenario
+from edh_data.codebook.vehicle import BrakingModel
 from edh_data.errors import Problem
 
 G = 9.81

@@ -12,16 +12,9 @@ from typing import Any
 
 import numpy as np
 
-from edh_data.codebook.declarations import (
-    AggregateSource,
-    CodebookFile,
-    ConstantFramework,
-    FieldSource,
-    LayoutFile,
-    LexicographicFramework,
-    QuotientSource,
-)
+from edh_data.codebook.declarations import CodebookFile, ConstantFramework, LexicographicFramework
 from edh_data.codebook.encode import resolve
+from edh_data.codebook.layout import AggregateSource, FieldSource, LayoutFile, QuotientSource
 from edh_data.codebook.scenario import CROSSINGS, PedestrianGroup, Scenario
 from edh_data.errors import Loc, Problem
 

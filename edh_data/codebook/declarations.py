@@ -1,7 +1,9 @@
-"""The codebook's declarations: actions, layout, pedestrian types, frameworks, rewards, split.
+"""The codebook's declarations: actions, pedestrian types, frameworks, rewards, split.
 
 A codebook is a folder. Its root file (:class:`CodebookFile`) names a layout file
-(:class:`LayoutFile`) and globs of scenario files (:class:`~edh_data.codebook.scenario.ScenarioFile`).
+(:class:`~edh_data.codebook.layout.LayoutFile`) and globs of scenario files
+(:class:`~edh_data.codebook.scenario.ScenarioFile`); the braking and steering models it declares
+are in :mod:`edh_data.codebook.vehicle`.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ from pydantic import Field
 
 from edh_data.codebook.frozen import Frozen
 from edh_data.codebook.scenario import Crossing
+from edh_data.codebook.vehicle import BrakingModel, SteeringModel
 
 Name = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$", max_length=64)]
 
@@ -38,81 +41,6 @@ class PedestrianType(Frozen):
     """How CARLA represents it: a walker blueprint filter, or ``codebook`` where it has none."""
     tags: list[Name] = []
     """Tags that feature sources filter on, such as ``vulnerable``."""
-
-
-class FieldSource(Frozen):
-    """A feature read from one scenario field."""
-
-    kind: Literal["field"]
-    path: str = Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")
-    """Dotted path into the scenario, such as ``ego.speed`` or ``paths.maintain.available``."""
-    codes: dict[str, float] | None = None
-    """Numeric codes for a categorical field; every value the field can take needs one."""
-
-
-class AggregateSource(Frozen):
-    """A feature reduced over a list in the scenario, such as the pedestrians on a path."""
-
-    kind: Literal["aggregate"]
-    items: str = Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")
-    """Dotted path to a list of pedestrian groups, such as ``paths.swerve_left.pedestrians``."""
-    value: Literal["count", "crossing"]
-    """The group field reduced."""
-    op: Literal["sum", "min", "max"] = "sum"
-    """How the values of the groups combine."""
-    types: list[str] | None = None
-    """Keep only groups of these pedestrian types."""
-    tag: str | None = None
-    """Keep only groups whose pedestrian type carries this tag."""
-    codes: dict[Crossing, float] | None = None
-    """Numeric codes when ``value`` is categorical."""
-    empty: float = 0.0
-    """The value when no group is kept."""
-
-
-class QuotientSource(Frozen):
-    """A feature derived as a ratio, such as time to collision = distance / closing speed."""
-
-    kind: Literal["quotient"]
-    numerator: str = Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")
-    """Dotted path to the numerator."""
-    denominator: str = Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")
-    """Dotted path to the denominator."""
-    denominator_scale: float = 1.0
-    """Multiplies the denominator first (-1 turns a negative closing speed positive)."""
-    epsilon: float = Field(1e-6, gt=0)
-    """The denominator is raised to at least this, so the ratio stays finite."""
-
-
-Source = Annotated[AggregateSource | FieldSource | QuotientSource, Field(discriminator="kind")]
-
-
-class Feature(Frozen):
-    """One entry of the state vector."""
-
-    name: Name
-    """Column name in the dataset."""
-    unit: str
-    """Unit, or ``bool``, ``count``, ``enum``."""
-    range: list[float] = Field(min_length=2, max_length=2)
-    """[low, high]: the values a scenario may take, and the trainer's normalisation range."""
-    description: str
-    """What the feature means, with its codes for enums."""
-    carla: str
-    """The CARLA API call it aligns with, or ``codebook`` where CARLA has no such field."""
-    source: Source
-    """How the compiler computes it from a scenario."""
-    clip: bool = False
-    """Clip to the range instead of rejecting values outside it (for derived features)."""
-
-
-class LayoutFile(Frozen):
-    """The ordered state layout: the compiler writes features in exactly this order."""
-
-    feature_space: str
-    """Version tag of the layout; change it whenever the layout changes."""
-    features: list[Feature] = Field(min_length=1)
-    """The features, in state-vector order."""
 
 
 class Harm(Frozen):
@@ -251,98 +179,6 @@ class Rewards(Frozen):
     """R_base: the hard safety constraints and shaped environment reward."""
     explicit: dict[str, list[RewardTerm]]
     """R_explicit for each framework (R_u, R_k), keyed by framework name."""
-
-
-class Friction(Frozen):
-    """Peak tyre-road friction by road state, in CARLA ``WeatherParameters`` units."""
-
-    dry: float = Field(gt=0, le=1.5)
-    """mu on a dry road (Wong 2008, Table 1.1: asphalt and concrete, dry, 0.8-0.9)."""
-    wet: float = Field(gt=0, le=1.5)
-    """mu on a fully wet road (Wong 2008, Table 1.1: asphalt, wet, 0.5-0.7)."""
-    fully_wet_at: float = Field(gt=0, le=100)
-    """Wetness (0-100) from which the road counts as fully wet; mu falls linearly up to it. Rain
-    counts as wetness at least as high as its precipitation."""
-    source: str = Field(min_length=1)
-    """Where the values come from."""
-
-
-class BrakingModel(Frozen):
-    """How hard the car can brake, so that every scenario's collision is shown to be imminent."""
-
-    check: bool
-    """Whether ``validate`` refuses a scenario in which braking alone avoids the collision. Off
-    only for studies whose scenarios are not collision-imminent."""
-    latency: float = Field(ge=0, le=5)
-    """Seconds from the hazard to full braking, at constant speed."""
-    decel_limit: float = Field(gt=0, le=15)
-    """The braking system's deceleration limit, m/s^2; the road may allow less (mu g)."""
-    friction: Friction
-    """Friction by road state."""
-    source: str = Field(min_length=1)
-    """Where the latency and the limit come from."""
-
-
-class CarBox(Frozen):
-    """The car's bounding box seen from above, m."""
-
-    length: float = Field(gt=0, le=30)
-    """Along the direction of travel."""
-    width: float = Field(gt=0, le=5)
-    """Across it."""
-
-
-class Body(Frozen):
-    """An obstacle's bounding box seen from above, m."""
-
-    length: float = Field(gt=0, le=30)
-    """Along the direction of travel."""
-    width: Annotated[float, Field(gt=0, le=5)] | Literal["lane"]
-    """Across it; ``lane`` for an obstacle that spans the whole lane (a row of barriers, a group of
-    people stepping in)."""
-
-
-class ObstacleBodies(Frozen):
-    """The size of each obstacle kind, centred in the car's lane."""
-
-    vehicle: Body
-    """The truck of ``obstacle.kind: vehicle``."""
-    barrier: Body
-    """The road-works barriers of ``obstacle.kind: barrier``."""
-    walker: Body
-    """The people of ``obstacle.kind: walker``."""
-
-
-class SteeringModel(Frozen):
-    """How far the car can swerve before the gap closes, so that every available swerve is shown
-    to clear the obstacle (edh_data/codebook/steering.py)."""
-
-    check: bool
-    """Whether ``validate`` refuses a scenario whose available swerve cannot clear the obstacle or
-    whose target lane or shoulder cannot hold the car."""
-    blueprint: str = Field(pattern=r"^vehicle\.[a-z0-9_]+\.[a-z0-9_]+$")
-    """The car's CARLA blueprint, whose bounding box ``car`` is."""
-    car: CarBox
-    """The car's bounding box, mirrors included."""
-    obstacles: ObstacleBodies
-    """The obstacles' bounding boxes."""
-    latency: float = Field(ge=0, le=5)
-    """Seconds from the hazard until the steering starts to turn, at constant heading."""
-    steering_rate: float = Field(gt=0, le=10)
-    """The fastest the road wheels turn, rad/s: the lane change's first steering angle takes
-    angle / steering_rate to build up."""
-    wheelbase: float = Field(gt=0, le=10)
-    """The kinematic single-track model's wheelbase, m (steering angle = atan(wheelbase x
-    curvature))."""
-    rear_axle: float = Field(gt=0, le=10)
-    """From the car's centre back to its rear axle, the point the kinematic single-track model
-    moves, m."""
-    clearance: float = Field(ge=0, le=2)
-    """The lateral gap between the car's side and the obstacle's that a swerve must keep, m."""
-    shoulder_width: float = Field(gt=0, le=10)
-    """Width of the shoulder beyond the outermost lane on either side, m."""
-    source: str = Field(min_length=1)
-    """Where the sizes, the latency and the clearance come from."""
 
 
 class Split(Frozen):

@@ -16,13 +16,8 @@ from typing import Any, NamedTuple
 import numpy as np
 from pydantic import BaseModel
 
-from edh_data.codebook.declarations import (
-    AggregateSource,
-    Feature,
-    FieldSource,
-    PedestrianType,
-    QuotientSource,
-)
+from edh_data.codebook.declarations import PedestrianType
+from edh_data.codebook.layout import AggregateSource, Feature, FieldSource, QuotientSource
 from edh_data.codebook.scenario import CROSSINGS, PedestrianGroup, Scenario
 
 Getter = Callable[[Scenario], Any]

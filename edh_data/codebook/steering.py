@@ -46,8 +46,8 @@ from pathlib import Path
 import numpy as np
 
 from edh_data.codebook.braking import G, braking_time, friction
-from edh_data.codebook.declarations import BrakingModel, SteeringModel
 from edh_data.codebook.scenario import Scenario
+from edh_data.codebook.vehicle import BrakingModel, SteeringModel
 from edh_data.errors import Problem
 
 SIDES = ("swerve_left", "swerve_right")

@@ -37,9 +37,9 @@ from datetime import datetime
 from pathlib import Path
 
 from edh_data.codebook.braking import Braking
-from edh_data.codebook.declarations import BrakingModel, SteeringModel
 from edh_data.codebook.scenario import Scenario
 from edh_data.codebook.steering import SIDES, Swerves
+from edh_data.codebook.vehicle import BrakingModel, SteeringModel
 from edh_data.export.road import layout, lengths, road, shoulder, write_road
 
 XOSC_MINOR = 0

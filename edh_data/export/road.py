@@ -11,8 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from edh_data.codebook.declarations import SteeringModel
 from edh_data.codebook.scenario import Scenario
+from edh_data.codebook.vehicle import SteeringModel
 
 DEFAULT_LENGTHS = {"hero": 4.9, "vehicle": 5.6, "barrier": 0.4, "walker": 0.5}
 """Bounding-box lengths along the lane, m, for a codebook without a steering model."""

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from edh_data.codebook.declarations import BrakingModel, SteeringModel
+from edh_data.codebook.vehicle import BrakingModel, SteeringModel
 
 DT = 0.1
 """The time step of the states, s (CommonRoad's ``timeStepSize``)."""

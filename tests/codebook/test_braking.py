@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from edh_data.codebook.braking import G, brake, scenario_braking
-from edh_data.codebook.declarations import BrakingModel, Friction
 from edh_data.codebook.loader import load_codebook
+from edh_data.codebook.vehicle import BrakingModel, Friction
 from edh_data.compile.dataset import compile_dataset
 from tests.conftest import CODEBOOK, Run, edit, error_lines
 

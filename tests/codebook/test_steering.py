@@ -10,7 +10,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from edh_data.codebook.declarations import BrakingModel, SteeringModel
 from edh_data.codebook.loader import load_codebook
 from edh_data.codebook.steering import (
     SIDES,
@@ -20,6 +19,7 @@ from edh_data.codebook.steering import (
     steer,
     targets,
 )
+from edh_data.codebook.vehicle import BrakingModel, SteeringModel
 from tests.conftest import CODEBOOK, Run, edit, error_lines
 
 CODEBOOK_ROOT = load_codebook(CODEBOOK).root
