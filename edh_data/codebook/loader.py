@@ -11,12 +11,13 @@ from pydantic import BaseModel, ValidationError
 from tqdm import tqdm
 
 from edh_data.codebook.braking import check_braking
-from edh_data.codebook.checks import check_declarations, check_layout, check_ranges, check_scenarios
+from edh_data.codebook.checks import check_declarations, check_scenarios
 from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.documents import read_document
 from edh_data.codebook.encode import Facts, Groups, encode_states, path_facts
 from edh_data.codebook.frameworks import Labels, label_scenarios
 from edh_data.codebook.layout import LayoutFile
+from edh_data.codebook.layout_checks import check_layout, check_ranges
 from edh_data.codebook.problems import problems_from
 from edh_data.codebook.scenario import Scenario, ScenarioFile
 from edh_data.codebook.steering import Swerves, check_steering, scenario_swerves
