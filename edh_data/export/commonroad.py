@@ -34,8 +34,9 @@ from typing import Any
 import numpy as np
 
 from edh_data.codebook.braking import Braking
+from edh_data.codebook.manoeuvre import closing_time
 from edh_data.codebook.scenario import Scenario
-from edh_data.codebook.steering import SIDES, Swerves, closing_time
+from edh_data.codebook.steering import SIDES, Swerves
 from edh_data.codebook.vehicle import BrakingModel, SteeringModel
 from edh_data.export.road import START, layout
 from edh_data.export.trajectory import DT, HORIZON, ego_trajectories

@@ -24,10 +24,11 @@ from edh_data.codebook.documents import read_document
 from edh_data.codebook.encode import Facts
 from edh_data.codebook.frameworks import label_scenarios
 from edh_data.codebook.loader import check_drawn, load_root
+from edh_data.codebook.manoeuvre import obstacle_width, targets
 from edh_data.codebook.problems import problems_from
 from edh_data.codebook.scenario import CROSSINGS, Scenario, ScenarioFile
 from edh_data.codebook.schema import render
-from edh_data.codebook.steering import SIDES, obstacle_width, steer, targets
+from edh_data.codebook.steering import SIDES, steer
 from edh_data.errors import CodebookError, Problem
 from edh_data.generate.describe import describe
 from edh_data.generate.plan import (

@@ -11,14 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from edh_data.codebook.loader import load_codebook
-from edh_data.codebook.steering import (
-    SIDES,
-    closing_time,
-    scenario_swerves,
-    sinusoid_start,
-    steer,
-    targets,
-)
+from edh_data.codebook.manoeuvre import closing_time, sinusoid_start, targets
+from edh_data.codebook.steering import SIDES, scenario_swerves, steer
 from edh_data.codebook.vehicle import BrakingModel, SteeringModel
 from tests.conftest import CODEBOOK, Run, edit, error_lines
 

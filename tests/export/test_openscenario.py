@@ -10,7 +10,8 @@ import pytest
 
 from edh_data.codebook.braking import G, brake
 from edh_data.codebook.loader import load_codebook
-from edh_data.codebook.steering import SIDES, closing_time
+from edh_data.codebook.manoeuvre import closing_time
+from edh_data.codebook.steering import SIDES
 from edh_data.export import export_openscenario, read_back, xsd_errors
 from tests.conftest import CODEBOOK, Run
 
