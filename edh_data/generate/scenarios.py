@@ -31,19 +31,16 @@ from edh_data.codebook.schema import render
 from edh_data.codebook.steering import SIDES, steer
 from edh_data.errors import CodebookError, Problem
 from edh_data.generate.describe import describe
-from edh_data.generate.plan import (
-    BRAKING_FIELDS,
-    STEERING_FIELDS,
+from edh_data.generate.distributions import (
     Bernoulli,
     Cases,
     Choice,
     Constant,
     Distribution,
     Integers,
-    Plan,
     Uniform,
-    check_plan,
 )
+from edh_data.generate.plan import BRAKING_FIELDS, STEERING_FIELDS, Plan, check_plan
 from edh_io import atomic_folder, claim_folder
 
 COMMAND = "edh-codebook generate"
