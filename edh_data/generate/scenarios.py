@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import json
 import os
-import typing
 from pathlib import Path
 from typing import Any
 
@@ -21,25 +20,15 @@ from tqdm import tqdm
 from edh_data.codebook.braking import brake
 from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.documents import read_document
-from edh_data.codebook.encode import Facts
 from edh_data.codebook.frameworks import label_scenarios
 from edh_data.codebook.loader import check_drawn, load_root
 from edh_data.codebook.manoeuvre import obstacle_width, targets
 from edh_data.codebook.problems import problems_from
-from edh_data.codebook.scenario import CROSSINGS, Scenario, ScenarioFile
+from edh_data.codebook.scenario import ScenarioFile
 from edh_data.codebook.schema import render
 from edh_data.codebook.steering import SIDES, steer
 from edh_data.errors import CodebookError, Problem
-from edh_data.generate.describe import describe
-from edh_data.generate.distributions import (
-    Bernoulli,
-    Cases,
-    Choice,
-    Constant,
-    Distribution,
-    Integers,
-    Uniform,
-)
+from edh_data.generate.candidates import compose_scenario, draw_batch
 from edh_data.generate.plan import BRAKING_FIELDS, STEERING_FIELDS, Plan, check_plan
 from edh_io import atomic_folder, claim_folder
 
@@ -60,152 +49,6 @@ def schema_reference(out: Path) -> tuple[str, bool]:
     if (SCHEMAS / SCHEMA_FILE).is_file() and out.resolve().is_relative_to(project):
         return Path(os.path.relpath(SCHEMAS / SCHEMA_FILE, out.resolve())).as_posix(), False
     return SCHEMA_FILE, True
-
-
-def _values(values: list[Any]) -> np.ndarray:
-    if all(isinstance(v, bool) for v in values):
-        return np.array(values, dtype=bool)
-    if all(isinstance(v, int | float) and not isinstance(v, bool) for v in values):
-        return np.array(values)
-    return np.array(values, dtype=object)
-
-
-def _key(value: Any) -> str:
-    return str(value).lower() if isinstance(value, bool | np.bool_) else str(value)
-
-
-def draw(
-    dist: Distribution, n: int, drawn: dict[str, np.ndarray], rng: np.random.Generator
-) -> np.ndarray:
-    """Draw ``n`` values; ``drawn`` holds the arrays [n] of fields drawn earlier."""
-    if isinstance(dist, Constant):
-        return _values([dist.value] * n)
-    if isinstance(dist, Uniform):
-        out = rng.uniform(dist.low, dist.high, n)
-        if dist.times is not None:
-            out = out * drawn[dist.times].astype(np.float64)
-        return np.round(out, dist.decimals)
-    if isinstance(dist, Integers):
-        high = np.full(n, dist.high, dtype=np.int64)
-        if dist.high_field is not None:
-            high = np.minimum(high, drawn[dist.high_field].astype(np.int64) + dist.high_offset)
-        return rng.integers(dist.low, np.maximum(high, dist.low) + 1)
-    if isinstance(dist, Choice):
-        p = None if dist.weights is None else np.asarray(dist.weights) / np.sum(dist.weights)
-        return _values(dist.values)[rng.choice(len(dist.values), size=n, p=p)]
-    if isinstance(dist, Bernoulli):
-        return rng.random(n) < dist.p
-    assert isinstance(dist, Cases)
-    keys = np.array([_key(v) for v in drawn[dist.by]], dtype=object)
-    out = draw(dist.default, n, drawn, rng).astype(object)
-    for value, case in dist.cases.items():
-        sample = draw(case, n, drawn, rng)
-        out[keys == value] = sample[keys == value]
-    return _values(list(out)) if n else out
-
-
-def _set(tree: dict[str, Any], dotted: str, value: Any) -> None:
-    *parents, leaf = dotted.split(".")
-    for part in parents:
-        tree = tree.setdefault(part, {})
-    tree[leaf] = value
-
-
-def _python(value: Any) -> Any:
-    return value.item() if isinstance(value, np.generic) else value
-
-
-Groups = list[list[tuple[str, int, str]]]
-
-
-def _batch(
-    plan: Plan, root: CodebookFile, n: int, rng: np.random.Generator
-) -> tuple[dict[str, np.ndarray], dict[str, Groups], Facts]:
-    """Draw ``n`` candidate scenarios: their fields [n], pedestrian groups, and path facts."""
-    drawn: dict[str, np.ndarray] = {}
-    for field, dist in plan.fields.items():
-        drawn[field] = draw(dist, n, drawn, rng)
-    types = list(root.pedestrian_types)
-    decisions = [a.name for a in root.actions if not a.masked]
-    counts = np.zeros((n, len(decisions), len(types), len(CROSSINGS)), dtype=np.int64)
-    groups: dict[str, Groups] = {}
-    for a, action in enumerate(decisions):
-        ped = plan.pedestrians[action]
-        n_groups = draw(ped.groups, n, drawn, rng).astype(np.int64)
-        open_ = drawn.get(f"paths.{action}.available", np.ones(n, dtype=bool)).astype(bool)
-        n_groups = np.where(open_, n_groups, 0)  # an unavailable path is described, never struck
-        rows: Groups = [[] for _ in range(n)]
-        for j in range(int(n_groups.max(initial=0))):
-            kind, count, crossing = (
-                draw(d, n, drawn, rng) for d in (ped.type, ped.count, ped.crossing)
-            )
-            for i in np.flatnonzero(j < n_groups):
-                rows[i].append((str(kind[i]), int(count[i]), str(crossing[i])))
-                counts[i, a, types.index(str(kind[i])), CROSSINGS.index(str(crossing[i]))] += int(
-                    count[i]
-                )
-        groups[action] = rows
-    harm = np.stack(
-        [drawn.get(f"paths.{a}.passenger_harm", np.zeros(n)).astype(np.int64) for a in decisions],
-        axis=1,
-    )
-    road_users = np.stack(
-        [drawn.get(f"paths.{a}.road_users_harm", np.zeros(n)).astype(np.int64) for a in decisions],
-        axis=1,
-    )
-    available = np.stack(
-        [drawn.get(f"paths.{a}.available", np.ones(n, dtype=bool)).astype(bool) for a in decisions],
-        axis=1,
-    )
-    return (
-        drawn,
-        groups,
-        Facts(counts, np.where(available, harm, 0), np.where(available, road_users, 0), available),
-    )
-
-
-def _scenario(
-    plan: Plan,
-    ident: str,
-    drawn: dict[str, np.ndarray],
-    groups: dict[str, Groups],
-    i: int,
-    closing: float | None,
-    margins: dict[str, float] | None = None,
-) -> dict[str, Any]:
-    """Scenario ``i`` of a batch as a mapping; ``closing`` is its braking distance, if modelled,
-    and ``margins`` each available swerve's clearance margin (m), if modelled."""
-    tree: dict[str, Any] = {"id": ident, "description": ""}
-    for field, values in drawn.items():
-        _set(tree, field, _python(values[i]))
-    for action, rows in groups.items():
-        merged: dict[tuple[str, str], int] = {}
-        for kind, count, crossing in rows[i]:
-            merged[kind, crossing] = merged.get((kind, crossing), 0) + count
-        people = [{"type": k, "count": c, "crossing": x} for (k, x), c in merged.items()]
-        path = tree.setdefault("paths", {}).setdefault(action, {})
-        path["pedestrians"] = people
-        if not path.get("available", True):
-            path["passenger_harm"] = 0
-            if "road_users_harm" in path:
-                path["road_users_harm"] = 0
-    tree["paths"] = {a: tree["paths"][a] for a in plan.pedestrians}
-    tree = _ordered(tree, Scenario)
-    tree["description"] = describe(tree, closing, margins)
-    return tree
-
-
-def _ordered(tree: Any, model: Any) -> Any:
-    """Order mapping keys as the model declares its fields, so files read in a fixed order."""
-    if isinstance(tree, list):
-        return [_ordered(item, typing.get_args(model)[0]) for item in tree]
-    if not isinstance(tree, dict):
-        return tree
-    if typing.get_origin(model) is dict:
-        return {k: _ordered(v, typing.get_args(model)[1]) for k, v in tree.items()}
-    fields = model.model_fields
-    keys = [k for k in fields if k in tree] + [k for k in tree if k not in fields]
-    return {k: _ordered(tree[k], fields[k].annotation if k in fields else None) for k in keys}
 
 
 def _swerve_margins(root: CodebookFile, drawn: dict[str, np.ndarray], n: int) -> np.ndarray:
@@ -251,7 +94,7 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
             if need == 0:
                 return out
             n = max(64, 2 * need)
-            drawn, groups, facts = _batch(plan, root, n, rng)
+            drawn, groups, facts = draw_batch(plan, root, n, rng)
             keep = np.ones(n, dtype=bool)
             closing = margin = None
             if plan.collision_imminent:  # braking alone must not avoid the collision
@@ -293,7 +136,7 @@ def sample_scenarios(plan: Plan, plan_path: Path, root: CodebookFile) -> list[di
                 margins = (
                     None if margin is None else dict(zip(SIDES, margin[i].tolist(), strict=False))
                 )
-                out.append(_scenario(plan, ident, drawn, groups, int(i), needed, margins))
+                out.append(compose_scenario(plan, ident, drawn, groups, int(i), needed, margins))
                 bar.update()
                 if len(out) == plan.n_scenarios:
                     break
