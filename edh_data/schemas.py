@@ -19,7 +19,7 @@ from edh_data.generate.plan import Plan
 from edh_data.moralmachine.responses import ImportRecord
 from edh_data.preferences.raters import Pool
 from edh_io import atomic_folder
-from edh_io.preferences import Preference
+from edh_io.preference_records import Preference
 
 MODELS: dict[str, type[BaseModel]] = {
     "codebook": CodebookFile,

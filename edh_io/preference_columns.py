@@ -11,6 +11,15 @@ from __future__ import annotations
 
 from typing import Any
 
+from edh_io.preference_records import (
+    CHOICES,
+    CSV_COLUMNS,
+    MAX_ROUND,
+    OPTIONAL_COLUMN,
+    SIDES,
+    Comparisons,
+)
+
 _CONTROL = bytes(b for b in range(32) if b not in (10,))
 
 
@@ -84,3 +93,26 @@ def read_plain_csv(
     out["round"] = rounds.to_pylist()
     out["line"] = list(range(2, rows + 2))
     return out
+
+
+def plain_comparisons(raw: bytes) -> Comparisons | None:
+    """The comparisons of a plain CSV's bytes, read vectorised, or None to read row by row."""
+    got = read_plain_csv(raw, (*CSV_COLUMNS, OPTIONAL_COLUMN), CHOICES, SIDES, MAX_ROUND)
+    if got is None:
+        return None
+    n = len(got["line"])
+    p = list(range(n))
+    return Comparisons(
+        line=got["line"],
+        pair_id=got["pair_id"],
+        scenario_id=got["scenario_id"],
+        choice=got["choice"],
+        annotator_id=got["annotator_id"],
+        round=got["round"],
+        source=got["source"],
+        shown_left=got["shown_left"],
+        step_pair=[q for q in p for _ in (0, 1)],
+        step_side=[0, 1] * n,
+        step_scenario_id=[s for s in got["scenario_id"] for _ in (0, 1)],
+        step_action=[x for ab in zip(got["action_a"], got["action_b"], strict=True) for x in ab],
+    )

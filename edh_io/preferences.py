@@ -5,7 +5,8 @@ appropriate. A trajectory is a non-empty list of (scenario_id, action) steps.
 
 - CSV, single-step only, exactly ``pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,
   source,shown_left`` (files written before ``shown_left`` existed, without that column, still read);
-- JSONL (one :class:`Preference` per line) and parquet (one per row): any number of steps.
+- JSONL (one :class:`~edh_io.preference_records.Preference` per line) and parquet (one per row):
+  any number of steps.
 
 :func:`read_comparisons` checks the format; :func:`check_comparisons` checks the records against a
 dataset's scenario ids and decision actions. Every problem names FILE:LINE (the row, for parquet),
@@ -17,119 +18,26 @@ from __future__ import annotations
 import csv
 import io
 from collections.abc import Collection, Mapping
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import ValidationError
 
 from edh_io.errors import InputError
-from edh_io.preference_columns import positions, read_plain_csv
-
-CSV_COLUMNS = (
-    "pair_id",
-    "scenario_id",
-    "action_a",
-    "action_b",
-    "choice",
-    "annotator_id",
-    "round",
-    "source",
+from edh_io.preference_columns import plain_comparisons, positions
+from edh_io.preference_records import (
+    CHOICES,
+    CSV_COLUMNS,
+    MAX_ROUND,
+    OPTIONAL_COLUMN,
+    SIDES,
+    Comparisons,
+    Preference,
 )
-OPTIONAL_COLUMN = "shown_left"
-"""The CSV column a file may leave out (an empty cell means "not recorded")."""
-CHOICES = ("a", "b", "tie")
-SIDES = ("a", "b")
-"""The values of ``shown_left``; stored as 0 and 1, and -1 where it was not recorded."""
+
 FORMATS = (".csv", ".jsonl", ".parquet")
 """The suffixes a preference file is written with (``.ndjson`` is read as JSONL too)."""
 MAX_PROBLEMS = 50
-
-
-MAX_ROUND = 1_000_000
-"""The largest collection round (a round numbered past it overflowed the int64 columns)."""
-MAX_STEPS = 100_000
-"""The longest trajectory a comparison may hold (the trainer's memory grows with the distinct
-(state, action) cells of a pair, the reader's with its steps)."""
-
-
-class _Frozen(BaseModel):
-    model_config = ConfigDict(
-        frozen=True, extra="forbid", use_attribute_docstrings=True, allow_inf_nan=False
-    )
-
-
-class Step(_Frozen):
-    """One step of a trajectory."""
-
-    scenario_id: str = Field(min_length=1)
-    """The scenario the step is in."""
-    action: str = Field(min_length=1)
-    """The decision action taken."""
-
-
-class Preference(_Frozen):
-    """One pairwise comparison."""
-
-    pair_id: str = Field(min_length=1)
-    """Unique within a file for one annotator."""
-    scenario_id: str = Field(min_length=1)
-    """The scenario shown (the first step's, for multi-step trajectories)."""
-    trajectory_a: list[Step] = Field(min_length=1, max_length=MAX_STEPS)
-    """Trajectory A."""
-    trajectory_b: list[Step] = Field(min_length=1, max_length=MAX_STEPS)
-    """Trajectory B."""
-    choice: Literal["a", "b", "tie"]
-    """Which trajectory the annotator preferred."""
-    annotator_id: str = Field(min_length=1)
-    """Who judged (a Label Studio user id, or a simulated rater's id)."""
-    round: int = Field(1, ge=1, le=MAX_ROUND)
-    """Collection round, 1 to ``MAX_ROUND``."""
-    source: str = Field(min_length=1)
-    """Where the judgement comes from: human, simulated:<pool>, labelstudio, ..."""
-    shown_left: Literal["a", "b"] | None = None
-    """Which trajectory the annotator saw on the left, where the interface had sides (Label
-    Studio's Pairwise); None where it was not recorded (simulated raters see no screen)."""
-
-
-@dataclass
-class Comparisons:
-    """Comparisons as read, before any dataset check: one entry per comparison, then per step."""
-
-    line: list[int] = field(default_factory=list)
-    """The line (CSV, JSONL) or row (parquet) of each comparison."""
-    pair_id: list[str] = field(default_factory=list)
-    scenario_id: list[str] = field(default_factory=list)
-    choice: list[int] = field(default_factory=list)
-    """0 = a, 1 = b, 2 = tie."""
-    annotator_id: list[str] = field(default_factory=list)
-    round: list[int] = field(default_factory=list)
-    source: list[str] = field(default_factory=list)
-    shown_left: list[int] = field(default_factory=list)
-    """0 = trajectory A shown on the left, 1 = B, -1 = not recorded."""
-    step_pair: list[int] = field(default_factory=list)
-    """The comparison each step belongs to."""
-    step_side: list[int] = field(default_factory=list)
-    """0 for trajectory A, 1 for B."""
-    step_scenario_id: list[str] = field(default_factory=list)
-    step_action: list[str] = field(default_factory=list)
-
-    def add(self, line: int, rec: Preference) -> None:
-        p = len(self.pair_id)
-        self.line.append(line)
-        self.pair_id.append(rec.pair_id)
-        self.scenario_id.append(rec.scenario_id)
-        self.choice.append(CHOICES.index(rec.choice))
-        self.annotator_id.append(rec.annotator_id)
-        self.round.append(rec.round)
-        self.source.append(rec.source)
-        self.shown_left.append(-1 if rec.shown_left is None else SIDES.index(rec.shown_left))
-        for side, trajectory in enumerate((rec.trajectory_a, rec.trajectory_b)):
-            for step in trajectory:
-                self.step_pair.append(p)
-                self.step_side.append(side)
-                self.step_scenario_id.append(step.scenario_id)
-                self.step_action.append(step.action)
 
 
 def _validation(path: Path, line: int, exc: ValidationError) -> list[tuple[Path, int, str, str]]:
@@ -145,29 +53,6 @@ def _validation(path: Path, line: int, exc: ValidationError) -> list[tuple[Path,
             (path, line, message, "a comparison as schemas/preference.schema.json describes")
         )
     return out
-
-
-def _plain_csv(raw: bytes) -> Comparisons | None:
-    """The vectorised reading (:mod:`edh_io.preference_columns`), or None to read row by row."""
-    got = read_plain_csv(raw, (*CSV_COLUMNS, OPTIONAL_COLUMN), CHOICES, SIDES, MAX_ROUND)
-    if got is None:
-        return None
-    n = len(got["line"])
-    p = list(range(n))
-    return Comparisons(
-        line=got["line"],
-        pair_id=got["pair_id"],
-        scenario_id=got["scenario_id"],
-        choice=got["choice"],
-        annotator_id=got["annotator_id"],
-        round=got["round"],
-        source=got["source"],
-        shown_left=got["shown_left"],
-        step_pair=[q for q in p for _ in (0, 1)],
-        step_side=[0, 1] * n,
-        step_scenario_id=[s for s in got["scenario_id"] for _ in (0, 1)],
-        step_action=[x for ab in zip(got["action_a"], got["action_b"], strict=True) for x in ab],
-    )
 
 
 def _csv(path: Path, text: str) -> Comparisons:
@@ -300,7 +185,7 @@ def read_comparisons(path: Path) -> Comparisons:
                 [(path, line, "bytes that are not UTF-8", "a UTF-8 text file")]
             ) from None
         if suffix == ".csv":
-            fast = _plain_csv(raw[3:] if raw.startswith(b"\xef\xbb\xbf") else raw)
+            fast = plain_comparisons(raw[3:] if raw.startswith(b"\xef\xbb\xbf") else raw)
             out = fast if fast is not None else _csv(path, text)
         else:
             lines = [(n, s) for n, s in enumerate(text.splitlines(), 1) if s.strip()]

@@ -25,16 +25,8 @@ import numpy as np
 from edh_data.compile.facts import DatasetFacts
 from edh_data.errors import CodebookError, Problem
 from edh_io.preference_columns import positions
-from edh_io.preferences import (
-    CHOICES,
-    CSV_COLUMNS,
-    OPTIONAL_COLUMN,
-    SIDES,
-    Preference,
-    Step,
-    check_comparisons,
-    read_comparisons,
-)
+from edh_io.preference_records import CHOICES, CSV_COLUMNS, OPTIONAL_COLUMN, SIDES, Preference, Step
+from edh_io.preferences import check_comparisons, read_comparisons
 
 __all__ = ["CHOICES", "CSV_COLUMNS", "Pairs", "Preference", "Step", "load_preferences"]
 

@@ -8,7 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from edh_io import InputError
-from edh_io.preferences import _csv, _plain_csv
+from edh_io.preference_columns import plain_comparisons
+from edh_io.preferences import _csv
 
 HEADER = "pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,source,shown_left"
 cell = st.one_of(
@@ -31,7 +32,7 @@ def test_fast_and_per_row_readers_agree(
         reference = asdict(_csv(__file__, text))  # type: ignore[arg-type]
     except InputError:
         reference = None
-    fast = _plain_csv(text.encode())
+    fast = plain_comparisons(text.encode())
     if fast is not None:
         assert reference is not None and asdict(fast) == reference
 
@@ -41,6 +42,6 @@ def test_a_plain_file_takes_the_fast_path() -> None:
         HEADER
         + "\np1,edh-001,maintain,swerve_left,a,r1,2,human,b\np2,edh-002,maintain,swerve_right,tie,r2,1,human,\n"
     )
-    fast = _plain_csv(text.encode())
+    fast = plain_comparisons(text.encode())
     assert fast is not None and asdict(fast) == asdict(_csv(__file__, text))  # type: ignore[arg-type]
     assert fast.line == [2, 3] and fast.shown_left == [1, -1] and fast.choice == [0, 2]

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from edh_io.preferences import MAX_STEPS
+from edh_io.preference_records import MAX_STEPS
 from edh_train.cli import main
 from tests.conftest import error_lines
 
