@@ -10,7 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from edh_data.compile import read_dataset
-from edh_data.preferences.audit import audit, contrasts, fit_logit
+from edh_data.preferences.audit import audit, contrasts
+from edh_data.preferences.logit import fit_logit
 from edh_data.preferences.raters import PRESETS, implied_terms, load_pool, simulate
 
 SHIPPED = sorted(p.stem for p in PRESETS.glob("*.yaml"))
@@ -101,7 +102,7 @@ def test_delta_p_is_a_probability_change(n: int, seed: int, scale: float) -> Non
 def test_score_and_hessian_are_the_likelihoods_derivatives() -> None:
     """The analytic score against central differences of the log-likelihood, and the analytic
     Hessian against central differences of the score (the lapse model's chain rule)."""
-    from edh_data.preferences.audit import _derivatives, _likelihood
+    from edh_data.preferences.logit import _derivatives, _likelihood
 
     def loglik(theta: np.ndarray) -> float:
         return _likelihood(z, y, theta, w)[0]
@@ -126,7 +127,7 @@ def test_the_plain_logit_on_counts_equals_statsmodels_on_every_row() -> None:
     """The fit runs on distinct (contrast, choice) rows with their counts; statsmodels' Logit on
     the 20,000 rows themselves gives the same estimates and standard errors (lapse fixed at 0)."""
     sm = pytest.importorskip("statsmodels.api")
-    from edh_data.preferences.audit import fit_logit
+    from edh_data.preferences.logit import fit_logit
 
     rng = np.random.default_rng(3)
     cells = rng.integers(-2, 3, size=(30, 3)).astype(float)  # 30 distinct contrasts
