@@ -18,20 +18,16 @@ TextArea's text.
 
 from __future__ import annotations
 
-import csv
-import io
-import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal, NoReturn
+from typing import Any, Literal
 
-from edh_data.errors import CodebookError, Loc, Problem
+from edh_data.errors import Loc
+from edh_data.labelstudio.documents import EXPECTED, fail, load_document, parse_cell
 
 FORMATS = ("JSON", "JSON_MIN", "CSV")
 """The export formats :func:`read_export` reads."""
-EXPECTED = "a Label Studio export in one of the formats JSON, JSON_MIN or CSV"
 Control = Literal["pairwise", "choices", "textarea"]
-MAX_BYTES = 256 * 2**20
 _META = {
     "id",
     "annotator",
@@ -75,11 +71,6 @@ class Export:
     """Every annotation, cancelled ones included where the format keeps them."""
     identified_by: str
     """How annotators are identified: "email", "Label Studio user id", or both, and which."""
-
-
-def fail(path: Path, loc: Loc, message: str, expected: str, line: int | None = None) -> NoReturn:
-    """Raise the one problem found in ``path`` (the JSON formats locate it by ``loc``)."""
-    raise CodebookError([Problem(path, loc, message, expected, line)])
 
 
 def _who(value: Any) -> tuple[str | None, str | None]:
@@ -132,60 +123,10 @@ def _normalise(kind: Control, value: Any) -> str | list[str] | None:
     return "\n".join(items).strip() or None
 
 
-def _load(path: Path) -> tuple[str, Any]:
-    """("json", parsed) or ("csv", rows with their lines)."""
-    try:
-        if path.stat().st_size > MAX_BYTES:
-            fail(path, (), "the file is too large", f"at most {MAX_BYTES // 2**20} MiB", 1)
-        text = path.read_bytes().decode("utf-8-sig")
-    except OSError as exc:
-        fail(path, (), f"cannot read file ({exc.strerror})", EXPECTED, 1)
-    except UnicodeDecodeError:
-        fail(path, (), "bytes that are not UTF-8", EXPECTED, 1)
-    if text.lstrip()[:1] in ("[", "{"):
-        try:
-            return "json", json.loads(text, parse_constant=_no_constant)
-        except json.JSONDecodeError as exc:
-            fail(path, (), f"malformed JSON ({exc.msg})", EXPECTED, exc.lineno)
-        except RecursionError:
-            fail(path, (), "JSON nested too deep to read", EXPECTED, 1)
-        except ValueError as exc:
-            fail(path, (), str(exc), EXPECTED, 1)
-    reader = csv.DictReader(io.StringIO(text, newline=""), strict=True)
-    try:
-        rows = [(reader.line_num, row) for row in reader]
-    except csv.Error as exc:
-        fail(path, (), f"malformed CSV ({exc})", EXPECTED, reader.line_num)
-    header = reader.fieldnames or []
-    twice = sorted({name for name in header if header.count(name) > 1})
-    if twice:
-        fail(path, (), f"the header repeats {', '.join(map(repr, twice))}", "each column once", 1)
-    if "annotator" not in header and "annotation_id" not in header:
-        fail(path, (), "neither JSON nor a CSV export with an annotator column", EXPECTED, 1)
-    for line, row in rows:
-        if None in row or None in row.values():
-            fail(path, (), "a row whose fields do not match the header", EXPECTED, line)
-    return "csv", rows
-
-
-def _no_constant(name: str) -> Any:
-    raise ValueError(f"{name} is not a JSON number")
-
-
-def _cell(text: str) -> Any:
-    """A CSV cell: lists and objects are JSON text; anything else stays text."""
-    if text[:1] in ("[", "{"):
-        try:
-            return json.loads(text, parse_constant=_no_constant)
-        except (ValueError, RecursionError):
-            return text
-    return text
-
-
 def read_users(path: Path) -> dict[str, str]:
     """User id -> email, from the JSON list ``GET /api/users/`` returns (Label Studio 1.23's
     exports name annotators by user id only)."""
-    kind, parsed = _load(path)
+    kind, parsed = load_document(path)
     ok = kind == "json" and isinstance(parsed, list)
     users: dict[str, str] = {}
     for n, user in enumerate(parsed if ok else []):
@@ -211,12 +152,12 @@ def read_export(
     """Every annotation of a Label Studio export of a project whose config has ``controls``
     (name -> kind), annotators named by email where the export or ``users`` (user id -> email)
     gives one; raises CodebookError naming FILE:LINE for anything it cannot read."""
-    kind, parsed = _load(path)
+    kind, parsed = load_document(path)
     raw: list[tuple[Loc, int | None, dict[str, Any], Any, bool, dict[str, Any]]] = []
     if kind == "csv":
         fmt = "CSV"
         for line, row in parsed:
-            record = {k: _cell(v) for k, v in row.items()}
+            record = {k: parse_cell(v) for k, v in row.items()}
             raw.append(_flat(record, (), line, controls))
     else:
         if not isinstance(parsed, list):

@@ -17,7 +17,8 @@ from typing import Any
 
 from edh_data.agreement.grades import MAX_CELL
 from edh_data.compile.facts import DatasetFacts
-from edh_data.labelstudio.exports import Control, fail, read_export
+from edh_data.labelstudio.documents import fail
+from edh_data.labelstudio.exports import Control, read_export
 from edh_data.labelstudio.pairwise import MARK, claim_export, config_path
 from edh_io import atomic_file
 

@@ -18,7 +18,8 @@ import numpy as np
 
 from edh_data.compile.facts import DatasetFacts
 from edh_data.errors import CodebookError, Problem
-from edh_data.labelstudio.exports import Control, fail, read_export
+from edh_data.labelstudio.documents import fail
+from edh_data.labelstudio.exports import Control, read_export
 from edh_data.preferences.pairs import Pairs, single_step_pairs
 from edh_io import OutputError, atomic_file, claim_file
 
