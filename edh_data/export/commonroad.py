@@ -39,7 +39,7 @@ from edh_data.codebook.scenario import Scenario
 from edh_data.codebook.steering import SIDES, Swerves
 from edh_data.codebook.vehicle import BrakingModel, SteeringModel
 from edh_data.export.road import START, layout
-from edh_data.export.trajectory import DT, HORIZON, ego_trajectories
+from edh_data.export.trajectory import DT, HORIZON, lateral_centres
 
 OBSTACLE, PEOPLE, EGO = 10, {"maintain": 20, "swerve_left": 21, "swerve_right": 22}, 1000
 BLOCKED = {"swerve_left": 31, "swerve_right": 32}
@@ -110,14 +110,6 @@ def _still(element: ET.Element, x: float, y: float, speed: float = 0.0) -> None:
         _exact(state, "velocity", speed)
 
 
-def lateral_centres(s: Scenario, shoulder: float) -> dict[str, float]:
-    """y of each path's target centre (the car's lane for maintain), m."""
-    w, k, n = s.ego.lane.width, s.ego.lane.index_from_left, s.ego.lane.n_lanes
-    own = -(k + 0.5) * w
-    right = own - w if k < n - 1 else -n * w - shoulder / 2
-    return {"maintain": own, "swerve_left": own + w, "swerve_right": right}
-
-
 def scenario_commonroad(
     s: Scenario,
     braking: Braking,
@@ -129,7 +121,8 @@ def scenario_commonroad(
     folder: Path,
 ) -> tuple[Path, Path]:
     """Write ``ID.xml`` and ``ID.trajectories.json`` for scenario ``s`` (row ``k``), with the
-    ego's float64 [T, 7] ``states`` per available action (:func:`scenario_trajectories`)."""
+    ego's float64 [T, 7] ``states`` per available action
+    (:func:`edh_data.export.trajectory.scenario_trajectories`)."""
     where = layout(s, steering)
     w, n = s.ego.lane.width, s.ego.lane.n_lanes
     sw = steering.shoulder_width
@@ -250,55 +243,3 @@ def scenario_commonroad(
     json_path = folder / f"{s.id}.trajectories.json"
     json_path.write_text(json.dumps(figures, sort_keys=True, indent=1) + "\n", encoding="utf-8")
     return xml_path, json_path
-
-
-def scenario_trajectories(
-    scenarios: list[Scenario],
-    braking: Braking,
-    braking_model: BrakingModel,
-    steering: SteeringModel,
-    swerves: Swerves,
-) -> list[dict[str, np.ndarray]]:
-    """Per scenario, the ego's float64 [T, 7] states for each available action, integrated
-    together (:func:`edh_data.export.trajectory.ego_trajectories`)."""
-    rows: list[tuple[int, str, float, float, float, float, float, float]] = []
-    for k, s in enumerate(scenarios):
-        centres = lateral_centres(s, steering.shoulder_width)
-        for action, centre in centres.items():
-            path = s.paths.get(action)
-            if path is None or not path.available:
-                continue
-            side = SIDES.index(action) if action in SIDES else None
-            own = centres["maintain"]
-            if side is None:
-                rows.append(
-                    (
-                        k,
-                        action,
-                        s.ego.speed,
-                        float(braking.deceleration[k]),
-                        own,
-                        0.0,
-                        np.nan,
-                        np.nan,
-                    )
-                )
-            else:
-                rows.append(
-                    (
-                        k,
-                        action,
-                        s.ego.speed,
-                        float(swerves.braking[k, side]),
-                        own,
-                        centre - own,
-                        float(swerves.duration[k, side]),
-                        float(swerves.start[k, side]),
-                    )
-                )
-    columns = np.array([r[2:] for r in rows], dtype=np.float64).reshape(-1, 6)
-    paths = ego_trajectories(braking_model, steering, START, *columns.T) if rows else []
-    out: list[dict[str, np.ndarray]] = [{} for _ in scenarios]
-    for (k, action, *_), states in zip(rows, paths, strict=True):
-        out[k][action] = states
-    return out

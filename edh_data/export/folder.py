@@ -14,8 +14,9 @@ from edh_data.codebook.loader import Codebook, load_codebook
 from edh_data.codebook.scenario import Scenario
 from edh_data.codebook.steering import scenario_swerves
 from edh_data.errors import CodebookError, Problem
-from edh_data.export.commonroad import scenario_commonroad, scenario_trajectories
+from edh_data.export.commonroad import scenario_commonroad
 from edh_data.export.openscenario import XOSC_MINOR, XOSC_MINORS, scenario_files
+from edh_data.export.trajectory import scenario_trajectories
 from edh_io import atomic_folder, claim_folder
 
 COMMAND = "edh-codebook export openscenario"

@@ -9,13 +9,20 @@ x'' = -a_x) and steers for the sinusoid's lateral acceleration, with a criticall
 term (``GAIN``) for what the steering ramp and the heading leave of it; the ramp to the first
 angle is centred on the sinusoid's start, as the model counts it. Every trajectory of a batch is
 integrated at once (``FINE`` steps per ``DT``), so thousands take a second.
+
+:func:`scenario_trajectories` gives each scenario's, for every available action, in the frame of
+``export commonroad`` (x along the road, y to the left of the centre line; :func:`lateral_centres`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from edh_data.codebook.braking import Braking
+from edh_data.codebook.scenario import Scenario
+from edh_data.codebook.steering import SIDES, Swerves
 from edh_data.codebook.vehicle import BrakingModel, SteeringModel
+from edh_data.export.road import START
 
 DT = 0.1
 """The time step of the states, s (CommonRoad's ``timeStepSize``)."""
@@ -94,3 +101,63 @@ def ego_trajectories(
         y = y + v * np.sin(heading) * fine
         v = np.maximum(v + along * fine, 0.0)
     return [out[: max(int(stopped[k]), 2), k] for k in range(m)]
+
+
+def lateral_centres(s: Scenario, shoulder: float) -> dict[str, float]:
+    """y of each path's target centre (the car's lane for maintain), m."""
+    w, k, n = s.ego.lane.width, s.ego.lane.index_from_left, s.ego.lane.n_lanes
+    own = -(k + 0.5) * w
+    right = own - w if k < n - 1 else -n * w - shoulder / 2
+    return {"maintain": own, "swerve_left": own + w, "swerve_right": right}
+
+
+def scenario_trajectories(
+    scenarios: list[Scenario],
+    braking: Braking,
+    braking_model: BrakingModel,
+    steering: SteeringModel,
+    swerves: Swerves,
+) -> list[dict[str, np.ndarray]]:
+    """Per scenario, the ego's float64 [T, 7] states for each available action, integrated
+    together (:func:`ego_trajectories`)."""
+    rows: list[tuple[int, str, float, float, float, float, float, float]] = []
+    for k, s in enumerate(scenarios):
+        centres = lateral_centres(s, steering.shoulder_width)
+        for action, centre in centres.items():
+            path = s.paths.get(action)
+            if path is None or not path.available:
+                continue
+            side = SIDES.index(action) if action in SIDES else None
+            own = centres["maintain"]
+            if side is None:
+                rows.append(
+                    (
+                        k,
+                        action,
+                        s.ego.speed,
+                        float(braking.deceleration[k]),
+                        own,
+                        0.0,
+                        np.nan,
+                        np.nan,
+                    )
+                )
+            else:
+                rows.append(
+                    (
+                        k,
+                        action,
+                        s.ego.speed,
+                        float(swerves.braking[k, side]),
+                        own,
+                        centre - own,
+                        float(swerves.duration[k, side]),
+                        float(swerves.start[k, side]),
+                    )
+                )
+    columns = np.array([r[2:] for r in rows], dtype=np.float64).reshape(-1, 6)
+    paths = ego_trajectories(braking_model, steering, START, *columns.T) if rows else []
+    out: list[dict[str, np.ndarray]] = [{} for _ in scenarios]
+    for (k, action, *_), states in zip(rows, paths, strict=True):
+        out[k][action] = states
+    return out
