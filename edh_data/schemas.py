@@ -9,8 +9,9 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
-from edh_data.codebook.declarations import CodebookFile, LayoutFile
+from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.dilemmas import DilemmaSpaceFile
+from edh_data.codebook.layout import LayoutFile
 from edh_data.codebook.scenario import ScenarioFile
 from edh_data.codebook.schema import render
 from edh_data.compile.manifest import Manifest
@@ -18,7 +19,7 @@ from edh_data.generate.plan import Plan
 from edh_data.moralmachine.responses import ImportRecord
 from edh_data.preferences.raters import Pool
 from edh_io import atomic_folder
-from edh_io.preferences import Preference
+from edh_io.preference_records import Preference
 
 MODELS: dict[str, type[BaseModel]] = {
     "codebook": CodebookFile,
