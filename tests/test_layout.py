@@ -128,7 +128,7 @@ def test_imports_run_downward() -> None:
             other = _stage(dep) if dep.startswith("edh_data.") else None
             if other is None or other == stage or dep == "edh_data.compile.dataset":
                 continue
-            if module == "edh_data.compile.dataset" and other == "agreement":
+            if module == "edh_data.compile.grades" and other == "agreement":
                 continue  # the --grades reliability, imported inside last_round_reliability
             assert RANK.get(other, 9) < RANK[stage], f"{module} imports {dep}"
     assert not [d for d in _imports("edh_data")["edh_data.errors"] if d.startswith("edh_data")]

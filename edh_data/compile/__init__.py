@@ -6,9 +6,10 @@ every input and output, and a dataset card; :func:`read_dataset` gives what the 
 need from it, and :func:`draw_report` its figures.
 """
 
-from edh_data.compile.dataset import compile_dataset, dataset_source, summary
+from edh_data.compile.dataset import compile_dataset, summary
 from edh_data.compile.facts import DatasetFacts, read_dataset
 from edh_data.compile.report import draw_report
+from edh_data.compile.sources import dataset_source
 
 __all__ = [
     "DatasetFacts",

@@ -25,11 +25,7 @@ Contents (every file byte-deterministic):
 
 from __future__ import annotations
 
-import glob
-import hashlib
-import io
 import json
-import re
 from pathlib import Path
 from typing import Any
 
@@ -40,26 +36,14 @@ from edh_data.codebook.loader import Codebook, load_codebook
 from edh_data.codebook.steering import INF, SIDES, scenario_swerves
 from edh_data.compile.card import dataset_card, physics_section
 from edh_data.compile.crime import read_crime
-from edh_data.compile.facts import DatasetFacts, read_dataset
+from edh_data.compile.files import sha256_of, write_npy
+from edh_data.compile.grades import grade_files, last_round_reliability
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
-from edh_data.errors import CodebookError, Problem
 from edh_io import atomic_folder, claim_folder
 
 SPLITS = ("train", "test")
 COMMAND = "edh-codebook compile"
-
-
-def sha256_of(path: Path) -> str:
-    """The hex sha256 of a file's bytes."""
-    return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
-def write_npy(path: Path, array: np.ndarray) -> None:
-    """Write ``array`` as a .npy file, C-ordered, without pickles (the same bytes every time)."""
-    buffer = io.BytesIO()
-    np.save(buffer, np.ascontiguousarray(array), allow_pickle=False)
-    path.write_bytes(buffer.getvalue())
 
 
 def _table(
@@ -262,56 +246,6 @@ def write_dataset(
     return manifest
 
 
-def natural_key(path: Path) -> list[Any]:
-    """A file name as text and whole numbers, so round2 sorts before round10."""
-    return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", path.name)]
-
-
-def grade_files(pattern: str) -> list[Path]:
-    """The round CSVs a ``--grades`` glob names, in natural order (round2 before round10: the
-    round order; issue 22, item 6: a text sort took round9 as the last of round1..round10)."""
-    files = sorted((Path(p) for p in glob.glob(pattern)), key=natural_key)
-    if not files:
-        raise CodebookError(
-            [
-                Problem(
-                    Path(pattern), (), "the --grades glob matches no file", "a glob of round CSVs"
-                )
-            ]
-        )
-    return files
-
-
-def last_round_reliability(codebook: Codebook, pattern: str) -> dict[str, Any]:
-    """The last grading round's agreement (files sorted by name are rounds in order)."""
-    from edh_data.agreement.reliability import analyse, reference_from
-
-    files = grade_files(pattern)
-    reference, actions = reference_from(codebook.root_path, None)
-    report = analyse(files, reference=reference, actions=actions)
-    last = report["rounds"][-1]
-    keys = (
-        "round",
-        "n_scenarios",
-        "n_graders",
-        "n_ratings",
-        "krippendorff_alpha",
-        "krippendorff_alpha_ci95",
-        "percent_agreement",
-        "fleiss_kappa",
-        "gwet_ac1",
-        "verdict",
-    )
-    return {k: last[k] for k in keys} | {
-        "n_rounds": len(files),
-        "file": files[-1].name,
-        "sha256": sha256_of(files[-1]),
-        "bootstrap": report["bootstrap"],
-        "seed": report["seed"],
-        "framework": reference.framework,
-    }
-
-
 def compile_dataset(
     target: Path,
     out: Path,
@@ -351,33 +285,3 @@ def summary(manifest: Manifest, out: Path) -> dict[str, Any]:
         "label_counts": manifest.label_counts,
         "reliability": manifest.reliability,
     }
-
-
-def dataset_source(source: Path) -> tuple[DatasetFacts, list[dict[str, str]]]:
-    """The facts and grader rules of a dataset folder, or of a codebook (compiled into a temporary
-    folder that is removed after)."""
-    import tempfile
-
-    if (source / "manifest.json").is_file():
-        facts = read_dataset(source)  # checks the manifest and the table's hash
-        manifest = json.loads((source / "manifest.json").read_text("utf-8"))
-        rules = manifest.get("grader_rules") or []
-        if not rules:
-            raise CodebookError(
-                [
-                    Problem(
-                        source / "manifest.json",
-                        (),
-                        "a dataset compiled before grader rules were recorded",
-                        "a dataset compiled by this version, or the codebook itself",
-                        1,
-                    )
-                ]
-            )
-        return facts, [{"id": str(r["id"]), "text": str(r["text"])} for r in rules]
-    codebook = load_codebook(source)
-    with tempfile.TemporaryDirectory() as tmp:
-        write_dataset(codebook, Path(tmp), None)
-        facts = read_dataset(Path(tmp))
-    rules = [{"id": r.id, "text": " ".join(r.text.split())} for r in codebook.root.grader_rules]
-    return facts, rules

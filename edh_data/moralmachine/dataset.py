@@ -24,7 +24,7 @@ import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
 from edh_data.codebook.dilemmas import DilemmaFramework, DilemmaSpaceFile
-from edh_data.compile.dataset import sha256_of, write_npy
+from edh_data.compile.files import sha256_of, write_npy
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
 from edh_data.moralmachine.audit import read_import
