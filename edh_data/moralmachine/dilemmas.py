@@ -18,8 +18,9 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from edh_data.codebook.dilemmas import DilemmaSpaceFile
+from edh_data.moralmachine.coding import COL, Rows
 from edh_data.moralmachine.columns import CHARACTERS, LEVELS, TYPES
-from edh_data.moralmachine.pairing import CHARACTER_COLUMNS, COL, Rows
+from edh_data.moralmachine.pairing import CHARACTER_COLUMNS
 
 SIDES = ("stay", "swerve")
 _BASE6 = 6 ** np.arange(len(CHARACTERS) - 1, -1, -1, dtype=np.int64)

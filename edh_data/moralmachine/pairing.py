@@ -1,4 +1,4 @@
-"""Rows to dilemmas: code each block's cells, pair the two rows of each ResponseID, check them.
+"""Coded rows to responses: pair the two rows of each ResponseID across blocks, and check them.
 
 Pairing streams. In the real file the two rows of a response are adjacent, so each block is paired
 by runs of equal ResponseIDs (numpy, no per-row Python). A row whose partner is not beside it
@@ -17,21 +17,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
 
 import numpy as np
 import pyarrow as pa
-import pyarrow.compute as pc
 
-from edh_data.moralmachine.columns import CHARACTERS, CODED, CODES, MISSING, column_index, expected
+from edh_data.moralmachine.coding import COL, MAX_TEXT, TEXT, Rows, text
+from edh_data.moralmachine.columns import CHARACTERS, CODED, column_index, expected
 from edh_io import InputError
 
 PENDING_LIMIT = 1_000_000
 """The most rows waiting for their partner at one time."""
-MAX_TEXT = 64
-"""The longest ResponseID, ExtendedSessionID, UserID or UserCountry3 kept, in bytes (the real
-file's are 3 to about 30); a longer cell is out of range, so a block's text stays fixed-width."""
-TEXT = ("ResponseID", "ExtendedSessionID", "UserID", "UserCountry3")
 CLASSES = ("out_of_range", "partner_dropped", "contradictory", "duplicate", "unpaired")
 SAMPLES = 5
 CHARACTER_COLUMNS = np.array([column_index(c) for c in CHARACTERS])
@@ -51,33 +46,6 @@ _SHARED = [
     )
 ]
 """Coded columns the two rows of a response must agree on."""
-COL = {c: column_index(c) for c in CODED}
-
-
-class Rows(NamedTuple):
-    """Coded rows."""
-
-    line: np.ndarray
-    """int64 [n]: the row's line in the file."""
-    text: np.ndarray
-    """bytes S{w} [n, 4]: ResponseID, ExtendedSessionID, UserID, UserCountry3 in UTF-8, w at most
-    MAX_TEXT (numpy drops trailing NUL bytes)."""
-    codes: np.ndarray
-    """int16 [n, 37]: the coded columns (CODED order); -1 missing, -2 outside the codes."""
-    long: np.ndarray
-    """bool [n]: a text cell longer than MAX_TEXT."""
-
-    def take(self, index: np.ndarray) -> Rows:
-        return Rows(self.line[index], self.text[index], self.codes[index], self.long[index])
-
-    @staticmethod
-    def empty() -> Rows:
-        return Rows(
-            np.empty(0, np.int64),
-            np.empty((0, 4), "S1"),
-            np.empty((0, len(CODED)), np.int16),
-            np.empty(0, bool),
-        )
 
 
 @dataclass
@@ -91,81 +59,6 @@ class Tally:
         self.counts[kind] += rows
         if len(self.samples[kind]) < SAMPLES:
             self.samples[kind].append(f"line {line}: {message}")
-
-
-def _lookup(column: str) -> tuple[list[str], np.ndarray]:
-    values, missing = CODES[column]
-    numeric = values[0][0].isdigit()
-    if numeric:
-        half = len(values) // 2
-        codes = [int(values[i % half]) for i in range(len(values))]
-    else:
-        codes = list(range(len(values)))
-    spellings = list(values) + (list(MISSING) if missing else [])
-    return spellings, np.array([*codes, *([-1] * (len(spellings) - len(values))), -2], np.int16)
-
-
-_LOOKUPS = {c: _lookup(c) for c in CODED}
-
-
-def _code(array: pa.Array, column: str) -> np.ndarray:
-    """int16 [n]: one column's codes; one-character digits are read straight from the buffer."""
-    array = array.combine_chunks() if isinstance(array, pa.ChunkedArray) else array
-    spellings, table = _LOOKUPS[column]
-    offsets = np.frombuffer(array.buffers()[1], np.int32, len(array) + 1, array.offset * 4)
-    if spellings[0].isdigit() and np.all(np.diff(offsets) == 1):
-        data = np.frombuffer(array.buffers()[2], np.uint8, len(array), offsets[0])
-        digit = data.astype(np.int16) - ord("0")
-        return np.where((digit >= 0) & (digit <= 9), digit, -2).astype(np.int16)
-    index = pc.index_in(array, value_set=pa.array(spellings)).fill_null(len(spellings))
-    return table[index.to_numpy()]
-
-
-def text(cell: bytes) -> str:
-    """A text cell for a message."""
-    return cell.decode("utf-8", "replace")
-
-
-def fixed_width(array: pa.Array | pa.ChunkedArray) -> tuple[np.ndarray, np.ndarray]:
-    """(bytes S{w} [n], bool [n] too long): a string column as fixed-width bytes, cut to MAX_TEXT,
-    copied straight from its buffers (no Python object per cell)."""
-    array = array.combine_chunks() if isinstance(array, pa.ChunkedArray) else array
-    n = len(array)
-    offsets = np.frombuffer(array.buffers()[1], np.int32, n + 1, array.offset * 4).astype(np.int64)
-    lengths = np.diff(offsets)
-    long = lengths > MAX_TEXT
-    width = max(int(lengths.max(initial=0)), 1)
-    if n and pc.all(pc.string_is_ascii(array)).as_py():  # the real file: pad with NULs, reshape
-        if long.any():
-            array = pc.utf8_slice_codeunits(array, 0, MAX_TEXT)
-            width = MAX_TEXT
-        padded = pc.utf8_rpad(array, width, "\x00")
-        start = int(np.frombuffer(padded.buffers()[1], np.int32, 1, padded.offset * 4)[0])
-        data = np.frombuffer(padded.buffers()[2], np.uint8, n * width, start)
-        return data.view(f"S{width}").copy(), long
-    kept = np.minimum(lengths, MAX_TEXT)
-    width = max(int(kept.max(initial=0)), 1)  # UTF-8 beyond ASCII: copy byte by byte
-    out = np.zeros((n, width), np.uint8)
-    if kept.sum():
-        data = np.frombuffer(array.buffers()[2], np.uint8)
-        row = np.repeat(np.arange(n), kept)
-        column = np.arange(len(row)) - np.repeat(np.cumsum(kept) - kept, kept)
-        out[row, column] = data[offsets[:-1][row] + column]
-    return out.view(f"S{width}").ravel(), long
-
-
-def code_rows(first_line: int, batch: pa.RecordBatch) -> Rows:
-    """Code a block of rows; out-of-range cells become -2 (checked by :func:`bad_rows`)."""
-    codes = np.empty((batch.num_rows, len(CODED)), np.int16)
-    for j, column in enumerate(CODED):
-        codes[:, j] = _code(batch.column(column), column)
-        values, _ = CODES[column]
-        if values[0].isdigit():  # digits outside the column's range
-            low, high = int(values[0]), int(values[len(values) // 2 - 1])
-            codes[(codes[:, j] >= 0) & ((codes[:, j] < low) | (codes[:, j] > high)), j] = -2
-    columns, long = zip(*(fixed_width(batch.column(c)) for c in TEXT), strict=True)
-    line = np.arange(first_line, first_line + batch.num_rows, dtype=np.int64)
-    return Rows(line, np.column_stack(columns), codes, np.any(long, axis=0))
 
 
 def bad_rows(rows: Rows, batch: pa.RecordBatch, first: int, tally: Tally) -> np.ndarray:

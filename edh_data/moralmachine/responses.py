@@ -33,19 +33,15 @@ from pydantic import BaseModel, ConfigDict
 from tqdm import tqdm
 
 from edh_data.codebook.dilemmas import DilemmaSpaceFile
+from edh_data.moralmachine.coding import COL, MAX_TEXT, Rows, code_rows, fixed_width
 from edh_data.moralmachine.dilemmas import Dilemmas, dilemma_id, write_table
 from edh_data.moralmachine.pairing import (
     CLASSES,
-    COL,
-    MAX_TEXT,
     PENDING_LIMIT,
     Pairer,
-    Rows,
     Tally,
     bad_rows,
     check_pairs,
-    code_rows,
-    fixed_width,
 )
 from edh_data.moralmachine.source import Malformed, stream_blocks
 from edh_io import InputError, atomic_folder

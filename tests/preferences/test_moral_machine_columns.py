@@ -16,8 +16,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from edh_data.moralmachine.coding import MAX_TEXT, fixed_width
 from edh_data.moralmachine.dilemmas import KeyIndex
-from edh_data.moralmachine.pairing import MAX_TEXT, fixed_width
 from edh_data.moralmachine.responses import id_hashes
 from tests.conftest import Run
 
