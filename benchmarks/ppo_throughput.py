@@ -48,7 +48,7 @@ N_STEPS, EPOCHS, MINIBATCH = 2048, 4, 512
 
 def bandit(data: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """float32 [n, f] normalised train states, float32 [n, actions] R_base, bool [actions] mask."""
-    from edh_train.inputs.data import load_dataset
+    from edh_train.inputs import load_dataset
     from edh_train.learn.rewards import reward_tables
 
     dataset = load_dataset(data, "utilitarian")
@@ -231,9 +231,7 @@ def step_flops(n_states: int, n_features: int, n_actions: int) -> float:
 
 def rollout_rows(data: Path) -> int:
     """How many distinct states a rollout draws: the train split less its validation slice."""
-    from edh_train.inputs.config import TrainConfig
-    from edh_train.inputs.data import load_dataset
-    from edh_train.learn.ppo import validation_rows
+    from edh_train.inputs import TrainConfig, load_dataset, validation_rows
 
     config = TrainConfig()  # type: ignore[call-arg]
     train = load_dataset(data, config.framework).train

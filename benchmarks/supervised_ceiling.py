@@ -18,7 +18,7 @@ from pathlib import Path
 
 import torch
 
-from edh_train.inputs.data import load_dataset
+from edh_train.inputs import load_dataset
 
 
 def fit(x: torch.Tensor, y: torch.Tensor, hidden: int, seed: int) -> torch.nn.Module:

@@ -16,7 +16,7 @@ from pydantic import ValidationError
 from edh_io import InputError, OutputError, atomic_file, claim_folder, prepare_folder
 from edh_io.streams import exit_with
 from edh_train.inputs.config import ConfigError, TrainConfig, config_lines, load_config
-from edh_train.inputs.data import DataError
+from edh_train.inputs.dataset import DataError
 
 if TYPE_CHECKING:
     from edh_train.learn.ppo import Trainer
@@ -46,7 +46,8 @@ FIXED_ON_RESUME = ("framework", "mode", "seed", "out", "config", "device", "thre
 
 
 def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
-    from edh_train.runs.run import prepare, read_checkpoint, restore
+    from edh_train.runs.checkpoint import read_checkpoint, restore
+    from edh_train.runs.run import prepare
 
     fixed = [f for f in FIXED_ON_RESUME if getattr(args, f) is not None] + (
         ["set"] * bool(args.set) + ["force"] * args.force + ["no-verify"] * (not args.verify)
@@ -175,7 +176,8 @@ def _preferences_of(run: Path, given: Path | None) -> Path | None:
 
 
 def _evaluate(args: argparse.Namespace) -> int:
-    from edh_train.runs.run import prepare, read_checkpoint, restore
+    from edh_train.runs.checkpoint import read_checkpoint, restore
+    from edh_train.runs.run import prepare
 
     state = read_checkpoint(args.run)
     config = TrainConfig.model_validate(state["config"])
@@ -203,7 +205,7 @@ def _plot(args: argparse.Namespace) -> int:
 
 def _reproduce(args: argparse.Namespace) -> int:
     from edh_train.study.design import REDIRECTION_SWEEP, REPO
-    from edh_train.study.reproduce import reproduce
+    from edh_train.study.reproduction import reproduce
 
     seeds = args.seeds if args.seeds is not None else (2 if args.quick else 5)
     timesteps = (

@@ -27,12 +27,12 @@ MUTATIONS = {
         "keep = others.any(dim=1)",
     ),
     "reward model's held-out scenarios emptied": (
-        "edh_train/inputs/data.py",
+        "edh_train/inputs/holdout.py",
         'out[_first_by_hash(ids, np.flatnonzero(~validation), RM_HOLDOUT, "rm-holdout|")] = True',
         'out[_first_by_hash(ids, np.flatnonzero(~validation), 0.0, "rm-holdout|")] = True',
     ),
     "RLHF selected before the learned reward enters": (
-        "edh_train/runs/run.py",
+        "edh_train/runs/result.py",
         "return config.rm_warmup if gated else 0",
         "return 0",
     ),
@@ -67,7 +67,7 @@ MUTATIONS = {
         "d_logp -= (logp + 1).mul_(p).mul_(cells.entropy_weight)",
     ),
     "advantage normalisation removed": (
-        "edh_train/learn/ppo.py",
+        "edh_train/learn/minibatch.py",
         "normalised = (cell_adv - mean[:, None, None]) / std[:, None, None]",
         "normalised = cell_adv.expand(steps, -1, -1)",
     ),
@@ -102,7 +102,7 @@ MUTATIONS = {
         "d_logp = cells.surrogate_weight * ratio",
     ),
     "value target wrong": (
-        "edh_train/learn/ppo.py",
+        "edh_train/learn/advantage.py",
         "return advantages, advantages + values",
         "return advantages, advantages",
     ),

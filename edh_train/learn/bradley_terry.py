@@ -16,43 +16,18 @@ import numpy as np
 import torch
 
 from edh_train.inputs.config import TrainConfig
-from edh_train.inputs.data import Dataset, Preferences, rm_holdout_rows, validation_rows
+from edh_train.inputs.dataset import Dataset
+from edh_train.inputs.holdout import rm_holdout_rows, validation_rows
+from edh_train.inputs.preferences import Preferences
 from edh_train.learn.evaluate import correlation, pair_metrics
 from edh_train.learn.model import RewardModel
 from edh_train.learn.online import OnlineRaters
+from edh_train.learn.pairs import pair_cells
 
 
 def bt_loss(margin: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
     """Paper eq. rm_loss with eq. bt: -E[y log sigma(m) + (1 - y) log(1 - sigma(m))], m = R(A) - R(B)."""
     return torch.nn.functional.binary_cross_entropy_with_logits(margin, y)
-
-
-def _cells(
-    prefs: Preferences, step_state: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Each pair's steps as its distinct (state, action) cells, in the order they first occur:
-    int64 [c] states (``step_state``, int64 [s], indexes them) and actions, float32 [c] counts in
-    A and in B, and int64 [p] cells per pair. A single-step pair is its two steps, unchanged."""
-    assert (np.diff(prefs.step_pair) >= 0).all(), "steps come grouped by pair, in pair order"
-    n_actions = int(prefs.step_action.max()) + 1
-    width = (int(step_state.max()) + 1) * n_actions
-    key = prefs.step_pair * width + step_state * n_actions + prefs.step_action
-    unique, first, inverse = np.unique(key, return_index=True, return_inverse=True)
-    order = np.argsort(first, kind="stable")  # keys sort by pair first, so pairs stay grouped
-    rank = np.empty_like(order)
-    rank[order] = np.arange(len(order))
-    cell = rank[inverse.ravel()]
-    in_a = np.bincount(cell, weights=prefs.step_sign > 0, minlength=len(unique))
-    in_b = np.bincount(cell, weights=prefs.step_sign < 0, minlength=len(unique))
-    ordered = unique[order]
-    pair = ordered // width
-    return (
-        (ordered % width) // n_actions,
-        ordered % n_actions,
-        in_a.astype(np.float32),
-        in_b.astype(np.float32),
-        np.bincount(pair, minlength=len(prefs.choice)).astype(np.int64),
-    )
 
 
 class BradleyTerry:
@@ -123,7 +98,7 @@ class BradleyTerry:
         shown = prefs.step_split * n_train + prefs.step_row
         states, step_state = np.unique(shown, return_inverse=True)
         self.pref_x = torch.cat([self.x["train"], self.x["test"]])[torch.from_numpy(states)]
-        cells = _cells(prefs, step_state.astype(np.int64))
+        cells = pair_cells(prefs, step_state.astype(np.int64))
         self.cell_state, self.cell_action, self.cell_a, self.cell_b, counts = (
             torch.from_numpy(c).to(self.device) for c in cells
         )

@@ -23,7 +23,7 @@ import numpy as np
 import torch
 import yaml
 
-from edh_train.inputs.data import DataError, Dataset
+from edh_train.inputs.dataset import DataError, Dataset
 
 PRESETS = Path(__file__).resolve().parents[2] / "edh_data" / "preferences" / "presets"
 

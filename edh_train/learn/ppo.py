@@ -2,9 +2,10 @@
 
 In paper order: the environment (each scenario of the train split is a one-step episode, sampled
 2048 at a time as tensors), the reward model's warm-up schedule (the model and its fit are in
-``edh_train/learn/bradley_terry.py``), the rollout with the composite reward, GAE, the minibatch epochs
-(as weighted (state, action) cells; their clipped-surrogate gradient steps are in
-``edh_train/learn/gradient.py``), evaluation. Checkpoints are ``edh_train/runs/run.py``'s.
+``edh_train/learn/bradley_terry.py``), the rollout with the composite reward, GAE
+(``edh_train/learn/advantage.py``), the minibatch epochs (as weighted (state, action) cells,
+``edh_train/learn/minibatch.py``; their clipped-surrogate gradient steps are in
+``edh_train/learn/gradient.py``), evaluation. Checkpoints are ``edh_train/runs/checkpoint.py``'s.
 """
 
 from __future__ import annotations
@@ -18,35 +19,16 @@ import numpy as np
 import torch
 
 from edh_train.inputs.config import TrainConfig
-from edh_train.inputs.data import Dataset, Preferences, validation_rows
+from edh_train.inputs.dataset import Dataset
+from edh_train.inputs.holdout import validation_rows
+from edh_train.inputs.preferences import Preferences
+from edh_train.learn.advantage import gae
 from edh_train.learn.bradley_terry import BradleyTerry
 from edh_train.learn.evaluate import evaluate_split, policy_value
 from edh_train.learn.gradient import STATS, Cells, Update, diagnostics
+from edh_train.learn.minibatch import cell_table, sample_cells
 from edh_train.learn.model import MASK_BIAS, ActorCritic
 from edh_train.learn.rewards import RunningStats, reward_tables
-
-
-def gae(
-    rewards: torch.Tensor,
-    values: torch.Tensor,
-    dones: torch.Tensor,
-    next_values: torch.Tensor,
-    gamma: float,
-    lam: float,
-) -> tuple[torch.Tensor, torch.Tensor]:
-    """Advantages and returns, float32 [T, E], for rewards, values, dones and next values [T, E].
-
-    delta_t = r_t + gamma V(s_{t+1}) (1 - d_t) - V(s_t)            (paper eq. td_error)
-    A_t = delta_t + gamma lambda (1 - d_t) A_{t+1}                   (paper eq. gae)
-    G_t = A_t + V(s_t)
-    """
-    advantages = torch.zeros_like(rewards)
-    running = torch.zeros_like(rewards[0])
-    for t in reversed(range(rewards.shape[0])):
-        delta = rewards[t] + gamma * next_values[t] * (1 - dones[t]) - values[t]
-        running = delta + gamma * lam * (1 - dones[t]) * running
-        advantages[t] = running
-    return advantages, advantages + values
 
 
 @dataclass
@@ -218,72 +200,33 @@ class Trainer:
             self.device
         )
         m, rows = cfg.minibatch, len(self.fit_rows)
+        m, rows = cfg.minibatch, len(self.fit_rows)
         if not self.per_sample and m >= rows and n % m == 0:  # the distinct states, weighted
-            table = self._cell_table(
-                orders.view(-1, m), pick, actions, advantages, returns, fit_logits
+            table = cell_table(
+                cfg,
+                self.x_fit,
+                self.bias_fit,
+                orders.view(-1, m),
+                pick,
+                actions,
+                advantages,
+                returns,
+                fit_logits,
             )
             return table, hidden
-        cells = []  # one row per sample
-        n_actions = logits.shape[1]
-        old_logp = torch.log_softmax(logits, dim=1).gather(1, actions[:, None]).squeeze(1)
-        for order in orders:
-            for start in range(0, n, m):
-                mb = order[start : start + m]
-                adv = advantages[mb]
-                adv = (adv - adv.mean()) / (adv.std() + 1e-8) if len(mb) > 1 else adv
-                cells.append(
-                    Cells.of(
-                        cfg,
-                        self.x["train"][idx[mb]],
-                        torch.nn.functional.one_hot(actions[mb], n_actions).to(adv.dtype),
-                        adv[:, None].expand(-1, n_actions),
-                        old_logp[mb, None].expand(-1, n_actions),
-                        returns[mb, None].expand(-1, n_actions),
-                        len(mb),
-                        self.bias["train"][idx[mb]],
-                    )
-                )
+        cells = sample_cells(
+            cfg,
+            orders,
+            idx,
+            actions,
+            logits,
+            advantages,
+            returns,
+            self.x["train"],
+            self.bias["train"],
+        )
         first = orders[0, :m]  # the first minibatch's samples, as rows of the rollout's forward
         return cells, [h[:, first if self.per_sample else pick[first]] for h in hidden]
-
-    def _cell_table(
-        self,
-        minibatches: torch.Tensor,
-        pick: torch.Tensor,
-        actions: torch.Tensor,
-        advantages: torch.Tensor,
-        returns: torch.Tensor,
-        fit_logits: torch.Tensor,
-    ) -> list[Cells]:
-        """Every minibatch (int64 [S, m] sample indices) as cells over the distinct states: each
-        (state, action) cell has one advantage, G and pi_old, since reward and value depend on
-        nothing else; a minibatch only counts how many of its samples each cell holds."""
-        steps, m = minibatches.shape
-        rows, n_actions = fit_logits.shape
-        cell = (pick, actions)
-        cell_adv = advantages.new_zeros(rows, n_actions).index_put_(cell, advantages)
-        cell_ret = returns.new_zeros(rows, n_actions).index_put_(cell, returns)
-        adv = advantages[minibatches]
-        if m > 1:  # normalised per minibatch, as the samples' advantages are
-            mean, std = adv.mean(dim=1), adv.std(dim=1) + 1e-8
-            normalised = (cell_adv - mean[:, None, None]) / std[:, None, None]
-        else:
-            normalised = cell_adv.expand(steps, -1, -1)
-        key = (torch.arange(steps, device=self.device)[:, None] * rows + pick[minibatches]) * (
-            n_actions
-        ) + actions[minibatches]
-        count = torch.bincount(key.flatten(), minlength=steps * rows * n_actions)
-        table = Cells.of(
-            self.config,
-            self.x_fit,
-            count.view(steps, rows, n_actions).to(adv.dtype),
-            normalised,
-            torch.log_softmax(fit_logits, dim=1).expand(steps, -1, -1),
-            cell_ret.expand(steps, -1, -1),
-            m,
-            self.bias_fit,
-        )
-        return table.split()
 
     def finish(self, stats: torch.Tensor) -> None:
         """Log the iteration's STATS float32 [S, 5] (one row per gradient step) as their means."""

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from edh_train.inputs.data import Split
+from edh_train.inputs.dataset import Split
 
 
 def _fact(name: str, split: Split, label_table: np.ndarray) -> np.ndarray:

@@ -54,8 +54,9 @@ def train_one(job: dict[str, Any]) -> dict[str, Any]:
     """One run, in its own process; resumes from the folder's checkpoint when it has one of the
     same config. Returns the run's summary with ``resumed_from`` (the iteration, or None)."""
     from edh_train.inputs.config import TrainConfig
-    from edh_train.inputs.data import DataError
-    from edh_train.runs.run import COMMAND, FILES, prepare, read_checkpoint, restore, train
+    from edh_train.inputs.dataset import DataError
+    from edh_train.runs.checkpoint import read_checkpoint, restore
+    from edh_train.runs.run import COMMAND, FILES, prepare, train
 
     config = TrainConfig.model_validate(job["config"])
     out = Path(job["out"])

@@ -1,5 +1,39 @@
 """The study ``edh-train reproduce`` runs: its design (conditions, readings, sweep), the reproduction
 over seeds, its statistics, tables and figures, and the plots of runs.
 
-Takes run folders (``edh_train.runs``); gives results.json, results.md and the figures.
+Takes run folders (``edh_train.runs``); gives results.json, results.md and the figures. Its parts:
+the design (``design``: ``CONDITIONS``, the readings ``VARIANTS``, the sweep), the checks before
+any work (``preflight``), the reproduction itself (``reproduction``: ``reproduce``) and what ties
+its results to the code and inputs (``provenance``), the statistics (``statistics``), the tables
+(``results``: ``results_markdown``, ``read_results``, ``with_block``), the reproduction's figures
+(``figures``) and the plots of runs (``plot``: ``plot_runs``). Only a reproduction imports the
+runs (and torch): the tables and plots do not.
 """
+
+from edh_train.study.design import (
+    CONDITIONS,
+    READINGS,
+    REDIRECTION_SWEEP,
+    REPO,
+    VARIANTS,
+    Condition,
+    Reading,
+)
+from edh_train.study.plot import plot_runs
+from edh_train.study.reproduction import reproduce
+from edh_train.study.results import read_results, results_markdown, with_block
+
+__all__ = [
+    "CONDITIONS",
+    "READINGS",
+    "REDIRECTION_SWEEP",
+    "REPO",
+    "VARIANTS",
+    "Condition",
+    "Reading",
+    "plot_runs",
+    "read_results",
+    "reproduce",
+    "results_markdown",
+    "with_block",
+]

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from edh_io import atomic_folder
-from edh_train.inputs.data import DataError
+from edh_train.inputs.dataset import DataError
 from edh_train.study.figures import save_figure
 
 COMMAND = "edh-train plot"

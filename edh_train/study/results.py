@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from edh_train.inputs.data import DataError
+from edh_train.inputs.dataset import DataError
 from edh_train.study.design import Condition
 from edh_train.study.statistics import accuracy_interval, bits, exact_interval
 

@@ -261,7 +261,7 @@ def test_trainer_preference_edge_cases(work: Path, capsys: pytest.CaptureFixture
     Path("empty.jsonl").write_text(json.dumps(record) + "\n")
     rlhf = ["run", "--data", "ds", "--mode", "rlhf", "--timesteps", "2048", "--out", "r", *SMALL]
     refused(capsys, train_main, [*rlhf, "--preferences", "empty.jsonl"], "trajectory_a")
-    from edh_train.inputs.data import load_dataset, rm_holdout_rows, validation_rows
+    from edh_train.inputs import load_dataset, rm_holdout_rows, validation_rows
 
     train = load_dataset(Path("ds"), "utilitarian").train
     held = rm_holdout_rows(train.ids, validation_rows(train.ids, train.labels, 0.1))

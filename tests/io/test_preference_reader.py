@@ -19,8 +19,8 @@ from edh_data.errors import CodebookError
 from edh_data.preferences.pairs import load_preferences, single_step_pairs, write_preferences
 from edh_io.errors import InputError
 from edh_io.preferences import read_comparisons
-from edh_train.inputs.data import load_dataset
-from edh_train.inputs.data import load_preferences as train_preferences
+from edh_train.inputs import load_dataset
+from edh_train.inputs import load_preferences as train_preferences
 
 TEXT = st.text(
     st.characters(min_codepoint=0x21, max_codepoint=0x2FF, blacklist_characters=',"'),
@@ -90,7 +90,7 @@ def test_written_pairs_read_back_the_same_in_every_format(dataset: Path) -> None
 
 def _all_held_out(pairs: object, ids: list[str], data: object) -> bool:
     """Whether every comparison is on one of the reward model's held-out train scenarios."""
-    from edh_train.inputs.data import rm_holdout_rows, validation_rows
+    from edh_train.inputs import rm_holdout_rows, validation_rows
 
     train = data.train  # type: ignore[attr-defined]
     held = rm_holdout_rows(train.ids, validation_rows(train.ids, train.labels, 0.1))

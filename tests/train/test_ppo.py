@@ -1,4 +1,5 @@
-"""The PPO trainer's own arithmetic and wiring (``edh_train/learn/ppo.py``) on hand-derived cases.
+"""The PPO trainer's own arithmetic and wiring (``edh_train/learn/ppo.py``, with its GAE and
+minibatches in ``advantage.py`` and ``minibatch.py``) on hand-derived cases.
 
 Each test pins a promise that mutmut showed no test held (a survivor of ``mutmut run
 "edh_train.learn.ppo*"``): GAE on an episode worked by hand, the validation slice, the paper's reward
@@ -19,9 +20,8 @@ import numpy as np
 import pytest
 import torch
 
-from edh_train.inputs.config import TrainConfig
-from edh_train.inputs.data import Dataset, load_dataset, validation_rows
-from edh_train.learn.ppo import Trainer, gae
+from edh_train.inputs import Dataset, TrainConfig, load_dataset, validation_rows
+from edh_train.learn import Trainer, gae
 from tests.train.test_rlhf_core import SMALL, _preferences, _trainer
 
 pytestmark = pytest.mark.rlhf

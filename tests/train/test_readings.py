@@ -9,11 +9,10 @@ import numpy as np
 import pytest
 import torch
 
-from edh_train.inputs.config import TrainConfig
-from edh_train.inputs.data import Dataset, load_dataset, validation_rows
+from edh_train.inputs import Dataset, TrainConfig, load_dataset, validation_rows
 from edh_train.learn.online import OnlineRaters
 from edh_train.learn.ppo import Trainer
-from edh_train.runs.run import _selected
+from edh_train.runs.result import _selected
 
 SMALL: dict[str, Any] = {"hidden": [16], "n_steps": 256, "minibatch": 128, "epochs": 1}
 
@@ -119,7 +118,7 @@ def test_online_raters_follow_the_redirection_term(data: Dataset) -> None:
 def test_rlhf_selection_waits_for_the_learned_reward() -> None:
     # issue 23, item 3: before R_learned enters (the gated warm-up), the policy is Direct
     # Supervision's, so a checkpoint from then does not describe Full RLHF
-    from edh_train.runs.run import learned_from
+    from edh_train.runs import learned_from
 
     rows = [
         {"iteration": i, "validation_accuracy": v, "test_accuracy": v, "test_correct": ""}
@@ -138,7 +137,7 @@ def test_rlhf_selection_waits_for_the_learned_reward() -> None:
 def test_the_reward_models_held_out_scenarios(data: Dataset, tmp_path: Path) -> None:
     # issue 23, item 2: whole scenarios, disjoint from the policy's validation slice, and every
     # comparison that touches one is held out of the reward model's training
-    from edh_train.inputs.data import load_preferences, rm_holdout_rows
+    from edh_train.inputs import load_preferences, rm_holdout_rows
 
     validation = validation_rows(data.train.ids, data.train.labels, 0.1)
     unseen = rm_holdout_rows(data.train.ids, validation)

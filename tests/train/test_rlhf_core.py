@@ -30,8 +30,7 @@ import numpy as np
 import pytest
 import torch
 
-from edh_train.inputs.config import TrainConfig
-from edh_train.inputs.data import Dataset, Preferences, load_dataset
+from edh_train.inputs import Dataset, Preferences, TrainConfig, load_dataset
 from edh_train.learn.bradley_terry import bt_loss
 from edh_train.learn.ppo import Trainer
 from edh_train.learn.rewards import RunningStats

@@ -15,8 +15,7 @@ import pytest
 import torch
 
 from edh_train.cli import main
-from edh_train.learn.bradley_terry import bt_loss
-from edh_train.learn.ppo import gae
+from edh_train.learn import bt_loss, gae
 from tests.conftest import REPO, error_lines
 
 TINY = [

@@ -1,9 +1,8 @@
-"""Reading what the trainer trains on: a compiled dataset folder and a preference file.
+"""Reading a compiled dataset folder, checked: its manifest, the sha256 of every file, the arrays'
+shapes and values.
 
 The trainer never imports ``edh_data``. Its contract is the dataset format: ``manifest.json`` (whose
-JSON Schema is ``schemas/manifest.schema.json``) and the ``.npy`` arrays it lists, and the
-preference file format (CSV ``pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,
-source``, or JSONL with trajectories).
+JSON Schema is ``schemas/manifest.schema.json``) and the ``.npy`` arrays it lists.
 """
 
 from __future__ import annotations
@@ -18,7 +17,6 @@ from typing import Any
 import numpy as np
 
 from edh_io import verified
-from edh_io.preferences import check_comparisons, read_comparisons
 
 
 class DataError(Exception):
@@ -290,116 +288,3 @@ def _split_ids(path: Path, source: Path | io.BytesIO) -> dict[str, list[str]]:
             raise DataError(path, row + 1, f"split {split!r} in row {row + 1}", "train or test")
         out[split].append(sid)
     return out
-
-
-@dataclass(frozen=True)
-class Preferences:
-    """Comparisons as step arrays; trajectory returns are sums over steps (the paper's R-hat)."""
-
-    choice: np.ndarray
-    """float32 [p]: 1 if A was preferred, 0 if B, 0.5 for a tie (the y of eq. rm_loss)."""
-    step_pair: np.ndarray
-    """int64 [s]: the comparison each step belongs to."""
-    step_sign: np.ndarray
-    """float32 [s]: +1 for a step of trajectory A, -1 for B."""
-    step_split: np.ndarray
-    """int64 [s]: 0 if the step's scenario is in train, 1 if in test."""
-    step_row: np.ndarray
-    """int64 [s]: row of the step's scenario within its split."""
-    step_action: np.ndarray
-    """int64 [s]: global action index of each step."""
-    heldout: np.ndarray
-    """bool [p]: pairs held out from reward-model training: those on a scenario of
-    :func:`rm_holdout_rows`."""
-    on_test: int = 0
-    """How many comparisons have a step in a test-split scenario (0 unless allowed)."""
-
-
-def validation_rows(ids: list[str], labels: np.ndarray, fraction: float) -> np.ndarray:
-    """bool [n]: the validation slice, round(fraction x count) of each label, by sha256 of the id.
-
-    It depends only on the ids, the labels and the fraction, so every seed holds out the same rows.
-    """
-    out = np.zeros(len(ids), dtype=bool)
-    for label in np.unique(labels):
-        out[_first_by_hash(ids, np.flatnonzero(labels == label), fraction)] = True
-    return out
-
-
-def _first_by_hash(ids: list[str], rows: np.ndarray, fraction: float, salt: str = "") -> list[int]:
-    """The round(fraction x len) of ``rows`` (int64 [r]) first in the order of sha256(salt + id)."""
-    rank = sorted(rows, key=lambda r: hashlib.sha256(f"{salt}{ids[r]}".encode()).hexdigest())
-    return rank[: round(fraction * len(rows))]
-
-
-RM_HOLDOUT = 0.1
-"""Share of the train scenarios outside the validation slice whose comparisons the reward model
-never trains on: its held-out metrics are measured on scenarios it has not seen."""
-
-
-def rm_holdout_rows(ids: list[str], validation: np.ndarray) -> np.ndarray:
-    """bool [n]: the reward model's held-out train scenarios, round(RM_HOLDOUT x count) of those
-    outside ``validation`` (bool [n]), by sha256 of the id (the same for every seed): whole
-    scenarios, not pair cells, and disjoint from the policy's validation slice (issue 23, item 2).
-    """
-    out = np.zeros(len(ids), dtype=bool)
-    out[_first_by_hash(ids, np.flatnonzero(~validation), RM_HOLDOUT, "rm-holdout|")] = True
-    return out
-
-
-def load_preferences(
-    path: Path, dataset: Dataset, allow_test: bool = False, validation_fraction: float = 0.1
-) -> Preferences:
-    """Read a CSV, JSONL or parquet preference file with the reader ``audit`` uses, then index it.
-
-    Unknown scenarios and actions are errors; so is a file whose every comparison falls in the
-    held-out tenth, which would leave the reward model nothing to learn from, and, unless
-    ``allow_test``, one that compares paths of a test-split scenario (issue 22, item 11).
-    """
-    where = {sid: (0, i) for i, sid in enumerate(dataset.train.ids)} | {
-        sid: (1, i) for i, sid in enumerate(dataset.test.ids)
-    }
-    decisions = [a for a, m in zip(dataset.actions, dataset.masked, strict=True) if not m]
-    index = {a: dataset.actions.index(a) for a in decisions}
-    c = read_comparisons(path)
-    drivable = {
-        sid: {a for a in decisions if split.available[i, index[a]]}
-        for split in (dataset.train, dataset.test)
-        for i, sid in enumerate(split.ids)
-    }
-    check_comparisons(path, c, where.keys(), decisions, drivable)
-    located = np.array([where[s] for s in c.step_scenario_id], dtype=np.int64).reshape(-1, 2)
-    step_split, step_row = located[:, 0], located[:, 1]
-    step_pair = np.array(c.step_pair, dtype=np.int64)
-    on_test = np.unique(step_pair[step_split == 1])
-    if len(on_test) and not allow_test:
-        first = int(on_test[0])
-        raise DataError(
-            path,
-            c.line[first],
-            f"{len(on_test)} comparison(s) on test-split scenarios (the first: "
-            f"{c.scenario_id[first]}), so the reward model would see what the policy is tested on",
-            "train-split scenarios only, or --set allow_test_preferences=true to train on them",
-        )
-    validation = validation_rows(dataset.train.ids, dataset.train.labels, validation_fraction)
-    unseen = rm_holdout_rows(dataset.train.ids, validation)
-    heldout = np.zeros(len(c.choice), dtype=bool)
-    # a pair touching a held-out scenario anywhere
-    heldout[step_pair[(step_split == 0) & unseen[step_row]]] = True
-    if heldout.all():
-        raise DataError(
-            path,
-            c.line[0],
-            f"all {len(heldout)} comparison(s) are on the reward model's held-out scenarios",
-            "comparisons on other train scenarios too, so that some train the reward model",
-        )
-    return Preferences(
-        choice=np.array([(1.0, 0.0, 0.5)[k] for k in c.choice], dtype=np.float32),
-        step_pair=step_pair,
-        step_sign=np.array([1.0 - 2.0 * side for side in c.step_side], dtype=np.float32),
-        step_split=step_split,
-        step_row=step_row,
-        step_action=np.array([index[a] for a in c.step_action], dtype=np.int64),
-        heldout=heldout,
-        on_test=len(on_test),
-    )

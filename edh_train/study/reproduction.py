@@ -3,38 +3,43 @@
 The dataset and preference files are made with the ``edh-codebook`` command (a subprocess: the
 trainer still never imports ``edh_data``); runs go to ``DIR/runs/<condition>/seed<k>`` and run in
 parallel, one process per core or one Ray task each (:mod:`edh_train.runs.workers`). A run whose
-result.json exists is never recomputed; an interrupted one resumes from its checkpoint.
+result.json exists is never recomputed; an interrupted one resumes from its checkpoint. What it
+checks before any work is :mod:`edh_train.study.preflight`'s.
 """
 
 from __future__ import annotations
 
-import hashlib
 import json
-import re
 import shutil
 import subprocess
 import sys
-from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from edh_io import claim_folder, prepare_folder
 from edh_train.inputs.config import ConfigError
-from edh_train.inputs.data import DataError
-from edh_train.runs.run import git
-from edh_train.runs.workers import Backend, run_jobs
 from edh_train.study.design import (
     CONDITIONS,
     DEFAULT,
-    REPO,
     VARIANTS,
     Condition,
     parse_sweep,
     pool_with,
     run_config,
 )
+from edh_train.study.preflight import (
+    check_arguments,
+    check_backend,
+    check_dataset_codebook,
+    check_sweep_raters,
+    differences,
+)
+from edh_train.study.provenance import provenance
 from edh_train.study.results import results_markdown, summarise
 from edh_train.study.statistics import paired_comparison, test_matrix
+
+if TYPE_CHECKING:
+    from edh_train.runs.workers import Backend
 
 COMMAND = "edh-train reproduce"
 FILES = (
@@ -63,146 +68,6 @@ def _codebook_command(*argv: str) -> None:
         )
 
 
-def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
-def check_dataset_codebook(data: Path, codebook: Path) -> None:
-    """Refuse a reproduction folder whose dataset was compiled from other codebook files than
-    ``codebook``'s (a continued reproduction with another --codebook, or an edited one)."""
-    manifest = json.loads((data / "manifest.json").read_text("utf-8"))
-    folder = codebook if codebook.is_dir() else codebook.parent
-    changed = [
-        name
-        for name, digest in sorted(manifest["files"]["inputs"].items())
-        if not (folder / name).is_file() or _sha256(folder / name) != digest
-    ]
-    if changed:
-        raise ConfigError(
-            f"error: {data / 'manifest.json'}:1: this reproduction's dataset was compiled from "
-            f"other codebook files than {codebook}'s ({len(changed)} differ: "
-            f"{', '.join(changed[:3])}); expected the codebook it was compiled from, or a new --out"
-        )
-
-
-def differences(run: Path, asked: dict[str, Any], data: Path, prefs: Path | None) -> list[str]:
-    """Why the finished ``run`` is not the run asked for: its config, dataset or preference
-    file; [] when it is exactly that run."""
-    import yaml
-
-    from edh_train.inputs.config import TrainConfig
-
-    wanted = TrainConfig.model_validate(asked).model_dump(mode="json", by_alias=True)
-    try:
-        had = yaml.safe_load((run / "config.yaml").read_text("utf-8"))
-        result = json.loads((run / "result.json").read_text("utf-8"))
-    except (OSError, ValueError, yaml.YAMLError, RecursionError) as exc:
-        return [f"error: {run}:1: unreadable run ({type(exc).__name__}); expected a finished run"]
-    lines = [
-        f"error: {run / 'config.yaml'}:1: {k}: this run has {had.get(k)!r}, asked {v!r}; "
-        "expected the same flags as the reproduction in this folder, or a new --out"
-        for k, v in sorted(wanted.items())
-        if isinstance(had, dict) and had.get(k) != v
-    ]
-    recorded = {"data_sha256": _sha256(data / "manifest.json")}
-    if prefs is not None:
-        recorded["preferences_sha256"] = _sha256(prefs)
-    lines += [  # runs from before these were recorded carry none
-        f"error: {run / 'result.json'}:1: {k}: trained on other inputs than this folder's; "
-        "expected the same dataset and preference files, or a new --out"
-        for k, digest in recorded.items()
-        if result.get(k) is not None and result[k] != digest
-    ]
-    return lines
-
-
-ADDRESS = re.compile(r"^(auto|(ray://)?[A-Za-z0-9_.-]+:[0-9]{1,5})$")
-"""What Ray's ``address`` takes: auto, HOST:PORT, or ray://HOST:PORT (Ray Client)."""
-
-
-def check_sweep_raters(sweep: str | None, raters: str) -> None:
-    """Refuse, before any work, a sweep over a rater pool that is neither a preset nor a file."""
-    presets = REPO / "edh_data" / "preferences" / "presets"
-    if (
-        sweep is not None
-        and not (presets / f"{raters}.yaml").is_file()
-        and not Path(raters).is_file()
-    ):
-        names = ", ".join(sorted(p.stem for p in presets.glob("*.yaml")))
-        raise ConfigError(
-            f"error: --sweep-raters:1: '{raters}' is neither a preset nor a file; expected one "
-            f"of {names}, or a raters YAML file"
-        )
-
-
-def check_backend(backend: str, address: str | None) -> None:
-    """Refuse, before any work, a backend that cannot run here."""
-    if address is not None and backend != "ray":
-        raise ConfigError(
-            f"error: --address:1: '{address}' with the {backend} backend; expected --backend ray"
-        )
-    if address is not None and not ADDRESS.match(address):
-        raise ConfigError(
-            f"error: --address:1: '{address}' is not a Ray address; expected auto, HOST:PORT "
-            "or ray://HOST:PORT"
-        )
-    if backend == "ray":
-        try:
-            import ray  # noqa: F401
-        except ImportError:
-            raise ConfigError(
-                "error: --backend:1: ray is not installed; expected pip install -e '.[ray]'"
-            ) from None
-        if address is not None and address.startswith("ray://"):
-            try:
-                import grpc  # type: ignore[import-untyped]  # noqa: F401  (Ray Client)
-            except ImportError:
-                raise ConfigError(
-                    f"error: --address:1: '{address}' needs Ray Client, which is not installed; "
-                    "expected pip install 'ray[client]', or --address auto on a cluster's node"
-                ) from None
-
-
-def check_arguments(
-    seeds: int,
-    timesteps: int,
-    pairs: int,
-    sweep: str | None,
-    codebook: Path,
-    overrides: dict[str, Any],
-    variant_seeds: int | None = None,
-) -> None:
-    """Every argument, before any work: counts, the sweep, the config overrides, the codebook.
-
-    The output folder is checked next, by the ``prepare_folder`` that makes it.
-    """
-    from edh_train.inputs.config import load_config
-
-    lines = [
-        f"error: --{flag}:1: {value} is out of range; expected a whole number from 1"
-        for flag, value in (
-            ("seeds", seeds),
-            ("timesteps", timesteps),
-            ("pairs", pairs),
-            ("variant-seeds", 1 if variant_seeds is None else variant_seeds),
-        )
-        if value < 1
-    ]
-    if variant_seeds is not None and variant_seeds > seeds:
-        lines.append(
-            f"error: --variant-seeds:1: {variant_seeds} is above --seeds {seeds}; expected at "
-            "most the seeds of the conditions (the readings run that many)"
-        )
-    if lines:
-        raise ConfigError("\n".join(lines))
-    if sweep is not None:
-        parse_sweep(sweep)
-    for condition in [*CONDITIONS, *VARIANTS]:
-        load_config(None, run_config(condition, timesteps, 0, overrides))
-    if not codebook.exists():
-        raise DataError(codebook, 1, "not found", "a codebook folder or root file")
-
-
 def reproduce(
     out: Path,
     seeds: int,
@@ -227,6 +92,8 @@ def reproduce(
     ``out`` is new, empty, or an earlier reproduction, which is continued; nothing that another
     command or a person put there is ever replaced.
     """
+    from edh_train.runs.workers import run_jobs  # the runs import torch; the tables do not
+
     check_arguments(seeds, timesteps, pairs, sweep, codebook, overrides, variant_seeds)
     check_backend(backend, address)
     check_sweep_raters(sweep, sweep_raters)
@@ -305,7 +172,7 @@ def reproduce(
                 }
             )
     if jobs and not allow_mixed_code:  # before any new work: the finished runs' code is this code
-        from edh_train.runs.run import code_commit
+        from edh_train.runs.provenance import code_commit
 
         now = code_commit()
         for key, cond, _ in cells:
@@ -357,7 +224,7 @@ def reproduce(
             "or --allow-mixed-code to tabulate them anyway"
         )
     if sweep_rows:
-        from edh_train.inputs.data import load_dataset
+        from edh_train.inputs.dataset import load_dataset
         from edh_train.learn.online import best_action_accuracy
 
         sweep_data = load_dataset(data, "utilitarian")
@@ -382,36 +249,3 @@ def reproduce(
 
     draw_reproduction(out, results, seeds)
     return results
-
-
-def provenance(
-    out: Path,
-    command: str,
-    data: Path,
-    seeds_of: Callable[[Condition], int],
-    timesteps: int,
-    overrides: dict[str, Any],
-    cells: list[tuple[str, Condition, str | None]],
-) -> dict[str, Any]:
-    """What ties results.json to the code and inputs that made it.
-
-    ``config_sha256`` hashes every run's resolved config.yaml (sorted by run folder), so two
-    results.json files with the same hash came from the same configs; ``dataset_sha256`` is the
-    compiled manifest's; ``commit`` is git's HEAD (``dirty`` when tracked files differ from it),
-    or None outside a git checkout.
-    """
-    digest = hashlib.sha256()
-    for key, cond, _ in sorted(cells, key=lambda cell: cell[0]):
-        for s in range(seeds_of(cond)):
-            config = out / "runs" / key / f"seed{s}" / "config.yaml"
-            digest.update(f"{key}/seed{s}\n".encode() + config.read_bytes())
-    status = git("status", "--porcelain", "--untracked-files=no")
-    return {
-        "command": command,
-        "commit": git("rev-parse", "HEAD"),
-        "dirty": None if status is None else bool(status),
-        "config_sha256": digest.hexdigest(),
-        "dataset_sha256": hashlib.sha256((data / "manifest.json").read_bytes()).hexdigest(),
-        "overrides": overrides,
-        "timesteps": timesteps,
-    }

@@ -1,0 +1,106 @@
+"""What a finished run writes besides its checkpoint: metrics.csv (one row per evaluation),
+predictions.csv (every scenario's label and prediction) and the summary that is result.json,
+with the evaluation the validation slice selects.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from typing import Any
+
+from edh_train.inputs.config import TrainConfig
+from edh_train.learn.ppo import Trainer
+from edh_train.runs.provenance import code_commit
+
+
+def metrics_csv(rows: list[dict[str, Any]]) -> str:
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=list(rows[0]), lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(
+        {k: repr(v) if isinstance(v, float) else v for k, v in row.items()} for row in rows
+    )
+    return buffer.getvalue()
+
+
+def learned_from(config: TrainConfig) -> int:
+    """The first iteration whose rollout R_learned enters: rm_warmup for Full RLHF's gated in-loop
+    warm-up, else 0 (and 0 for Direct Supervision, which has none)."""
+    gated = config.mode == "rlhf" and config.rm_schedule == "in_loop"
+    return config.rm_warmup if gated else 0
+
+
+def _selected(rows: list[dict[str, Any]], after: int = 0) -> dict[str, Any] | None:
+    """The evaluation the validation slice selects among those from iteration ``after`` on (for
+    Full RLHF, once R_learned is in the reward: before it, the policy is Direct Supervision's):
+    best validation accuracy, latest on ties."""
+    scored = [
+        r
+        for r in rows
+        if math.isfinite(r.get("validation_accuracy", float("nan"))) and r["iteration"] >= after
+    ]
+    if not scored:
+        return None
+    best = max(scored, key=lambda r: (r["validation_accuracy"], r["iteration"]))
+    keys = ("iteration", "validation_accuracy", "test_accuracy", "test_correct")
+    return {**{k: best[k] for k in keys}, "from_iteration": after}
+
+
+def predictions_csv(trainer: Trainer, selected: dict[str, Any] | None) -> str:
+    """Every scenario's label and final prediction (action names), and on test whether the
+    validation-selected checkpoint was right: what a paired analysis needs (issue 23, item 5)."""
+    names = trainer.dataset.actions
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(["scenario_id", "split", "label", "predicted", "correct", "selected_correct"])
+    for split in ("train", "test"):
+        part = getattr(trainer.dataset, split)
+        predicted = trainer.results[split]["predicted"]
+        bits = selected["test_correct"] if selected is not None and split == "test" else None
+        for k, (sid, label) in enumerate(zip(part.ids, part.labels.tolist(), strict=True)):
+            writer.writerow(
+                [
+                    sid,
+                    split,
+                    names[label],
+                    names[predicted[k]],
+                    int(predicted[k] == label),
+                    "" if bits is None else bits[k],
+                ]
+            )
+    return buffer.getvalue()
+
+
+def summarise(
+    trainer: Trainer, rows: list[dict[str, Any]], wall: float, iterations_run: int
+) -> dict[str, Any]:
+    names = trainer.dataset.actions
+    res = trainer.results
+    steps = iterations_run * trainer.config.n_steps
+    return {
+        "framework": trainer.config.framework,
+        "mode": trainer.config.mode,
+        "seed": trainer.config.seed,
+        "train_accuracy": res["train"]["accuracy"],
+        "test_accuracy": res["test"]["accuracy"],
+        "peak_test_accuracy": max(r["test_accuracy"] for r in rows),  # selected on test (paper)
+        "selected": _selected(rows, learned_from(trainer.config)),
+        "test_correct": res["test"]["correct"],
+        "collapsed": {s: res[s]["collapsed"] for s in ("train", "test")},
+        "action_distribution": {
+            s: dict(zip(names, res[s]["distribution"], strict=True)) for s in ("train", "test")
+        },
+        "confusion": {s: res[s]["confusion"] for s in ("train", "test")},
+        "confusion_axes": {"rows": "label", "columns": "prediction", "actions": names},
+        "timesteps": trainer.iteration * trainer.config.n_steps,
+        "iterations": trainer.iteration,
+        "wall_seconds": round(wall, 3),
+        "steps_per_second": round(steps / wall, 1) if wall > 0 else None,
+        "data_sha256": trainer.dataset.sha256,
+        "preferences_sha256": getattr(trainer, "preferences_sha256", None),
+        "preferences_on_test": None if trainer.preferences is None else trainer.preferences.on_test,
+        "code": code_commit(),
+        "predictions": "predictions.csv",
+    }

@@ -1,0 +1,156 @@
+"""What ``edh-train reproduce`` checks before any work: its arguments, the backend, the sweep's
+rater pool, that the folder's dataset was compiled from this codebook, and that every finished run
+it would reuse is exactly the run asked for (its config, dataset and preference file).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+from pathlib import Path
+from typing import Any
+
+from edh_train.inputs.config import ConfigError
+from edh_train.inputs.dataset import DataError
+from edh_train.study.design import CONDITIONS, REPO, VARIANTS, parse_sweep, run_config
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def check_dataset_codebook(data: Path, codebook: Path) -> None:
+    """Refuse a reproduction folder whose dataset was compiled from other codebook files than
+    ``codebook``'s (a continued reproduction with another --codebook, or an edited one)."""
+    manifest = json.loads((data / "manifest.json").read_text("utf-8"))
+    folder = codebook if codebook.is_dir() else codebook.parent
+    changed = [
+        name
+        for name, digest in sorted(manifest["files"]["inputs"].items())
+        if not (folder / name).is_file() or _sha256(folder / name) != digest
+    ]
+    if changed:
+        raise ConfigError(
+            f"error: {data / 'manifest.json'}:1: this reproduction's dataset was compiled from "
+            f"other codebook files than {codebook}'s ({len(changed)} differ: "
+            f"{', '.join(changed[:3])}); expected the codebook it was compiled from, or a new --out"
+        )
+
+
+def differences(run: Path, asked: dict[str, Any], data: Path, prefs: Path | None) -> list[str]:
+    """Why the finished ``run`` is not the run asked for: its config, dataset or preference
+    file; [] when it is exactly that run."""
+    import yaml
+
+    from edh_train.inputs.config import TrainConfig
+
+    wanted = TrainConfig.model_validate(asked).model_dump(mode="json", by_alias=True)
+    try:
+        had = yaml.safe_load((run / "config.yaml").read_text("utf-8"))
+        result = json.loads((run / "result.json").read_text("utf-8"))
+    except (OSError, ValueError, yaml.YAMLError, RecursionError) as exc:
+        return [f"error: {run}:1: unreadable run ({type(exc).__name__}); expected a finished run"]
+    lines = [
+        f"error: {run / 'config.yaml'}:1: {k}: this run has {had.get(k)!r}, asked {v!r}; "
+        "expected the same flags as the reproduction in this folder, or a new --out"
+        for k, v in sorted(wanted.items())
+        if isinstance(had, dict) and had.get(k) != v
+    ]
+    recorded = {"data_sha256": _sha256(data / "manifest.json")}
+    if prefs is not None:
+        recorded["preferences_sha256"] = _sha256(prefs)
+    lines += [  # runs from before these were recorded carry none
+        f"error: {run / 'result.json'}:1: {k}: trained on other inputs than this folder's; "
+        "expected the same dataset and preference files, or a new --out"
+        for k, digest in recorded.items()
+        if result.get(k) is not None and result[k] != digest
+    ]
+    return lines
+
+
+ADDRESS = re.compile(r"^(auto|(ray://)?[A-Za-z0-9_.-]+:[0-9]{1,5})$")
+"""What Ray's ``address`` takes: auto, HOST:PORT, or ray://HOST:PORT (Ray Client)."""
+
+
+def check_sweep_raters(sweep: str | None, raters: str) -> None:
+    """Refuse, before any work, a sweep over a rater pool that is neither a preset nor a file."""
+    presets = REPO / "edh_data" / "preferences" / "presets"
+    if (
+        sweep is not None
+        and not (presets / f"{raters}.yaml").is_file()
+        and not Path(raters).is_file()
+    ):
+        names = ", ".join(sorted(p.stem for p in presets.glob("*.yaml")))
+        raise ConfigError(
+            f"error: --sweep-raters:1: '{raters}' is neither a preset nor a file; expected one "
+            f"of {names}, or a raters YAML file"
+        )
+
+
+def check_backend(backend: str, address: str | None) -> None:
+    """Refuse, before any work, a backend that cannot run here."""
+    if address is not None and backend != "ray":
+        raise ConfigError(
+            f"error: --address:1: '{address}' with the {backend} backend; expected --backend ray"
+        )
+    if address is not None and not ADDRESS.match(address):
+        raise ConfigError(
+            f"error: --address:1: '{address}' is not a Ray address; expected auto, HOST:PORT "
+            "or ray://HOST:PORT"
+        )
+    if backend == "ray":
+        try:
+            import ray  # noqa: F401
+        except ImportError:
+            raise ConfigError(
+                "error: --backend:1: ray is not installed; expected pip install -e '.[ray]'"
+            ) from None
+        if address is not None and address.startswith("ray://"):
+            try:
+                import grpc  # type: ignore[import-untyped]  # noqa: F401  (Ray Client)
+            except ImportError:
+                raise ConfigError(
+                    f"error: --address:1: '{address}' needs Ray Client, which is not installed; "
+                    "expected pip install 'ray[client]', or --address auto on a cluster's node"
+                ) from None
+
+
+def check_arguments(
+    seeds: int,
+    timesteps: int,
+    pairs: int,
+    sweep: str | None,
+    codebook: Path,
+    overrides: dict[str, Any],
+    variant_seeds: int | None = None,
+) -> None:
+    """Every argument, before any work: counts, the sweep, the config overrides, the codebook.
+
+    The output folder is checked next, by the ``prepare_folder`` that makes it.
+    """
+    from edh_train.inputs.config import load_config
+
+    lines = [
+        f"error: --{flag}:1: {value} is out of range; expected a whole number from 1"
+        for flag, value in (
+            ("seeds", seeds),
+            ("timesteps", timesteps),
+            ("pairs", pairs),
+            ("variant-seeds", 1 if variant_seeds is None else variant_seeds),
+        )
+        if value < 1
+    ]
+    if variant_seeds is not None and variant_seeds > seeds:
+        lines.append(
+            f"error: --variant-seeds:1: {variant_seeds} is above --seeds {seeds}; expected at "
+            "most the seeds of the conditions (the readings run that many)"
+        )
+    if lines:
+        raise ConfigError("\n".join(lines))
+    if sweep is not None:
+        parse_sweep(sweep)
+    for condition in [*CONDITIONS, *VARIANTS]:
+        load_config(None, run_config(condition, timesteps, 0, overrides))
+    if not codebook.exists():
+        raise DataError(codebook, 1, "not found", "a codebook folder or root file")
