@@ -156,14 +156,29 @@ def test_the_trainer_never_imports_edh_data_anywhere() -> None:
         assert not [d for d in deps if d.startswith("edh_data")], module
 
 
-TRAINER = {"inputs": 0, "learn": 1, "runs": 2, "study": 3}
-"""The trainer's layers (issue 25, item 5): what a run reads, the learner, runs on disk, the study.
-A subpackage imports only from those below it; the CLI sits on top."""
+TRAINER = {"inputs": 0, "learn": 1, "runs": 2, "study": 3, "cli": 4}
+"""The trainer's layers (issue 25, item 5), bottom to top: what a run reads, the learner, runs on
+disk, the study, the CLI. A subpackage imports only from those below it."""
+LONGEST = 300
+"""The most lines a module of the trainer may have (issue 25, item 5)."""
+
+
+def _exports(package: str) -> set[str]:
+    """The names a subpackage's ``__init__.py`` lists in ``__all__``."""
+    init = ast.parse((REPO / package.replace(".", "/") / "__init__.py").read_text())
+    for node in init.body:
+        if isinstance(node, ast.Assign) and any(
+            isinstance(t, ast.Name) and t.id == "__all__" for t in node.targets
+        ):
+            return set(ast.literal_eval(node.value))
+    return set()
 
 
 def test_the_trainer_shows_its_parts() -> None:
     flat = sorted(p.name for p in (REPO / "edh_train").glob("*.py"))
-    assert flat == ["__init__.py", "cli.py"], flat
+    assert flat == ["__init__.py"], flat
+    parts = sorted(p.parent.name for p in (REPO / "edh_train").glob("*/__init__.py"))
+    assert parts == sorted(TRAINER), parts
     for part in TRAINER:
         init = REPO / "edh_train" / part / "__init__.py"
         assert ast.get_docstring(ast.parse(init.read_text())), (
@@ -171,13 +186,45 @@ def test_the_trainer_shows_its_parts() -> None:
         )
     graph = _imports("edh_train")
     for module, deps in graph.items():
-        parts = module.split(".")
-        if len(parts) < 3 or parts[1] not in TRAINER:
-            continue
+        layer = module.split(".")[1] if "." in module else None
+        if layer is None:
+            continue  # edh_train/__init__.py
         for dep in deps:
-            other = dep.split(".")[1] if dep.count(".") >= 1 else None
-            if other in TRAINER and other != parts[1]:
-                assert TRAINER[other] < TRAINER[parts[1]], f"{module} imports {dep}"
-            assert other != "cli", f"{module} imports the CLI"
+            other = dep.split(".")[1] if dep.startswith("edh_train.") else None
+            if other is not None and other != layer:
+                assert TRAINER.get(other, 9) < TRAINER[layer], f"{module} imports {dep}"
     modules = {m: {d for d in deps if d in graph} for m, deps in graph.items()}
     assert _cycle(modules) is None, _cycle(modules)
+    layers: dict[str, set[str]] = {}
+    for module, deps in modules.items():
+        layers.setdefault(_stage(module), set()).update(
+            _stage(d) for d in deps if _stage(d) != _stage(module)
+        )
+    assert _cycle(layers) is None, _cycle(layers)
+    long = {
+        module: n
+        for module, path in _modules("edh_train").items()
+        if (n := len(path.read_text().splitlines())) > LONGEST
+    }
+    assert not long, f"modules over {LONGEST} lines: {long}"
+
+
+def test_the_trainer_cli_uses_only_the_subpackages_public_names() -> None:
+    graph = _imports("edh_train")
+    cli = [m for m in graph if m == "edh_train.cli" or m.startswith("edh_train.cli.")]
+    assert len(cli) >= 3, "the CLI is a package, one module per group of subcommands"
+    for module in cli:
+        for dep in graph[module]:
+            parts = dep.split(".")
+            if parts[0] == "edh_train" and len(parts) > 1 and parts[1] != "cli":
+                assert len(parts) == 2, f"{module} reaches into {dep}, below edh_train.{parts[1]}"
+        for node in ast.walk(ast.parse(_modules("edh_train")[module].read_text())):
+            if not isinstance(node, ast.ImportFrom) or not node.module:
+                continue
+            parts = node.module.split(".")
+            if parts[0] == "edh_train" and len(parts) == 2 and parts[1] != "cli":
+                public = _exports(node.module)
+                for alias in node.names:
+                    assert alias.name in public, (
+                        f"{module} imports {alias.name}, which {node.module} does not export"
+                    )
