@@ -20,7 +20,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from edh_train.cli import main as train
-from edh_train.inputs.data import load_dataset, load_preferences
+from edh_train.inputs import load_dataset, load_preferences
 from tests.conftest import CODEBOOK, REPO, Run, edit, error_lines
 
 SPACE = REPO / "codebooks" / "moral-machine"
