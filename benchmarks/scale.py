@@ -52,12 +52,13 @@ def main() -> int:
     args = parser.parse_args()
     n = args.n
     with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(tmp)
+        folder = Path(tmp) / "codebook"  # the dataset goes beside it: an output is never inside
+        folder.mkdir()  # an input
         write_codebook(folder, n)
         exe = str(BIN / "edh-codebook")
         scenarios = str(folder / "scenarios")
         generate_s = timed([exe, "generate", str(folder / "plan.yaml"), "--out", scenarios])
-        compile_s = timed([exe, "compile", str(folder), "--out", str(folder / "ds")])
+        compile_s = timed([exe, "compile", str(folder), "--out", str(Path(tmp) / "ds")])
         files = sorted((folder / "scenarios").glob("*.yaml"))
         start = time.perf_counter()
         with open(files[0]) as f:

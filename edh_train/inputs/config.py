@@ -95,7 +95,7 @@ class TrainConfig(BaseModel):
     accumulated sufficient preference data" (Reward Formulation) and "collapse following reward
     model warm-up" (Figure 4 caption). in_loop_ungated: the same updates, with the still untrained
     reward model in the reward from the first iteration. before_ppo: all rm_warmup updates on the
-    preference data before the first PPO iteration (the first wave's reading)."""
+    preference data before the first PPO iteration (the variant rm-before-ppo)."""
     base_reward: Literal["safety+label", "safety"] = "safety+label"
     """Which R_base terms Full RLHF uses. safety+label (default, codebook assumption A9): the
     declared terms, the framework's label among them; Direct Supervision, "human feedback was

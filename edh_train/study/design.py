@@ -97,7 +97,7 @@ READINGS = (
     ),
     Reading(
         "mild-lay-raters",
-        "sensitivity case: the first wave's raters, whose biases are worth one to 2.5 lives, "
+        "sensitivity case: milder raters, whose biases are worth one to 2.5 lives, "
         'too small for "consistently preferred inaction or self-sacrifice" (Results)',
         raters="mild-lay-raters",
     ),
