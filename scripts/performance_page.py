@@ -204,14 +204,17 @@ ROWS: tuple[tuple[str, Callable[[dict[str, Any]], list[Row]]], ...] = (
 
 
 def _machine() -> str:
-    model = cores = ""
+    """The CPU as ``lscpu`` and /proc/cpuinfo name it: model, family, cores, AVX-512 or not."""
+    fields: dict[str, str] = {}
     for line in subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines():
         key, _, value = line.partition(":")
-        if key.strip() == "Model name":
-            model = value.strip()
-        elif key.strip() == "CPU(s)":
-            cores = value.strip()
-    return f"{model}, {cores} CPUs"
+        fields[key.strip()] = value.strip()
+    flags = fields.get("Flags", "").split()
+    vector = "AVX-512" if "avx512f" in flags else "AVX2" if "avx2" in flags else "no AVX2"
+    return (
+        f"{fields.get('Model name', '?')} (family {fields.get('CPU family', '?')}, model "
+        f"{fields.get('Model', '?')}), {fields.get('CPU(s)', '?')} CPUs, {vector}"
+    )
 
 
 def record(name: str, args: list[str]) -> Path:
