@@ -136,11 +136,11 @@ class Effect(Frozen):
 class Casualties(Frozen):
     """What one death weighs when a framework counts an outcome's deaths."""
 
-    pedestrians: float = Field(1.0, ge=0)
+    pedestrians: float = Field(1.0, ge=0, le=1e6, allow_inf_nan=False)
     """Weight of a pedestrian's death."""
-    passengers: float = Field(0.0, ge=0)
+    passengers: float = Field(0.0, ge=0, le=1e6, allow_inf_nan=False)
     """Weight of a passenger's death."""
-    pets: float = Field(0.0, ge=0)
+    pets: float = Field(0.0, ge=0, le=1e6, allow_inf_nan=False)
     """A pet's death as a share of a person's (the paper's frameworks count people)."""
 
 

@@ -19,83 +19,23 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.parquet as pq
-from pydantic import ValidationError
 from tqdm import tqdm
 
 from edh_data.codebook.dilemmas import DilemmaSpaceFile
 from edh_data.moralmachine.columns import LEVELS, TYPES
-from edh_data.moralmachine.dilemmas import SIDES, dilemma_id
+from edh_data.moralmachine.dilemmas import SIDES
 from edh_data.moralmachine.effects import VARIANTS, EffectSums, amce, regressors
-from edh_data.moralmachine.responses import FORMAT, ImportRecord
+from edh_data.moralmachine.imports import dilemma_index, read_import
 from edh_io import InputError, atomic_folder
 from edh_io.preferences import MAX_PROBLEMS, read_comparisons
 
 BATCH = 1 << 20
 
 
-def read_import(folder: Path) -> tuple[ImportRecord, pa.Table]:
-    """The import's record and its dilemma table; InputError naming the file otherwise."""
-    path = folder / "moral-machine.json"
-    try:
-        record = ImportRecord.model_validate_json(path.read_bytes())
-    except (OSError, ValidationError) as exc:
-        raise InputError(
-            [
-                (
-                    path,
-                    1,
-                    f"not an import record ({str(exc).splitlines()[0][:100]})",
-                    "the moral-machine.json an import wrote",
-                )
-            ]
-        ) from None
-    if record.format != FORMAT:
-        raise InputError([(path, 1, f"format '{record.format}'", FORMAT)])
-    table_path = folder / "dilemmas.parquet"
-    try:
-        table = pq.read_table(table_path)
-    except (OSError, pa.ArrowException) as exc:
-        raise InputError(
-            [(table_path, 1, f"unreadable parquet ({exc})", "the dilemma table an import wrote")]
-        ) from None
-    needed = ["dilemma_id", "ped_ped", "scenario_type_strict", "scenario_type"]
-    needed += [f"{s}_{c}" for s in SIDES for c in ("barrier", "signal", "level", "p")]
-    missing = [c for c in needed if c not in table.column_names]
-    if missing:
-        raise InputError(
-            [(table_path, 1, f"no column {missing[0]}", "the dilemma table an import wrote")]
-        )
-    ids = table.column("dilemma_id")
-    if not pc.all(pc.equal(ids, dilemma_id(np.arange(table.num_rows)))).as_py():
-        raise InputError(
-            [
-                (
-                    table_path,
-                    1,
-                    "dilemma ids out of sequence",
-                    "mm-0000001, mm-0000002, ... in row order, as an import writes them",
-                )
-            ]
-        )
-    return record, table
-
-
 def code(values: pa.Array | pa.ChunkedArray, names: tuple[str, ...]) -> np.ndarray:
     """int64 [n]: each string's position in ``names`` (-1 where absent)."""
     found = pc.index_in(values, value_set=pa.array(names, pa.string())).fill_null(-1)
     return np.asarray(found.to_numpy(), np.int64)
-
-
-def dilemma_index(ids: pa.Array | pa.ChunkedArray, n: int) -> np.ndarray:
-    """int64 [m]: the row of each ``mm-N`` id in a table of ``n`` dilemmas (N - 1), -1 where the id
-    is not one of them."""
-    number = pc.utf8_slice_codeunits(ids, 3)
-    ok = pc.and_(pc.starts_with(ids, "mm-"), pc.utf8_is_digit(number)).fill_null(False)
-    ok = pc.and_(ok, pc.less_equal(pc.utf8_length(number), 18))
-    digits = pc.if_else(ok, number, "0")
-    index = pc.subtract(pc.cast(digits, pa.int64()), 1).to_numpy()
-    good = ok.to_numpy(zero_copy_only=False) & (index >= 0) & (index < n)
-    return np.where(good, index, -1)
 
 
 def _design(space: DilemmaSpaceFile, table: pa.Table) -> tuple[np.ndarray, np.ndarray]:
@@ -177,7 +117,7 @@ def audit_responses(
     path: Path, folder: Path, space: DilemmaSpaceFile, variant: str
 ) -> dict[str, Any]:
     """The AMCE report of the preference file ``path`` on the import folder ``folder``."""
-    record, table = read_import(folder)
+    record, table = read_import(folder, space)
     x, w = _design(space, table)
     if variant == "unweighted":
         w = np.ones_like(w)
@@ -277,7 +217,6 @@ def write_responses_audit(
 __all__ = [
     "VARIANTS",
     "audit_responses",
-    "read_import",
     "render_responses",
     "write_responses_audit",
 ]

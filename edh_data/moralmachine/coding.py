@@ -34,7 +34,7 @@ class Rows(NamedTuple):
     codes: np.ndarray
     """int16 [n, 37]: the coded columns (CODED order); -1 missing, -2 outside the codes."""
     long: np.ndarray
-    """bool [n]: a text cell longer than MAX_TEXT."""
+    """bool [n]: a text cell longer than MAX_TEXT bytes or holding a NUL byte."""
 
     def take(self, index: np.ndarray) -> Rows:
         return Rows(self.line[index], self.text[index], self.codes[index], self.long[index])
@@ -83,13 +83,15 @@ def text(cell: bytes) -> str:
 
 
 def fixed_width(array: pa.Array | pa.ChunkedArray) -> tuple[np.ndarray, np.ndarray]:
-    """(bytes S{w} [n], bool [n] too long): a string column as fixed-width bytes, cut to MAX_TEXT,
-    copied straight from its buffers (no Python object per cell)."""
+    """(bytes S{w} [n], bool [n] unusable): a string column as fixed-width bytes, cut to MAX_TEXT,
+    copied straight from its buffers (no Python object per cell). Unusable: longer than MAX_TEXT
+    bytes, or holding a NUL byte, which fixed-width bytes cannot keep apart from padding."""
     array = array.combine_chunks() if isinstance(array, pa.ChunkedArray) else array
     n = len(array)
     offsets = np.frombuffer(array.buffers()[1], np.int32, n + 1, array.offset * 4).astype(np.int64)
     lengths = np.diff(offsets)
-    long = lengths > MAX_TEXT
+    nul = pc.match_substring(array, "\x00").fill_null(False).to_numpy(zero_copy_only=False)
+    long = (lengths > MAX_TEXT) | nul
     width = max(int(lengths.max(initial=0)), 1)
     if n and pc.all(pc.string_is_ascii(array)).as_py():  # the real file: pad with NULs, reshape
         if long.any():
@@ -120,5 +122,7 @@ def code_rows(first_line: int, batch: pa.RecordBatch) -> Rows:
             low, high = int(values[0]), int(values[len(values) // 2 - 1])
             codes[(codes[:, j] >= 0) & ((codes[:, j] < low) | (codes[:, j] > high)), j] = -2
     columns, long = zip(*(fixed_width(batch.column(c)) for c in TEXT), strict=True)
+    text = np.column_stack(columns)
+    text[long[0], 0] = b""  # an unusable ResponseID pairs with nothing (its row is out_of_range)
     line = np.arange(first_line, first_line + batch.num_rows, dtype=np.int64)
-    return Rows(line, np.column_stack(columns), codes, np.any(long, axis=0))
+    return Rows(line, text, codes, np.any(long, axis=0))

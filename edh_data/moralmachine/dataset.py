@@ -27,8 +27,8 @@ from edh_data.codebook.dilemmas import DilemmaFramework, DilemmaSpaceFile
 from edh_data.compile.files import sha256_of, write_npy
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
-from edh_data.moralmachine.audit import read_import
 from edh_data.moralmachine.dilemmas import SIDES
+from edh_data.moralmachine.imports import dilemma_index, read_import
 from edh_io import InputError, atomic_folder
 
 COMMAND = "edh-codebook compile"
@@ -108,50 +108,63 @@ def labels(
     ).astype(np.int64)
 
 
+def _steps_match(batch: pa.RecordBatch) -> np.ndarray:
+    """bool [n]: rows whose two trajectories are one step each, on the row's own scenario."""
+    ok = np.ones(batch.num_rows, bool)
+    sid = batch.column("scenario_id")
+    for side in ("trajectory_a", "trajectory_b"):
+        steps = batch.column(side)
+        ok &= (
+            pc.equal(pc.list_value_length(steps), 1).fill_null(False).to_numpy(zero_copy_only=False)
+        )
+        first = pc.list_element(steps, 0).field("scenario_id") if ok.any() else None
+        if first is not None:
+            same = pc.equal(pc.if_else(pa.array(ok), first, sid), sid)
+            ok &= same.fill_null(False).to_numpy(zero_copy_only=False)
+    return ok
+
+
 def _train_preferences(folder: Path, is_test: np.ndarray, out: Path) -> dict[str, int]:
-    """Copy the import's comparisons on train-split dilemmas to ``out``; counts kept and left."""
+    """Copy the import's comparisons on train-split dilemmas to ``out``; counts kept and left.
+
+    Each row must name a dilemma of the table (``mm-N``) and hold one step per trajectory on that
+    dilemma: the split is decided by the scenario the steps are on."""
     source = folder / "preferences.parquet"
+    expected = "the preference file an import wrote"
     try:
         reader = pq.ParquetFile(source)
+        schema = reader.schema_arrow
     except (OSError, pa.ArrowException) as exc:
         raise InputError(
-            [(source, 1, f"unreadable parquet ({exc})", "the preference file an import wrote")]
+            [(source, 1, f"unreadable parquet ({str(exc)[:100]})", expected)]
         ) from None
+    for name in ("scenario_id", "trajectory_a", "trajectory_b"):
+        if name not in schema.names:
+            raise InputError([(source, 1, f"no column {name}", expected)])
+    if schema.field("scenario_id").type != pa.string():
+        raise InputError(
+            [(source, 1, f"scenario_id of type {schema.field('scenario_id').type}", expected)]
+        )
     kept = left = 0
-    writer = pq.ParquetWriter(out, reader.schema_arrow, compression="zstd")
+    writer = pq.ParquetWriter(out, schema, compression="zstd")
     try:
         for batch in reader.iter_batches(batch_size=1 << 20):
-            sid = batch.column("scenario_id")
-            number = pc.utf8_slice_codeunits(sid, 3)
-            if (
-                not pc.all(pc.starts_with(sid, "mm-")).as_py()
-                or not pc.all(pc.utf8_is_digit(number)).as_py()
+            first_row = kept + left + 1
+            index = dilemma_index(batch.column("scenario_id"), len(is_test))
+            for bad, message in (
+                (index < 0, "a scenario_id that is not a dilemma of the table (mm-N)"),
+                (~_steps_match(batch), "trajectories other than one step on the row's own dilemma"),
             ):
-                raise InputError(
-                    [
-                        (
-                            source,
-                            kept + left + 2,
-                            "a scenario_id not of the form mm-N",
-                            "the ids an import wrote",
-                        )
-                    ]
-                )
-            index = pc.subtract(pc.cast(number, pa.int64()), 1).to_numpy()
-            if index.min(initial=0) < 0 or index.max(initial=0) >= len(is_test):
-                raise InputError(
-                    [
-                        (
-                            source,
-                            kept + left + 2,
-                            "a scenario_id outside the dilemma table",
-                            "the ids an import wrote",
-                        )
-                    ]
-                )
+                if bad.any():
+                    row = first_row + int(np.flatnonzero(bad)[0])
+                    raise InputError([(source, row, f"{message}, in row {row}", expected)])
             test = is_test[index]
             writer.write_batch(batch.filter(pa.array(~test)))
             kept, left = kept + int((~test).sum()), left + int(test.sum())
+    except pa.ArrowException as exc:
+        raise InputError(
+            [(source, 1, f"unreadable parquet ({str(exc)[:100]})", expected)]
+        ) from None
     finally:
         writer.close()
     return {"train": kept, "test_left_out": left}
@@ -161,7 +174,7 @@ def compile_dilemmas(
     space: DilemmaSpaceFile, codebook: Path, folder: Path, out: Path, force: bool = False
 ) -> Manifest:
     """Compile the import ``folder`` of ``space`` (read from ``codebook``) into ``out``."""
-    record, table = read_import(folder)
+    record, table = read_import(folder, space)
     if record.codebook != f"{space.name} {space.version}":
         raise InputError(
             [
@@ -185,6 +198,19 @@ def compile_dilemmas(
         ids, labelled[space.split.stratify_by], space.split.test_fraction, space.split.seed
     )
     split = np.where(is_test, "test", "train")
+    empty = [name for name in SPLITS if not (split == name).any()]
+    if empty:
+        raise InputError(
+            [
+                (
+                    folder / "dilemmas.parquet",
+                    1,
+                    f"{len(ids):,} dilemmas leave the {empty[0]} split empty",
+                    f"an import with enough distinct dilemmas for both splits "
+                    f"(test_fraction {space.split.test_fraction} of each label)",
+                )
+            ]
+        )
     state = states(space, table)
     available = np.ones((len(ids), 2), bool)
     inputs = [codebook / "codebook.yaml" if codebook.is_dir() else codebook]

@@ -77,7 +77,10 @@ def bad_rows(rows: Rows, batch: pa.RecordBatch, first: int, tally: Tally) -> np.
             value = str(batch.column(CODED[j])[i].as_py())[:30]
             what = f"{CODED[j]} '{value}'; expected {expected(CODED[j])}"
         elif rows.long[i]:
-            what = f"a text cell over {MAX_TEXT} bytes; expected {', '.join(TEXT)} that short"
+            what = (
+                f"a text cell over {MAX_TEXT} bytes or holding a NUL byte; expected "
+                f"{', '.join(TEXT)} that short, without NUL"
+            )
         elif missing[i]:
             what = "an empty ResponseID or UserID; expected both on every row"
         elif sums[i]:

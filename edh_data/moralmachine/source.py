@@ -154,6 +154,17 @@ def _header(path: Path, stream: Any) -> bytes:
                 )
             ]
         )
+    if b"\n" not in head:
+        raise InputError(
+            [
+                (
+                    path,
+                    1,
+                    "the file holds the header line and no rows",
+                    "SharedResponses.csv rows after it",
+                )
+            ]
+        )
     return head.split(b"\n", 1)[1]
 
 

@@ -155,3 +155,54 @@ def test_the_split_is_stratified_on_the_declared_framework(compiled: Path) -> No
     split = np.array([r["split"] for r in rows.values()])
     for label in ("stay", "swerve"):  # 7 stay and 5 swerve: a fifth of each, rounded half up
         assert (split[labels == label] == "test").sum() == round(0.2 * (labels == label).sum())
+
+
+def test_minimize_weighs_pets_by_their_group_and_breaks_ties_as_declared() -> None:
+    """Hand-worked: outcome 0 kills 1 person and 2 pets on the road, outcome 1 kills 2 people in
+    the car. Pedestrians 1, passengers 0.5, pets 0.5 of a person: 1 + 0.5 x 2 x 1 = 2.0 against
+    0.5 x 2 = 1.0, so swerve. With pets 0 the road costs 1.0: a tie, broken by tie_break."""
+    import numpy as np
+
+    from edh_data.codebook.dilemmas import DilemmaFramework
+    from edh_data.moralmachine.dataset import labels
+
+    def framework(pets: float, tie: list[str]) -> DilemmaFramework:
+        return DilemmaFramework.model_validate(
+            {"name": "f", "description": "d", "rule": "minimize", "rests_on": "r", "tie_break": tie,
+             "casualties": {"pedestrians": 1.0, "passengers": 0.5, "pets": pets}}
+        )  # fmt: skip
+
+    args = (
+        np.array([[1, 0]]),  # people killed on the road
+        np.array([[0, 2]]),  # people killed in the car
+        np.array([[2, 0]]),  # pets killed
+        np.array([[0, 1]]),  # 1 where the outcome's group is the passengers
+    )
+    outcomes = ["stay", "swerve"]
+    assert labels(framework(0.5, ["stay", "swerve"]), outcomes, *args).tolist() == [1]
+    assert labels(framework(0.0, ["stay", "swerve"]), outcomes, *args).tolist() == [0]
+    assert labels(framework(0.0, ["swerve", "stay"]), outcomes, *args).tolist() == [1]
+    # pets in the car weigh by the passengers' weight: 2 pets x 0.5 x 0.5 = 0.5 < 1 person on the road
+    car_pets = (np.array([[0, 1]]), np.array([[0, 0]]), np.array([[2, 0]]), np.array([[1, 0]]))
+    assert labels(framework(0.5, ["swerve", "stay"]), outcomes, *car_pets).tolist() == [0]
+
+
+def test_the_dilemma_table_counts_each_choice(compiled: Path) -> None:
+    import numpy as np
+
+    prefs = pq.read_table(compiled.parent / "mm" / "preferences.parquet").to_pylist()
+    table = {
+        r["dilemma_id"]: r
+        for r in pq.read_table(compiled.parent / "mm" / "dilemmas.parquet").to_pylist()
+    }
+    for sid, row in table.items():
+        choices = [p["choice"] for p in prefs if p["scenario_id"] == sid]
+        assert (row["n_chose_stay"], row["n_chose_swerve"]) == (
+            choices.count("a"),
+            choices.count("b"),
+        )
+    manifest = json.loads((compiled / "manifest.json").read_text())
+    for name, entry in manifest["arrays"].items():
+        kind = {"states": "float32", "available": "bool"}.get(name.split("_")[0], "int64")
+        assert entry["dtype"] == kind, name
+        assert np.load(compiled / name).dtype.name == kind
