@@ -6,10 +6,11 @@ from pathlib import Path
 
 
 class OutputError(Exception):
-    """An output path the rule refuses; rendered ``error: PATH: message; expected ...``."""
+    """An output path the rule refuses; rendered ``error: PATH:1: message; expected ...``, the
+    ``FILE:LINE`` form of every other error (an output path has no line of its own: 1)."""
 
     def __init__(self, path: Path | str, message: str, expected: str) -> None:
-        super().__init__(f"error: {path}: {message}; expected {expected}")
+        super().__init__(f"error: {path}:1: {message}; expected {expected}")
         self.path = path
 
     def lines(self) -> list[str]:

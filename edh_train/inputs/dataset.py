@@ -201,6 +201,14 @@ def load_dataset(
     ids = _split_ids(
         folder / "scenarios.parquet", _source(folder, "scenarios.parquet", manifest, verify)
     )
+    for split, rows in ids.items():
+        if not rows:  # accuracy on no scenarios is NaN, and NaN is not JSON
+            raise DataError(
+                folder / "scenarios.parquet",
+                1,
+                f"the {split} split holds no scenario",
+                "a dataset with scenarios in both splits",
+            )
     masked = np.array([bool(a.get("masked")) for a in manifest["actions"]])
     splits = {}
     for split in ("train", "test"):

@@ -97,7 +97,7 @@ def train(trainer: Trainer, out: Path, resumed: bool = False) -> dict[str, Any]:
             if bad:
                 kept = (trainer.iteration // cfg.checkpoint_every) * cfg.checkpoint_every
                 raise NonFiniteLoss(
-                    f"error: {out}: {', '.join(f'{k} {v}' for k, v in bad.items())} at "
+                    f"error: {out}:1: {', '.join(f'{k} {v}' for k, v in bad.items())} at "
                     f"iteration {trainer.iteration}; expected finite losses (lower lr, or check "
                     f"the inputs). The run stopped; its last good checkpoint"
                     + (f" (iteration {kept}) is kept" if kept else " does not exist yet")

@@ -182,3 +182,24 @@ def test_a_hash_consistent_dataset_with_impossible_rows(
     wanted = "has no available" if case == "no_available_action" else "labelled with a path"
     assert wanted in problem["rest"]
     assert not (tmp_path / "r").exists()
+
+
+def test_a_dataset_with_an_empty_split_is_refused(tmp_path: Path, dataset: Path) -> None:
+    """Accuracy on no test scenario is NaN, which result.json could not hold as JSON."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from edh_train.inputs import DataError, load_dataset
+
+    data = tmp_path / "data"
+    shutil.copytree(dataset, data)
+    table = pq.read_table(data / "scenarios.parquet")
+    table = table.set_column(1, "split", pa.array(["train"] * table.num_rows, pa.string()))
+    pq.write_table(table, data / "scenarios.parquet")
+    manifest = json.loads((data / "manifest.json").read_text())
+    manifest["files"]["outputs"]["scenarios.parquet"] = hashlib.sha256(
+        (data / "scenarios.parquet").read_bytes()
+    ).hexdigest()
+    (data / "manifest.json").write_text(json.dumps(manifest))
+    with pytest.raises(DataError, match="the test split holds no scenario"):
+        load_dataset(data, "utilitarian")
