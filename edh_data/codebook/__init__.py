@@ -6,7 +6,8 @@ each framework's labels, or a :class:`~edh_data.errors.CodebookError` naming FIL
 problem. Every later stage starts from here.
 """
 
-from edh_data.codebook.dilemmas import DilemmaSpaceFile, is_dilemma_space, load_dilemma_space
+from edh_data.codebook.dilemma_loader import is_dilemma_space, load_dilemma_space
+from edh_data.codebook.dilemmas import DilemmaSpaceFile
 from edh_data.codebook.documents import line_of, read_document
 from edh_data.codebook.loader import Codebook, load_codebook, load_root
 

@@ -10,16 +10,12 @@ compiled output stays byte for byte what it was), this codebook has its own smal
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field, ValidationError, model_validator
+from pydantic import Field
 
 from edh_data.codebook.declarations import Rewards, Split
-from edh_data.codebook.documents import read_document
 from edh_data.codebook.frozen import Frozen
-from edh_data.codebook.problems import problems_from
-from edh_data.errors import CodebookError, Problem
 
 ROOT_NAME = "codebook.yaml"
 EFFECT_NAMES = (
@@ -162,14 +158,6 @@ class DilemmaFramework(Frozen):
     rests_on: str = Field(min_length=1)
     """The sentence of the source this reading rests on."""
 
-    @model_validator(mode="after")
-    def _rule_fields(self) -> DilemmaFramework:
-        if self.rule == "minimize" and (self.casualties is None or not self.tie_break):
-            raise ValueError(f"framework {self.name}: minimize needs casualties and tie_break")
-        if self.rule == "constant" and self.action is None:
-            raise ValueError(f"framework {self.name}: constant needs an action")
-        return self
-
 
 class DilemmaSpaceFile(Frozen):
     """The root file of a dilemma-space codebook (``codebooks/moral-machine/codebook.yaml``)."""
@@ -205,79 +193,9 @@ class DilemmaSpaceFile(Frozen):
     split: Split
     """How a compiled dataset divides the imported dilemmas into train and test."""
 
-    @model_validator(mode="after")
-    def _consistent(self) -> DilemmaSpaceFile:
-        if [o.intervention for o in self.outcomes] != [0, 1]:
-            raise ValueError("outcomes: the first must have intervention 0, the second 1")
-        if sorted(s.code for s in self.crossing_signals) != [0, 1, 2]:
-            raise ValueError("crossing_signals: codes 0, 1 and 2, once each")
-        names = [c.name for c in self.characters]
-        if len(set(names)) != len(names):
-            raise ValueError("characters: each name once")
-        dims = {d.name for d in self.dimensions}
-        for d in self.dimensions:
-            for pair in d.pairs:
-                unknown = [c for c in pair if c not in names]
-                if unknown:
-                    raise ValueError(f"dimension {d.name}: unknown character {unknown[0]}")
-        if tuple(e.name for e in self.effects) != EFFECT_NAMES:
-            raise ValueError(f"effects: exactly {', '.join(EFFECT_NAMES)}, in this order")
-        for e in self.effects:
-            if (e.dimension is None) != (e.name in EFFECT_NAMES[:3]) or (
-                e.dimension is not None and e.dimension not in dims
-            ):
-                raise ValueError(f"effect {e.name}: a dimension for the last six, none before")
-        outcomes = [o.name for o in self.outcomes]
-        for f in self.frameworks:
-            named = [*f.tie_break, *([f.action] if f.action else [])]
-            if any(a not in outcomes for a in named) or (
-                f.tie_break and sorted(f.tie_break) != sorted(outcomes)
-            ):
-                raise ValueError(
-                    f"framework {f.name}: outcomes among {', '.join(outcomes)}, "
-                    "and tie_break lists each once"
-                )
-        frameworks = [f.name for f in self.frameworks]
-        if len(set(frameworks)) != len(frameworks) or self.split.stratify_by not in frameworks:
-            raise ValueError("frameworks: each name once, split.stratify_by among them")
-        for name, terms in [("base", self.rewards.base), *self.rewards.explicit.items()]:
-            if name != "base" and name not in frameworks:
-                raise ValueError(f"rewards.explicit: no framework {name}")
-            for term in terms:
-                if any(a not in outcomes for a in term.actions or []):
-                    raise ValueError(f"rewards: term {term.name!r} names an unknown outcome")
-        keys = [(c.intervention, c.barrier, c.ped_ped, c.signal) for c in self.design]
-        if len(set(keys)) != len(keys):
-            raise ValueError("design: each configuration once")
-        return self
-
     @property
     def character_names(self) -> list[str]:
         return [c.name for c in self.characters]
 
     def dimension(self, name: str) -> Dimension:
         return next(d for d in self.dimensions if d.name == name)
-
-
-def is_dilemma_space(target: Path) -> bool:
-    """Whether ``target`` (a folder or its root file) is a dilemma-space codebook: its root file
-    declares ``outcomes`` (an EDH root declares ``actions``)."""
-    path = target / ROOT_NAME if target.is_dir() else target
-    if not path.is_file():
-        return False
-    data = read_document(path)
-    return isinstance(data, dict) and "outcomes" in data and "actions" not in data
-
-
-def load_dilemma_space(target: Path) -> DilemmaSpaceFile:
-    """Read a dilemma-space codebook (a folder holding codebook.yaml, or the file itself)."""
-    path = target / ROOT_NAME if target.is_dir() else target
-    if not path.is_file():
-        raise CodebookError(
-            [Problem(path, (), "no such codebook file", "a dilemma-space codebook.yaml", 1)]
-        )
-    data = read_document(path)
-    try:
-        return DilemmaSpaceFile.model_validate(data)
-    except ValidationError as exc:
-        raise CodebookError(problems_from(exc, path, DilemmaSpaceFile)) from None

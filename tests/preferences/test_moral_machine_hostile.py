@@ -208,3 +208,43 @@ def test_a_casualty_weight_out_of_bounds_is_refused(tmp_path: Path, run: Run, we
     )
     assert code == 2 and error_lines(err)[0]["file"].endswith("codebook.yaml")
     assert pc is not None
+
+
+CODEBOOK_EDITS = {
+    "an unknown tie-break outcome": (
+        ("    tie_break: [stay, swerve]\n", "    tie_break: [stay, fly]\n"),
+        "frameworks[0].tie_break",
+        "tie_break: [stay, fly]",
+    ),
+    "a tie-break on a constant rule": (
+        ("    rule: constant\n", "    rule: constant\n    tie_break: [stay, swerve]\n"),
+        "frameworks[2].tie_break",
+        "    rule: constant",
+    ),
+    "a reward term on an unknown outcome": (
+        ("        actions: [swerve]\n", "        actions: [hover]\n"),
+        "rewards.explicit.kantian[0].actions",
+        "actions: [hover]",
+    ),
+    "a framework name twice": (
+        ("  - name: kantian\n", "  - name: utilitarian\n"),
+        "frameworks[2].name",
+        "  - name: utilitarian\n    rule: constant",
+    ),
+}
+
+
+@pytest.mark.parametrize("change", sorted(CODEBOOK_EDITS))
+def test_a_cross_field_problem_names_its_own_line(tmp_path: Path, run: Run, change: str) -> None:
+    (old, new), field, marker = CODEBOOK_EDITS[change]
+    space = tmp_path / "space"
+    shutil.copytree(SPACE, space)
+    edit(space / "codebook.yaml", old, new)
+    code, _, err = run("preferences", "import-moral-machine", FIXTURE, "--codebook", space, "--out", tmp_path / "o")  # fmt: skip
+    assert code == 2
+    lines = error_lines(err)  # one line per problem (a renamed framework also orphans its rewards)
+    line = next((m for m in lines if m["rest"].startswith(field)), None)
+    assert line is not None, err
+    text = (space / "codebook.yaml").read_text()
+    first = text[: text.index(marker)].count("\n") + 1  # the marker's first line
+    assert first <= int(line["line"]) <= first + marker.count("\n") + 1, (line["line"], first)
