@@ -49,6 +49,27 @@ def _public(path: Path, mode: int) -> None:
     path.chmod(mode & ~mask)  # mkdtemp and mkstemp make it private; the published entry is not
 
 
+def _make_parents(out: Path) -> list[Path]:
+    """Create ``out``'s missing parent folders; the ones made, deepest first."""
+    made = []
+    parent = out.parent
+    while not parent.exists():
+        made.append(parent)
+        parent = parent.parent
+    out.parent.mkdir(parents=True, exist_ok=True)
+    return made
+
+
+def _remove_empty(made: list[Path]) -> None:
+    """Remove the parent folders :func:`_make_parents` made, deepest first, while they are empty:
+    a refused or failed command leaves no folder behind."""
+    for folder in made:
+        try:
+            folder.rmdir()
+        except OSError:
+            return
+
+
 @contextmanager
 def atomic_folder(
     out: Path, command: str, inputs: Iterable[Path] = (), force: bool = False
@@ -59,12 +80,17 @@ def atomic_folder(
     """
     inputs = list(inputs)
     claim_folder(out, command, inputs, force)
-    out.parent.mkdir(parents=True, exist_ok=True)
+    made = _make_parents(out)
     clean_leftovers(out)
     tmp = Path(tempfile.mkdtemp(prefix=leftover_prefix(out), dir=out.parent))
     _public(tmp, 0o777)
     try:
-        yield tmp
+        try:
+            yield tmp
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            _remove_empty(made)
+            raise
         write_marker(tmp, command, (e for e in entries(tmp) if e != MARKER))
         claim_folder(out, command, inputs, force)  # again: the folder may have changed meanwhile
         if out.exists():
@@ -85,13 +111,18 @@ def atomic_file(out: Path, inputs: Iterable[Path] = (), force: bool = False) -> 
     """Yield a temporary path beside ``out``; on success it replaces ``out`` in one rename."""
     inputs = list(inputs)
     claim_file(out, inputs, force)
-    out.parent.mkdir(parents=True, exist_ok=True)
+    made = _make_parents(out)
     clean_leftovers(out)
     fd, name = tempfile.mkstemp(prefix=leftover_prefix(out), suffix=out.suffix, dir=out.parent)
     os.close(fd)
     tmp = Path(name)
     try:
-        yield tmp
+        try:
+            yield tmp
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            _remove_empty(made)
+            raise
         _public(tmp, 0o666)
         claim_file(out, inputs, force)
         tmp.replace(out)

@@ -16,7 +16,7 @@ import pytest
 from edh_data.cli import main as codebook_main
 from edh_io import MARKER, clean_leftovers
 from edh_train.cli import main as train_main
-from tests.conftest import CODEBOOK, REPO
+from tests.conftest import CODEBOOK, REPO, Run
 
 
 def _tree(root: Path) -> dict[str, bytes | str]:
@@ -390,3 +390,24 @@ def test_messages_say_what_is_wrong(tmp_path: Path, capsys: pytest.CaptureFixtur
     assert "cannot read the codebook: no such file or folder" in capsys.readouterr().err
     assert codebook_main(["compile", str(CODEBOOK), "--out", str(CODEBOOK)]) == 2
     assert "the output is an input of this command" in capsys.readouterr().err
+
+
+def test_a_refused_command_leaves_no_parent_folder_it_made(tmp_path: Path, run: Run) -> None:
+    (tmp_path / "empty.csv").write_text("")
+    target = tmp_path / "q" / "r" / "s"
+    code, _, _ = run("preferences", "import-moral-machine", tmp_path / "empty.csv", "--out", target)
+    assert code == 2 and not (tmp_path / "q").exists()
+    fixture = REPO / "tests" / "preferences" / "fixtures" / "shared_responses.csv"
+    lines = fixture.read_text().split("\n")[:5]  # two responses: too few for a test split
+    (tmp_path / "few.csv").write_text("\n".join(lines) + "\n")
+    assert (
+        run("preferences", "import-moral-machine", tmp_path / "few.csv", "--out", tmp_path / "mm")[
+            0
+        ]
+        == 0
+    )
+    space = REPO / "codebooks" / "moral-machine"
+    code, _, _ = run(
+        "compile", space, "--responses", tmp_path / "mm", "--out", tmp_path / "a" / "b"
+    )
+    assert code == 2 and not (tmp_path / "a").exists()
