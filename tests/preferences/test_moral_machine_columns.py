@@ -27,7 +27,9 @@ cells = st.lists(st.one_of(st.text(max_size=80), st.text("abc_-.0123456789", max
 
 @settings(max_examples=200, deadline=None)
 @given(values=cells, start=st.integers(0, 3))
-def test_fixed_width_cells_are_the_strings_cut_to_max_text_nul_flagged(values: list[str], start: int) -> None:
+def test_fixed_width_cells_are_the_strings_cut_to_max_text_nul_flagged(
+    values: list[str], start: int
+) -> None:
     array = pa.array(["x"] * start + values, pa.string()).slice(start)  # an offset, as in a block
     out, long = fixed_width(array)
     expected = [v.encode()[:MAX_TEXT].rstrip(b"\0") for v in values]
