@@ -21,6 +21,7 @@ class InputError(Exception):
     """A file that does not read: one ``error: FILE:LINE: ...; expected ...`` per problem."""
 
     def __init__(self, problems: list[tuple[Path, int, str, str]]) -> None:
+        problems = list(dict.fromkeys(problems))  # one line per problem, however often it was found
         super().__init__("\n".join(f"error: {f}:{n}: {m}; expected {e}" for f, n, m, e in problems))
         self.problems = problems
 

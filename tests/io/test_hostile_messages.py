@@ -96,3 +96,13 @@ def test_config_and_flag_problems_name_their_source(
     assert error_lines(capsys.readouterr().err)[0]["file"] == "--timesteps"
     assert train([*base, "--set", "timesteps=0"]) == 2
     assert error_lines(capsys.readouterr().err)[0]["file"] == "--set"
+
+
+def test_a_problem_found_twice_is_one_line(tmp_path: Path) -> None:
+    """The trainer's reader finds an unknown scenario once for the comparison and once per step;
+    the user reads it once."""
+    from edh_io import InputError
+
+    problem = (tmp_path / "p.csv", 3, "unknown scenario 'x'", "a scenario of the dataset")
+    other = (tmp_path / "p.csv", 4, "unknown scenario 'y'", "a scenario of the dataset")
+    assert len(InputError([problem, problem, other, problem]).lines()) == 2
