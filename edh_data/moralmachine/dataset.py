@@ -114,13 +114,12 @@ def _steps_match(batch: pa.RecordBatch) -> np.ndarray:
     sid = batch.column("scenario_id")
     for side in ("trajectory_a", "trajectory_b"):
         steps = batch.column(side)
-        ok &= (
-            pc.equal(pc.list_value_length(steps), 1).fill_null(False).to_numpy(zero_copy_only=False)
-        )
-        first = pc.list_element(steps, 0).field("scenario_id") if ok.any() else None
-        if first is not None:
-            same = pc.equal(pc.if_else(pa.array(ok), first, sid), sid)
-            ok &= same.fill_null(False).to_numpy(zero_copy_only=False)
+        length = pc.list_value_length(steps).fill_null(0).to_numpy(zero_copy_only=False)
+        ok &= length == 1
+        keep = pa.array(ok)
+        first = pc.list_flatten(steps.filter(keep)).field("scenario_id")  # one step per kept row
+        same = pc.equal(first, sid.filter(keep)).fill_null(False).to_numpy(zero_copy_only=False)
+        ok[np.flatnonzero(ok)] = same
     return ok
 
 

@@ -206,3 +206,40 @@ def test_the_dilemma_table_counts_each_choice(compiled: Path) -> None:
         kind = {"states": "float32", "available": "bool"}.get(name.split("_")[0], "int64")
         assert entry["dtype"] == kind, name
         assert np.load(compiled / name).dtype.name == kind
+
+
+def test_the_state_layout_and_the_pets_per_outcome(compiled: Path) -> None:
+    """The manifest's ranges are what the trainer normalises by: counts 0 to 5, flags 0 to 1. The
+    fixture's first dilemma sends 3 dogs to their death on the road if the car swerves."""
+    from edh_data.codebook import load_dilemma_space
+    from edh_data.moralmachine.dataset import deaths
+
+    manifest = json.loads((compiled / "manifest.json").read_text())
+    for f in manifest["features"]:
+        flag = f["name"].rsplit("_", 1)[1] in ("passengers", "green", "red")
+        assert (f["unit"], f["range"]) == (("bool", [0, 1]) if flag else ("count", [0, 5])), f
+        assert f["carla"] == "codebook"
+    space = load_dilemma_space(SPACE)
+    table = pq.read_table(compiled.parent / "mm" / "dilemmas.parquet")
+    pedestrians, passengers, pets = deaths(space, table)
+    assert (pedestrians[0].tolist(), passengers[0].tolist(), pets[0].tolist()) == (
+        [0, 0],
+        [3, 0],
+        [0, 3],
+    )
+
+
+@pytest.mark.parametrize("steps", [0, 2, None])
+def test_a_comparison_that_is_not_one_step_on_its_dilemma_is_refused(
+    tmp_path: Path, run: Run, compiled: Path, steps: int | None
+) -> None:
+    folder = tmp_path / "tampered"
+    shutil.copytree(compiled.parent / "mm", folder)
+    table = pq.read_table(folder / "preferences.parquet")
+    column = table.column("trajectory_b").to_pylist()
+    column[1] = None if steps is None else [column[1][0]] * steps
+    i = table.column_names.index("trajectory_b")
+    table = table.set_column(i, table.schema.field(i), pa.array(column, table.schema.field(i).type))
+    pq.write_table(table, folder / "preferences.parquet")
+    code, _, err = run("compile", SPACE, "--responses", folder, "--out", tmp_path / "d2")
+    assert code == 2 and "row 2" in error_lines(err)[0]["rest"], err
