@@ -111,3 +111,48 @@ def test_prefetching_keeps_order_raises_and_leaves_no_thread() -> None:
     assert next(early) == 0
     early.close()  # the reader is blocked on a full queue: closing must still end it
     assert not [t for t in threading.enumerate() if t.name == "csv-prefetch"]
+
+
+def test_each_dilemma_row_is_the_csv_rows_of_its_responses(tmp_path: Path, run: Run) -> None:
+    """Every field of the dilemma table, unpacked from its integer keys, against the fixture's own
+    cells for each response kept: the context (PedPed, the scenario types, the default choice) and
+    each outcome's Barrier, CrossingSignal, AttributeLevel and 20 counts."""
+    import csv
+
+    import pyarrow.parquet as pq
+
+    from edh_data.moralmachine.columns import CHARACTERS
+
+    assert run("preferences", "import-moral-machine", FIXTURE, "--out", tmp_path / "mm")[0] == 0
+    with FIXTURE.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    table = {
+        r["dilemma_id"]: r for r in pq.read_table(tmp_path / "mm" / "dilemmas.parquet").to_pylist()
+    }
+    prefs = pq.read_table(tmp_path / "mm" / "preferences.parquet").to_pylist()
+    assert len(prefs) == 12
+    for pref in prefs:
+        d = table[pref["scenario_id"]]
+        mine = [r for r in rows if r["ResponseID"] == pref["pair_id"]]
+        stay = next(r for r in mine if r["Intervention"] == "0")
+        assert d["ped_ped"] == int(stay["PedPed"])
+        assert (d["scenario_type_strict"], d["scenario_type"]) == (
+            stay["ScenarioTypeStrict"],
+            stay["ScenarioType"],
+        )
+        assert (d["default_choice"], d["non_default_choice"]) == (
+            stay["DefaultChoice"],
+            stay["NonDefaultChoice"],
+        )
+        omission = stay["DefaultChoiceIsOmission"]
+        assert d["default_choice_is_omission"] == (
+            int(float(omission)) if omission not in ("", "NA") else -1
+        )
+        for side, intervention in (("stay", "0"), ("swerve", "1")):
+            r = next(x for x in mine if x["Intervention"] == intervention)
+            assert (d[f"{side}_barrier"], d[f"{side}_signal"]) == (
+                int(r["Barrier"]),
+                int(r["CrossingSignal"]),
+            )
+            assert d[f"{side}_level"] == r["AttributeLevel"]
+            assert [d[f"{side}_{c}"] for c in CHARACTERS] == [int(float(r[c])) for c in CHARACTERS]
