@@ -223,6 +223,9 @@ def record(name: str, args: list[str]) -> Path:
         raise SystemExit(f"error: no benchmark {name!r}; expected one of {', '.join(dict(ROWS))}")
     command = [sys.executable, str(REPO / "benchmarks" / f"{name}.py"), *args]
     load = os.getloadavg()[0]  # other work on the machine when the run started
+    commit = subprocess.run(  # the code measured: read before the run, not after it
+        ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, cwd=REPO
+    ).stdout.strip()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "figures.json"
         command += ["--json", str(out)] if name == "moral_machine_scale" else ["--json"]
@@ -236,9 +239,6 @@ def record(name: str, args: list[str]) -> Path:
         figures = json.loads(text)
     except json.JSONDecodeError:
         figures = json.loads(text.strip().splitlines()[-1])
-    commit = subprocess.run(
-        ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, cwd=REPO
-    ).stdout.strip()
     result = {
         "benchmark": name,
         "command": " ".join(["benchmarks/" + name + ".py", *args]),
