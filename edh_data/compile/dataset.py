@@ -25,7 +25,6 @@ Contents (every file byte-deterministic):
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
@@ -36,7 +35,7 @@ from edh_data.codebook.loader import Codebook, load_codebook
 from edh_data.codebook.steering import INF, SIDES, scenario_swerves
 from edh_data.compile.card import dataset_card, physics_section
 from edh_data.compile.crime import read_crime
-from edh_data.compile.files import sha256_of, write_npy
+from edh_data.compile.files import sha256_of, write_manifest, write_npy
 from edh_data.compile.grades import grade_files, last_round_reliability
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
@@ -235,14 +234,8 @@ def write_dataset(
         )
     card = dataset_card(manifest, table.schema, sizes, section)
     (folder / "README.md").write_text(card, encoding="utf-8")
-    outputs = sorted(p for p in folder.rglob("*") if p.is_file())
-    files = {
-        "inputs": {p.relative_to(codebook.folder).as_posix(): sha256_of(p) for p in codebook.files},
-        "outputs": {p.relative_to(folder).as_posix(): sha256_of(p) for p in outputs},
-    }
-    manifest = manifest.model_copy(update={"files": files})
-    text = json.dumps(manifest.model_dump(mode="json"), indent=2, sort_keys=True) + "\n"
-    (folder / "manifest.json").write_text(text, encoding="utf-8")
+    inputs = {p.relative_to(codebook.folder).as_posix(): sha256_of(p) for p in codebook.files}
+    manifest = write_manifest(manifest, folder, inputs)
     return manifest
 
 

@@ -15,7 +15,6 @@ per distinct dilemma, so that ``edh-train run --preferences`` learns from real c
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +23,7 @@ import pyarrow.compute as pc
 import pyarrow.parquet as pq
 
 from edh_data.codebook.dilemmas import DilemmaFramework, DilemmaSpaceFile
-from edh_data.compile.files import sha256_of, write_npy
+from edh_data.compile.files import sha256_of, write_manifest, write_npy
 from edh_data.compile.manifest import ActionEntry, ArrayEntry, FeatureEntry, Manifest
 from edh_data.compile.splits import test_mask
 from edh_data.moralmachine.dilemmas import SIDES
@@ -35,7 +34,6 @@ COMMAND = "edh-codebook compile"
 """The EDH compile's marker, so ``compile --force`` replaces either kind of dataset."""
 FEATURE_SPACE = "moral-machine-v1"
 SPLITS = ("train", "test")
-_FLAGS = (("passengers", "bool", "the group is the car's passengers (Barrier 1)"),)
 _SIGNALS = (("green", 1), ("red", 2))
 
 
@@ -68,17 +66,24 @@ def states(space: DilemmaSpaceFile, table: pa.Table) -> np.ndarray:
     return np.column_stack(columns).astype(np.float32)
 
 
+def barriers(table: pa.Table) -> np.ndarray:
+    """int64 [n, 2]: 1 where an outcome's group is the car's passengers (Barrier 1)."""
+    return np.column_stack([table.column(f"{s}_barrier").to_numpy() for s in SIDES]).astype(
+        np.int64
+    )
+
+
 def deaths(space: DilemmaSpaceFile, table: pa.Table) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """int64 [n, 2] each: the people killed on the road, the people killed in the car, and the
     pets killed, by each outcome (stay, swerve)."""
     human = np.array([c.human for c in space.characters])
-    people, pets, barrier = (np.zeros((table.num_rows, 2), np.int64) for _ in range(3))
+    people, pets = (np.zeros((table.num_rows, 2), np.int64) for _ in range(2))
     for k, side in enumerate(SIDES):
         counts = np.column_stack(
             [table.column(f"{side}_{c}").to_numpy() for c in space.character_names]
         ).astype(np.int64)
         people[:, k], pets[:, k] = counts[:, human].sum(axis=1), counts[:, ~human].sum(axis=1)
-        barrier[:, k] = table.column(f"{side}_barrier").to_numpy()
+    barrier = barriers(table)
     return people * (1 - barrier), people * barrier, pets
 
 
@@ -188,9 +193,9 @@ def compile_dilemmas(
     outcomes = [o.name for o in space.outcomes]
     ids = table.column("dilemma_id").to_pylist()
     pedestrians, passengers, pets = deaths(space, table)
-    barrier = np.column_stack([table.column(f"{s}_barrier").to_numpy() for s in SIDES])
+    barrier = barriers(table)
     labelled = {
-        f.name: labels(f, outcomes, pedestrians, passengers, pets, barrier.astype(np.int64))
+        f.name: labels(f, outcomes, pedestrians, passengers, pets, barrier)
         for f in space.frameworks
     }
     is_test = test_mask(
@@ -266,12 +271,5 @@ def compile_dilemmas(
                 for n in space.not_applicable
             ],
         )
-        outputs = sorted(p for p in tmp.rglob("*") if p.is_file())
-        files = {
-            "inputs": {p.name: sha256_of(p) for p in inputs},
-            "outputs": {p.relative_to(tmp).as_posix(): sha256_of(p) for p in outputs},
-        }
-        manifest = manifest.model_copy(update={"files": files})
-        text = json.dumps(manifest.model_dump(mode="json"), indent=2, sort_keys=True) + "\n"
-        (tmp / "manifest.json").write_text(text, encoding="utf-8")
+        manifest = write_manifest(manifest, tmp, {p.name: sha256_of(p) for p in inputs})
     return manifest
