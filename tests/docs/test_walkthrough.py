@@ -1,6 +1,8 @@
 """The walk-throughs run as written, in a fresh folder, on the shipped codebook:
-README's study and its Moral Machine block, and the tutorial page (docs/tutorial.md). Only the
-training budgets shrink, by the substitutions below; every command must exit 0.
+README's study and its Moral Machine block, and the tutorial page (docs/tutorial.md: it draws
+a new sample through every judge, about 100 s of CPU, so it runs in CI's full pass,
+``EDH_FIELD_FULL=1``, keeping the default suite under 10 minutes). Only the training budgets
+shrink, by the substitutions below; every command must exit 0.
 """
 
 from __future__ import annotations
@@ -13,6 +15,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
+FULL = os.environ.get("EDH_FIELD_FULL") == "1"
 REPO = Path(__file__).resolve().parents[2]
 BLOCK = r"<!-- {name}:begin -->\n```bash\n(?P<body>.*?)```\n<!-- {name}:end -->"
 SMALLER = {
@@ -78,6 +83,7 @@ def test_the_moral_machine_walkthrough_runs(tmp_path: Path) -> None:
     assert window["learned_reward_from_iteration"] < window["to_iteration"]
 
 
+@pytest.mark.skipif(not FULL, reason="about 100 s: CI's full pass (EDH_FIELD_FULL=1)")
 def test_the_tutorial_runs(tmp_path: Path) -> None:
     shutil.copytree(REPO / "codebook", tmp_path / "codebook")
     steps = commands("walkthrough-tutorial", "docs/tutorial.md")
