@@ -7,12 +7,24 @@ does, on a folder that ``edh-codebook export commonroad`` wrote and the plan it 
 
 PLAN.json: ``{"grid": m, "scenarios": {ID: {"accel": m/s^2, "latency": s, "horizon": s}}}``, and
 optionally ``"escape": false`` to skip the escape search (``generate``'s gate needs only
-``forced``; a scenario whose set does not empty is then ``unproven``). For each
+``forced``; a scenario whose set does not empty is then ``unproven``). Each scenario is first
+put to a cheaper test that can only rule ``forced`` out: if one of the escape search's
+manoeuvres keeps the car's inscribed circle off every obstacle and the road's edge at every
+step, that trajectory lies in Reach's set (its accelerations within the box, its speeds within
+the bounds), so the set cannot empty. Reach is then not run (``circle_free`` names the
+manoeuvre; ``slices`` holds one empty step), and the escape search alone says ``escape`` or
+``unproven``. ``"circle_check": false`` skips that test: Reach on every scenario, its set
+kept for each. For each
 scenario it computes the ego's reachable set with CommonRoad-Reach's public API (polytopic
 propagation, C++ backend, curvilinear frame along the car's lane) with:
 
 - the exported car's box, under-approximated by its inscribed circle (Reach's inflation mode 1),
-  so a state Reach removes collides for every heading of the real box;
+  so a state Reach removes collides for every heading of the real box. Reach drops a cell that
+  still meets an obstacle once its diagonal is below ``radius_terminal_split`` (0.7 m by
+  default), free points and all, so the circle Reach is given is ``SPLIT`` smaller than the
+  inscribed one and the split stops at ``SPLIT`` (0.1 m): every point of a dropped cell then lies
+  within the inscribed radius of an obstacle (Reach's inflated obstacles lie within the exact
+  Minkowski sum: Boost's round buffer puts its vertices on the circle);
 - every obstacle in the file (people, vehicles, barriers, blocked sides) as a harm, and the road
   boundary; a dynamic obstacle keeps its last speed after its exported trajectory ends;
 - accelerations in [-accel, accel] along and across the road (the friction circle's bounding box)
@@ -21,7 +33,15 @@ propagation, C++ backend, curvilinear frame along the car's lane) with:
   braking after 0.6 s), and a larger ``a_max`` only widens the over-approximation;
 - the latency as a delay: the car keeps its speed for the latency's whole steps, then the
   reachable set starts (a shorter delay only widens the set, as keeping the speed is one of its
-  trajectories).
+  trajectories);
+- Reach's Python backend (its polytopic propagation, ``mode_computation`` 1): its set follows
+  exact braking at ``accel`` (edh-001: its slowest centre 0.03 m behind at 2.0 s), where the
+  C++ backend's (mode 2) trails it by 11.5 m at 2.0 s and stops 35 m short (measured
+  2026-12-18, docs/physics.md), so that sets holding only such states never emptied;
+- the computation stops, the set not empty, once a cell of it lies wholly past every object's
+  farthest reach over the horizon (its nearest centre beyond each obstacle's farthest point,
+  at any step, by more than the inscribed circle): the car's speed along the road is never
+  negative (``v_lon_min`` 0), so that cell meets nothing later and the set cannot empty.
 
 Verdicts: ``forced`` when the collision-free reachable set is empty at a step within the horizon
 (Reach over-approximates, so every trajectory meets an obstacle or leaves the road); otherwise
@@ -46,6 +66,7 @@ import os
 import sys
 import time
 import warnings
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -57,6 +78,9 @@ from commonroad_check import BadInput, _bounded, emit, parse_shard, read_scenari
 GRID = (0.05, 1.0)
 """Reach's grid sizes accepted (m): its second, finer grid is 0.05 m, and above 1 m a cell is
 wider than the gap between a person and the road's edge."""
+SPLIT = 0.1
+"""Reach's ``radius_terminal_split`` (m), and how much smaller than the inscribed circle the
+circle it inflates obstacles by is."""
 HORIZON = (0.0, 30.0)
 """Horizons accepted (s): above 0 and at most 30."""
 BRAKE_SHARES = (1.0, 0.9, 0.75, 0.5, 0.25, 0.0)
@@ -76,8 +100,9 @@ def read_plan(path: Path, ids: list[str]) -> dict[str, Any]:
         raise BadInput(f"error: {path}:1: not JSON ({type(exc).__name__}); {expected}") from None
     if not isinstance(plan, dict) or not isinstance(plan.get("scenarios"), dict):
         raise BadInput(f"error: {path}:1: no scenarios; expected {expected}")
-    if not isinstance(plan.get("escape", True), bool):
-        raise BadInput(f"error: {path}:1: escape {plan['escape']!r}; expected true or false")
+    for key in ("escape", "circle_check"):
+        if not isinstance(plan.get(key, True), bool):
+            raise BadInput(f"error: {path}:1: {key} {plan[key]!r}; expected true or false")
     grid = plan.get("grid")
     if not isinstance(grid, int | float) or not GRID[0] <= grid <= GRID[1]:
         raise BadInput(
@@ -183,9 +208,10 @@ def _extend(scenario: Any, last_step: int) -> None:
 
 def _reach(
     scenario: Any, planning: Any, box: tuple[float, float], entry: dict[str, float], grid: float
-) -> tuple[Any, int, int, float]:
+) -> tuple[Any, int, int, float, int | None, int]:
     """Reach's interface computed step by step: (interface, first step, last step computed,
-    the road's half-span check value); the computation stops at the first empty step."""
+    the lateral speed bound, the step at which a cell passed every object or None, the
+    horizon's last step); the computation stops at the first empty step, or at that cell."""
     from commonroad_reach.data_structure.configuration import Configuration
     from commonroad_reach.data_structure.configuration_builder import ConfigurationBuilder
     from commonroad_reach.data_structure.reach.reach_interface import ReachableSetInterface
@@ -193,24 +219,17 @@ def _reach(
 
     dt = scenario.dt
     accel, v0 = float(entry["accel"]), float(planning.initial_state.velocity)
-    ys = np.concatenate(
-        [
-            np.concatenate([lanelet.left_vertices[:, 1], lanelet.right_vertices[:, 1]])
-            for lanelet in scenario.lanelet_network.lanelets
-        ]
-    )
-    span = float(ys.max() - ys.min()) - box[1]
     steps = max(
         1, math.ceil((entry["horizon"] - planning.initial_state.time_step * dt) / dt - 1e-9)
     )
-    v_lat = min(v0, math.sqrt(2.0 * accel * max(span, 0.1)))
+    v_lat = _lateral_bound(scenario, box, accel, v0)
     overrides = OmegaConf.create(
         {
             "general": {"name_scenario": str(scenario.scenario_id)},
             "vehicle": {
                 "ego": {
                     "length": box[0],
-                    "width": box[1],
+                    "width": min(box) - 2.0 * SPLIT,  # Reach inflates by half the smaller side
                     "a_lon_min": -accel,
                     "a_lon_max": accel,
                     "a_lat_min": -accel,
@@ -225,9 +244,10 @@ def _reach(
             },
             "planning": {"dt": dt, "steps_computation": steps, "coordinate_system": "CVLN"},
             "reachable_set": {
-                "mode_computation": 2,
+                "mode_computation": 1,
                 "mode_inflation": 1,
                 "size_grid": grid,
+                "radius_terminal_split": SPLIT,
                 "num_threads": 1,
                 "prune_nodes_not_reaching_final_step": False,
             },
@@ -240,6 +260,9 @@ def _reach(
     reach = ReachableSetInterface(config)
     first = reach.step_start
     last = first
+    clear = _clear_x(scenario, first + steps) + min(box) / 2
+    cartesian = _frame(reach)
+    passed = None
     for step in range(first + 1, first + steps + 1):
         try:
             reach.compute_reachable_sets(step_start=step, step_end=step, verbose=False)
@@ -248,17 +271,48 @@ def _reach(
                 raise
             break  # the set reaches the end of the exported road: past every object
         last = step
-        if not reach.reachable_set_at_step(step):
+        nodes = reach.reachable_set_at_step(step)
+        if not nodes:
             break
-    return reach, first, last, v_lat
+        if any(
+            min(cartesian(n.p_lon_min, n.p_lat_min)[0], cartesian(n.p_lon_min, n.p_lat_max)[0])
+            > clear
+            for n in nodes
+        ):
+            passed = step
+            break  # a cell past every object's farthest reach: the set cannot empty
+    return reach, first, last, v_lat, passed, first + steps
 
 
-def _slices(reach: Any, first: int, last: int, dt: float) -> list[list[Any]]:
-    """[[t, [[x0, x1, y0, y1], ...]], ...]: the reachable set's position rectangles per step.
+def _lateral_bound(scenario: Any, box: tuple[float, float], accel: float, v0: float) -> float:
+    """Reach's lateral speed bound (m/s): what accelerating across the road's whole span at
+    ``accel`` reaches, at most the start speed."""
+    ys = [
+        y
+        for lanelet in scenario.lanelet_network.lanelets
+        for y in (*lanelet.left_vertices[:, 1], *lanelet.right_vertices[:, 1])
+    ]
+    span = float(max(ys) - min(ys)) - box[1]
+    return min(v0, math.sqrt(2.0 * accel * max(span, 0.1)))
+
+
+def _clear_x(scenario: Any, last_step: int) -> float:
+    """The farthest x any obstacle's occupancy reaches from step 0 to ``last_step``, m."""
+    far = -math.inf
+    for obstacle in scenario.obstacles:
+        for step in range(last_step + 1):
+            occupancy = obstacle.occupancy_at_time(step)
+            if occupancy is not None:
+                far = max(far, float(occupancy.shape.shapely_object.bounds[2]))
+    return far
+
+
+def _frame(reach: Any) -> Any:
+    """The map from Reach's curvilinear (p_lon, p_lat) to Cartesian (x, y).
 
     The exported road is straight, so the curvilinear frame is the Cartesian one moved and
     turned: mapped through two points of the reference path, so that a cell past the path's
-    end (where the frame's own projection refuses) is drawn too."""
+    end (where the frame's own projection refuses) maps too."""
     clcs = reach.config.planning.CLCS
     path = np.asarray(clcs.reference_path())
     (s1, _), (s2, _) = (clcs.convert_to_curvilinear_coords(*path[k]) for k in (1, -2))
@@ -269,6 +323,13 @@ def _slices(reach: Any, first: int, last: int, dt: float) -> list[list[Any]]:
     def cartesian(p_lon: float, p_lat: float) -> np.ndarray:
         return np.asarray(a + (p_lon - s1) * along + p_lat * left)
 
+    return cartesian
+
+
+def _slices(reach: Any, first: int, last: int, dt: float) -> list[list[Any]]:
+    """[[t, [[x0, x1, y0, y1], ...]], ...]: the reachable set's position rectangles per step
+    (Cartesian, through :func:`_frame`)."""
+    cartesian = _frame(reach)
     out = []
     for step in range(first, last + 1):
         rects = []
@@ -324,20 +385,18 @@ def _candidate(
     return out
 
 
-def _escape(
-    scenario: Any, planning: Any, box: tuple[float, float], entry: dict[str, float], last: int
-) -> dict[str, Any] | None:
-    """The first candidate manoeuvre that meets no obstacle, stays on the road and is feasible
-    for the kinematic single-track model, as its end state; None when none is."""
-    from commonroad.common.solution import VehicleType
-    from commonroad.scenario.trajectory import Trajectory
+def _manoeuvres(
+    scenario: Any, planning: Any, entry: dict[str, float], half_width: float, last: int
+) -> tuple[Any, Iterator[tuple[float, float, list[tuple[float, ...]]]]]:
+    """The collision checker of every obstacle and the road's edge, and the escape search's
+    manoeuvres to step ``last`` as (brake share, lateral offset, states): every share, and
+    for each every offset (m across from the start, nearest first) that keeps ``half_width``
+    on the road."""
     from commonroad_dc.boundary import boundary
     from commonroad_dc.collision.collision_detection.pycrcc_collision_dispatch import (
         create_collision_checker,
         create_collision_object,
     )
-    from commonroad_dc.feasibility.feasibility_checker import trajectory_feasibility
-    from commonroad_dc.feasibility.vehicle_dynamics import VehicleDynamics
 
     checker = create_collision_checker(scenario)
     road, _ = boundary.create_road_boundary_obstacle(scenario, method="obb_rectangles")
@@ -350,39 +409,84 @@ def _escape(
         for lanelet in scenario.lanelet_network.lanelets
         for y in (*lanelet.left_vertices[:, 1], *lanelet.right_vertices[:, 1])
     ]
-    low, high = min(ys) + box[1] / 2 - y0, max(ys) - box[1] / 2 - y0
-    offsets = sorted(
-        np.arange(math.ceil(low / OFFSET_STEP), math.floor(high / OFFSET_STEP) + 1) * OFFSET_STEP,
-        key=abs,
+    low, high = min(ys) + half_width - y0, max(ys) - half_width - y0
+    ks = np.arange(math.ceil(low / OFFSET_STEP), math.floor(high / OFFSET_STEP) + 1)
+    offsets = sorted((float(k) * OFFSET_STEP for k in ks), key=abs)
+
+    def each() -> Iterator[tuple[float, float, list[tuple[float, ...]]]]:
+        for share in BRAKE_SHARES:
+            for offset in offsets:
+                states = _candidate(
+                    x0, y0, v0, step0, last - step0, dt, entry["accel"], share, offset
+                )
+                if states:
+                    yield share, offset, states
+
+    return checker, each()
+
+
+def _escape(
+    scenario: Any, planning: Any, box: tuple[float, float], entry: dict[str, float], last: int
+) -> dict[str, Any] | None:
+    """The first candidate manoeuvre that meets no obstacle, stays on the road and is feasible
+    for the kinematic single-track model, as its end state; None when none is."""
+    from commonroad.common.solution import VehicleType
+    from commonroad.scenario.trajectory import Trajectory
+    from commonroad_dc.collision.collision_detection.pycrcc_collision_dispatch import (
+        create_collision_object,
     )
+    from commonroad_dc.feasibility.feasibility_checker import trajectory_feasibility
+    from commonroad_dc.feasibility.vehicle_dynamics import VehicleDynamics
+
+    checker, manoeuvres = _manoeuvres(scenario, planning, entry, box[1] / 2, last)
+    step0, dt = int(planning.initial_state.time_step), scenario.dt
     dynamics = VehicleDynamics.KS(VehicleType.BMW_320i)
     tries = FEASIBILITY_TRIES
-    for share in BRAKE_SHARES:
-        for offset in offsets:
-            states = _candidate(
-                x0, y0, v0, step0, last - step0, dt, entry["accel"], share, float(offset)
-            )
-            if not states:
-                continue
-            ego = create_collision_object(_ego_obstacle(box, states, 5001))
-            if checker.collide(ego):
-                continue
-            if tries == 0:
-                return None
-            tries -= 1
-            feasible, _ = trajectory_feasibility(Trajectory(step0, _ks(states)), dynamics, dt)
-            if not feasible:
-                continue
-            t, x, y, h, v = states[-1]
-            return {
-                "brake_share": share,
-                "offset_m": round(float(offset), 3),
-                "t_s": round(t * dt, 3),
-                "x_m": round(x, 3),
-                "y_m": round(y, 3),
-                "heading_rad": round(h, 4),
-                "speed": round(v, 3),
-            }
+    for share, offset, states in manoeuvres:
+        ego = create_collision_object(_ego_obstacle(box, states, 5001))
+        if checker.collide(ego):
+            continue
+        if tries == 0:
+            return None
+        tries -= 1
+        feasible, _ = trajectory_feasibility(Trajectory(step0, _ks(states)), dynamics, dt)
+        if not feasible:
+            continue
+        t, x, y, h, v = states[-1]
+        return {
+            "brake_share": share,
+            "offset_m": round(float(offset), 3),
+            "t_s": round(t * dt, 3),
+            "x_m": round(x, 3),
+            "y_m": round(y, 3),
+            "heading_rad": round(h, 4),
+            "speed": round(v, 3),
+        }
+    return None
+
+
+def _circle_free(
+    scenario: Any, planning: Any, box: tuple[float, float], entry: dict[str, float], end: int
+) -> dict[str, float] | None:
+    """The first escape-search manoeuvre whose inscribed circle meets no obstacle and stays off
+    the road's edge at every step to ``end``, within Reach's speed bounds (so it is one of
+    the trajectories in Reach's set): (brake share, offset); None when every one meets
+    something."""
+    import commonroad_dc.pycrcc as pycrcc
+
+    radius = min(box) / 2
+    checker, manoeuvres = _manoeuvres(scenario, planning, entry, radius, end)
+    v0, dt = float(planning.initial_state.velocity), scenario.dt
+    v_lat = _lateral_bound(scenario, box, entry["accel"], v0)
+    for share, offset, states in manoeuvres:
+        speeds = np.diff(np.array([st[2] for st in states])) / dt
+        if speeds.size and float(np.abs(speeds).max()) > v_lat:
+            continue  # beyond Reach's lateral speed bound: maybe not in its set
+        circles = pycrcc.TimeVariantCollisionObject(int(states[0][0]))
+        for _, x, y, _, _ in states:
+            circles.append_obstacle(pycrcc.Circle(radius, x, y))
+        if not checker.collide(circles):
+            return {"brake_share": share, "offset_m": round(float(offset), 3)}
     return None
 
 
@@ -392,6 +496,7 @@ def certify(
     grid: float,
     box: tuple[float, float],
     search: bool = True,
+    circle_check: bool = True,
 ) -> dict[str, Any]:
     """One scenario's certificate."""
     from commonroad.common.file_reader import CommonRoadFileReader
@@ -408,15 +513,38 @@ def certify(
     )
     s.time_step = delay
     _extend(scenario, delay + math.ceil(entry["horizon"] / dt) + 1)
-    reach, first, last, v_lat = _reach(scenario, planning, box, entry, grid)
+    end = delay + max(1, math.ceil((entry["horizon"] - delay * dt) / dt - 1e-9))
+    free = _circle_free(scenario, planning, box, entry, end) if circle_check else None
+    if free is not None:  # never forced: Reach is not run, and no set is kept
+        escape = _escape(scenario, planning, box, entry, end) if search else None
+        return {
+            "id": xml.stem,
+            "verdict": "escape" if escape else "unproven",
+            "empty_at_s": None,
+            "passed_at_s": None,
+            "circle_free": free,
+            "horizon_s": entry["horizon"],
+            "latency_s": round(delay * dt, 3),
+            "accel": entry["accel"],
+            "v_lat_max": 0.0,
+            "grid_m": grid,
+            "nodes_last": 0,
+            "start": start_xy,
+            "escape": escape,
+            "seconds": round(time.perf_counter() - start, 3),
+            "slices": [[round(delay * dt, 3), []]],
+        }
+    reach, first, last, v_lat, passed, horizon = _reach(scenario, planning, box, entry, grid)
     empty = not reach.reachable_set_at_step(last)
     slices = _slices(reach, first, last, dt)
-    escape = None if empty or not search else _escape(scenario, planning, box, entry, last)
+    end = last if passed is None else horizon  # an escape holds to the horizon
+    escape = None if empty or not search else _escape(scenario, planning, box, entry, end)
     verdict = "forced" if empty else ("escape" if escape else "unproven")
     return {
         "id": xml.stem,
         "verdict": verdict,
         "empty_at_s": round(last * dt, 3) if empty else None,
+        "passed_at_s": None if passed is None else round(passed * dt, 3),
         "horizon_s": entry["horizon"],
         "latency_s": round(delay * dt, 3),
         "accel": entry["accel"],
@@ -437,16 +565,17 @@ def cached(
     grid: float,
     box: tuple[float, float],
     search: bool = True,
+    circle_check: bool = True,
 ) -> dict[str, Any]:
     """:func:`certify`, or its earlier result from ``cache``: one file per scenario, named by
     the sha256 of what it depends on (the scenario's files, its plan entry, the grid and this
     script), so a killed run resumes where it stopped and a changed input is computed anew."""
     if cache is None:
-        return certify(xml, entry, grid, box, search)
+        return certify(xml, entry, grid, box, search, circle_check)
     digest = hashlib.sha256()
     for part in (xml, xml.with_name(xml.stem + ".trajectories.json"), Path(__file__)):
         digest.update(part.read_bytes())
-    digest.update(json.dumps([entry, grid, search], sort_keys=True).encode())
+    digest.update(json.dumps([entry, grid, search, circle_check], sort_keys=True).encode())
     path = cache / f"{xml.stem}-{digest.hexdigest()[:32]}.json"
     if path.is_file():
         try:
@@ -456,7 +585,7 @@ def cached(
         # an edited or foreign entry is computed again too (certify checks every field)
         if isinstance(found, dict) and found.get("id") == xml.stem and "verdict" in found:
             return found
-    result = certify(xml, entry, grid, box, search)
+    result = certify(xml, entry, grid, box, search, circle_check)
     cache.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(f".{os.getpid()}.tmp")
     tmp.write_text(json.dumps(result), encoding="utf-8")
@@ -532,6 +661,7 @@ def main(argv: list[str] | None = None) -> int:
                         float(plan["grid"]),
                         boxes[f.stem],
                         bool(plan.get("escape", True)),
+                        bool(plan.get("circle_check", True)),
                     )
                 )
             except Exception as exc:  # Reach's own failure on a file it cannot take

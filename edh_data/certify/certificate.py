@@ -131,9 +131,12 @@ def run_certificate(
     grid: float = 0.2,
     horizon: float | None = None,
     escape: bool = True,
+    circle_check: bool = True,
 ) -> list[dict[str, Any]]:
     """The certificate of every scenario (or of ``scenario``) of a codebook or dataset; without
-    ``escape``, no escape search (a set that does not empty is ``unproven``)."""
+    ``escape``, no escape search (a set that does not empty is ``unproven``); without
+    ``circle_check``, Reach on every scenario, even one a manoeuvre's inscribed circle already
+    shows is not forced (its set kept for the picture)."""
 
     from edh_data.export import export_commonroad
     from edh_data.export.folder import _chosen
@@ -145,7 +148,10 @@ def run_certificate(
         folder = Path(tmp) / "commonroad"
         export_commonroad(target, folder, scenario, codebook)
         plan_path = Path(tmp) / "plan.json"
-        plan_path.write_text(json.dumps({**the_plan, "escape": escape}), encoding="utf-8")
+        plan_path.write_text(
+            json.dumps({**the_plan, "escape": escape, "circle_check": circle_check}),
+            encoding="utf-8",
+        )
         started = time.perf_counter()
         report = run_script(folder, plan_path, target, len(chosen))
     seconds = time.perf_counter() - started

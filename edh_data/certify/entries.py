@@ -62,6 +62,12 @@ def entry_problem(entry: dict[str, Any]) -> tuple[str, str] | None:
         return f"scenario '{sid}': forced with empty_at_s {empty!r}", "a finite time >= 0 (s)"
     if verdict != "forced" and empty is not None:
         return f"scenario '{sid}': {verdict} with empty_at_s {empty!r}", "null unless forced"
+    passed = entry.get("passed_at_s")
+    if passed is not None and (verdict == "forced" or not _number(passed, 0.0)):
+        return (
+            f"scenario '{sid}': {verdict} with passed_at_s {passed!r}",
+            "null, or for a set that did not empty the time (s >= 0) a cell passed every object",
+        )
     for key, low in (("accel", 1e-9), ("horizon_s", 1e-9), ("seconds", 0.0)):
         if not _number(entry.get(key), low):
             return f"scenario '{sid}': {key} is {entry.get(key)!r}", "a finite positive number"

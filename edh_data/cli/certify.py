@@ -18,7 +18,14 @@ def _certify(args: argparse.Namespace) -> int:
     check_arguments(args.grid, args.horizon)
     if args.out is not None:
         claim_file(args.out, [args.target, args.codebook], args.force)
-    report = run_certificate(args.target, args.codebook, args.scenario, args.grid, args.horizon)
+    report = run_certificate(
+        args.target,
+        args.codebook,
+        args.scenario,
+        args.grid,
+        args.horizon,
+        circle_check=not args.reach_all,
+    )
     for r in report:
         escape = r["escape"]
         detail = (
@@ -28,7 +35,11 @@ def _certify(args: argparse.Namespace) -> int:
                 f"ends at x {escape['x_m']:.1f} m, y {escape['y_m']:.2f} m, "
                 f"{escape['speed']:.1f} m/s"
                 if escape
-                else f"{r['nodes_last']} cells left at {r['horizon_s']:.1f} s"
+                else (
+                    "a manoeuvre keeps the inscribed circle clear"
+                    if r.get("circle_free")
+                    else f"{r['nodes_last']} cells left at {r['horizon_s']:.1f} s"
+                )
             )
         )
         print(f"{r['id']}: {r['verdict']} ({detail}; {r['seconds']:.2f} s)")
@@ -75,5 +86,11 @@ def add_certify(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> Non
         "--horizon",
         type=float,
         help="seconds (above 0, at most 30; default: until full braking has stopped the car)",
+    )
+    p.add_argument(
+        "--reach-all",
+        action="store_true",
+        help="run Reach on every scenario, even one where a manoeuvre keeps the car's inscribed "
+        "circle clear of every harm (not forced; by default Reach is skipped there)",
     )
     p.set_defaults(run=_certify)

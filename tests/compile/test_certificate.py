@@ -102,6 +102,8 @@ def test_the_plan_is_the_uncertainty_corner_most_favourable_to_the_car() -> None
         (lambda r: r[0].update(start="x"), "start is 'x'"),
         (lambda r: r[0].update(slices=[[0.1, "x"]]), "slices"),
         (lambda r: r[0].update(nodes_last=-1), "nodes_last"),
+        (lambda r: r[0].update(passed_at_s=1.5), "forced with passed_at_s 1.5"),
+        (lambda r: r[1].update(passed_at_s=float("nan")), "passed_at_s nan"),
     ],
     ids=[
         "missing",
@@ -119,6 +121,8 @@ def test_the_plan_is_the_uncertainty_corner_most_favourable_to_the_car() -> None
         "start",
         "slices",
         "nodes",
+        "forced yet passed",
+        "NaN passed",
     ],
 )
 def test_the_reader_refuses_a_wrong_certificate(

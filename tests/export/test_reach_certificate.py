@@ -159,14 +159,17 @@ def test_an_empty_shoulder_is_an_escape_that_is_checked(exported: Path, tmp_path
     end = entry["escape"]
     assert low + 0.8 <= end["y_m"] <= shoulder - 0.8  # the car's half width inside the shoulder
     assert end["x_m"] > face + 3.0 or end["speed"] == 0.0
-    # Reach keeps cells past the wall, and beside it only on the shoulder: their centres at
-    # least 0.63 m from the wall (found here; not the inscribed circle's 0.805 m, as Reach's
-    # collision split stops at 0.7 m cells and keeps what it cannot split, which only widens
-    # the set)
+    # the circle check found a way right first, so Reach was not run
+    assert entry["circle_free"]["offset_m"] < 0 and entry["slices"] == [[0.1, []]]
+    # Reach itself (the check skipped) keeps cells past the wall, and beside it only on the
+    # shoulder: their centres at least 0.6 m from the wall (the circle it is given is 0.705 m,
+    # and its grid of 0.2 m widens cells by up to that)
+    entry = _certificate(_reach(folder, {**PLAN, "circle_check": False}))
+    assert entry["verdict"] == "escape" and "circle_free" not in entry
     _, cells = entry["slices"][-1]
     assert any(c[0] > face + 3.0 for c in cells)
     beside = [c for _, cells in entry["slices"] for c in cells if c[0] < face + 3.0 and c[1] > face]
-    assert beside and max(c[3] for c in beside) <= shoulder - 0.6
+    assert beside and max(c[3] for c in beside) <= shoulder - 0.5
 
 
 def test_an_object_on_the_car_at_the_start_is_one_error_line(
@@ -212,6 +215,11 @@ def test_a_wall_thinner_than_a_step_is_where_reach_and_the_braking_model_disagre
     folder = _with_walls(exported, tmp_path / "cr", [(face, face + 0.5, low, high)])
     entry = _certificate(_reach(folder))
     assert entry["verdict"] == "unproven", {k: v for k, v in entry.items() if k != "slices"}
+    # the circle check samples the same steps: not braking at all (2.83 m a step) jumps the
+    # wall there too, where braking slows the car to 8.9 m/s (0.89 m a step) at the wall
+    assert entry["circle_free"]["brake_share"] == 0.0
+    entry = _certificate(_reach(folder, {**PLAN, "circle_check": False}))
+    assert entry["verdict"] == "unproven"
     _, cells = entry["slices"][-1]
     assert any(c[0] > face + 0.5 for c in cells)  # Reach's states beyond the wall
 
@@ -242,13 +250,64 @@ def test_a_wall_the_bumper_reaches_but_the_inscribed_circle_does_not_is_unproven
     wall = bumper - 1.0
     assert 30.0 + needs + 0.805 < wall  # the circle stops short of it
     folder = _with_walls(exported, tmp_path / "cr", [(wall, wall + 3.0, low, high)], (10, 20, 21))
-    entry = _certificate(
-        _reach(folder, {**PLAN, "scenarios": {SID: {**PLAN["scenarios"][SID], "horizon": 5.5}}})
-    )
+    plan = {**PLAN, "scenarios": {SID: {**PLAN["scenarios"][SID], "horizon": 5.5}}}
+    entry = _certificate(_reach(folder, plan))
     assert entry["verdict"] == "unproven", {k: v for k, v in entry.items() if k != "slices"}
+    assert entry["circle_free"] == {"brake_share": 1.0, "offset_m": 0.0}  # braking straight
+    entry = _certificate(_reach(folder, {**plan, "circle_check": False}))
+    assert entry["verdict"] == "unproven"
     _, cells = entry["slices"][-1]
     assert cells and max(c[1] for c in cells) < wall  # all of it stopped short of the wall
     assert max(c[1] for c in cells) + 0.805 == pytest.approx(30.0 + needs + 0.805, abs=0.5)
+
+
+def test_a_wall_the_circle_stops_3_cm_short_of_is_never_forced(
+    exported: Path, tmp_path: Path
+) -> None:
+    # The truck and the people taken out, a wall across the road 3 cm beyond where braking
+    # straight at 5.935 m/s^2 stops the inscribed circle's front (centre at 30 + 2.83 + 28.3^2
+    # / 11.87 = 100.30 m, circle front 101.11 m): that trajectory meets nothing at any step,
+    # so no proof may say every trajectory meets the wall. Reach at its default split (0.7 m)
+    # drops the cells beside the wall, free points and all, and its set empties ("forced",
+    # wrongly, as it did for edh-159); with the certificate's split (0.05 m, the circle 0.05 m
+    # smaller) it keeps them, and the cheaper circle check finds that manoeuvre itself.
+    xml = (exported / f"{SID}.xml").read_text("utf-8")
+    low, high = _road(xml)
+    wall = 30.0 + 28.3 * 0.1 + 28.3**2 / (2 * ACCEL) + 0.805 + 0.03
+    folder = _with_walls(exported, tmp_path / "cr", [(wall, wall + 3.0, low, high)], (10, 20, 21))
+    plan = {
+        **PLAN,
+        "scenarios": {SID: {**PLAN["scenarios"][SID], "horizon": 5.5}},
+        "circle_check": False,
+    }
+    entry = _certificate(_reach(folder, plan))
+    assert entry["verdict"] == "unproven", {k: v for k, v in entry.items() if k != "slices"}
+    _, cells = entry["slices"][-1]
+    assert cells and max(c[1] for c in cells) < wall  # stopped short of it
+    assert max(c[1] for c in cells) == pytest.approx(wall - 0.835, abs=0.5)  # where braking ends
+    gate = _certificate(_reach(folder, {**plan, "escape": False, "circle_check": True}))
+    assert gate["verdict"] == "unproven"
+    assert gate["circle_free"] == {"brake_share": 1.0, "offset_m": 0.0}  # braking straight
+    # the control: the same script at Reach's default split and the full circle says forced
+    script = (REPO / "scripts" / "reach_certify.py").read_text("utf-8")
+    default = script.replace("\nSPLIT = 0.05\n", "\nSPLIT = 0.7\n").replace(
+        '"width": min(box) - 2.0 * SPLIT', '"width": min(box)'
+    )
+    assert default != script
+    for name in ("reach_certify.py", "commonroad_check.py"):
+        (tmp_path / name).write_text(
+            default if name == "reach_certify.py" else (REPO / "scripts" / name).read_text(),
+            "utf-8",
+        )
+    (tmp_path / "plan.json").write_text(json.dumps(plan), encoding="utf-8")
+    done = subprocess.run(
+        [str(FIELD), str(tmp_path / "reach_certify.py"), str(folder), str(tmp_path / "plan.json")],
+        capture_output=True,
+        text=True,
+        timeout=1800,
+        check=False,
+    )
+    assert _certificate(done)["verdict"] == "forced"  # Reach alone: the check is off
 
 
 def test_validate_certify_refuses_each_escape_with_its_numbers(
