@@ -25,12 +25,15 @@ import shutil
 from collections.abc import Iterable
 from pathlib import Path
 
-from edh_io.errors import OutputError
+from edh_io.bounded import read_bounded
+from edh_io.errors import InputError, OutputError
 
 MARKER = ".edh-output.json"
 """File name of the marker every output folder carries."""
 FORMAT = "edh-output/1"
 """The marker's format tag."""
+MAX_MARKER = 64 * 2**20
+"""The largest marker read: one lists a folder's files, far below this."""
 
 
 KERNEL = (Path("/proc"), Path("/sys"))
@@ -96,9 +99,12 @@ def _refuse_protected(out: Path, inputs: Iterable[Path]) -> Path:
 
 def read_marker(folder: Path) -> dict[str, object] | None:
     """The folder's marker as written, or None when it has none or it is not ours."""
+    path = folder / MARKER
+    if path.is_symlink():  # a link to /dev/zero read forever; a marker is never one
+        return None
     try:
-        marker = json.loads((folder / MARKER).read_text("utf-8"))
-    except (OSError, ValueError, RecursionError):
+        marker = json.loads(read_bounded(path, MAX_MARKER, "a marker").decode("utf-8"))
+    except (InputError, ValueError, RecursionError):  # a FIFO, a device, a huge file
         return None
     if not isinstance(marker, dict) or marker.get("format") != FORMAT:
         return None

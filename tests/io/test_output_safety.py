@@ -468,3 +468,22 @@ def test_an_output_that_cannot_be_replaced_is_one_error_line(
         subprocess.run(["chattr", "-i", str(doc), str(ds)], check=False)
     assert doc.read_text() == "<!-- results:begin -->\n<!-- results:end -->\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["doc.md", "ds", "results.json"]
+
+
+@pytest.mark.parametrize("kind", ["devzero", "fifo"])
+def test_a_marker_that_is_a_device_or_a_fifo_is_refused_without_a_hang(
+    tmp_path: Path, run: Run, kind: str
+) -> None:
+    # --force read a marker linked to /dev/zero until memory ran out, and waited forever on a FIFO
+    out = tmp_path / "schemas"
+    assert run("schema", "--out", out)[0] == 0
+    before = sorted(p.name for p in out.iterdir())
+    (out / MARKER).unlink()
+    if kind == "devzero":
+        (out / MARKER).symlink_to("/dev/zero")
+    else:
+        os.mkfifo(out / MARKER)
+    code, _, err = run("schema", "--out", out, "--force")
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert err.startswith(f"error: {out}:1: the folder holds files this tool did not write")
+    assert sorted(p.name for p in out.iterdir()) == before
