@@ -11,7 +11,11 @@ import hashlib
 from collections.abc import Mapping
 from pathlib import Path
 
+from edh_io.bounded import read_bounded
 from edh_io.errors import InputError
+
+MAX_FILE = 16 * 2**30
+"""The largest dataset file read: far above what compile writes."""
 
 
 def verified(folder: Path, name: str, outputs: Mapping[str, str], expected: str) -> bytes:
@@ -32,10 +36,9 @@ def verified(folder: Path, name: str, outputs: Mapping[str, str], expected: str)
                 )
             ]
         )
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise InputError([(path, 1, f"cannot read ({exc.strerror})", "a readable file")]) from None
+    if not path.exists():
+        raise InputError([(path, 1, "cannot read (No such file or directory)", "a readable file")])
+    raw = read_bounded(path, MAX_FILE, "a readable file")  # a FIFO or /dev/zero read forever
     actual = hashlib.sha256(raw).hexdigest()
     if actual != recorded:
         raise InputError(

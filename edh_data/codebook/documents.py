@@ -215,9 +215,9 @@ def read_document(path: Path) -> dict[str, Any]:
 
 @lru_cache(maxsize=64)
 def _compose(path: Path) -> Node | None:
-    try:
-        return yaml.compose(path.read_text("utf-8"), Loader=_Parser)
-    except (OSError, UnicodeDecodeError, yaml.YAMLError, RecursionError):
+    try:  # bounded: the file a problem names may be a FIFO or /dev/zero, which read forever
+        return yaml.compose(read_input(path, MAX_BYTES, "").decode("utf-8"), Loader=_Parser)
+    except (CodebookError, UnicodeDecodeError, yaml.YAMLError, RecursionError):
         return None
 
 

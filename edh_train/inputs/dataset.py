@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from edh_io import ToolError, verified
+from edh_io import ToolError, read_bounded, verified
+from edh_io.verify import MAX_FILE
 from edh_train.inputs.weights import check_rewards
 
 
@@ -81,13 +82,16 @@ class Dataset:
         return np.array([f["range"] for f in self.manifest["features"]], dtype=np.float32)
 
 
+MAX_MANIFEST = 64 * 2**20
+"""The largest manifest.json read."""
+
 MISMATCH = "the file as compiled; recompile, or pass --no-verify to train on it anyway"
 
 
 def _source(folder: Path, name: str, manifest: dict[str, Any], verify: bool) -> Path | io.BytesIO:
     """What to read ``name`` from: its bytes, once their sha256 matches the manifest, or the path."""
-    if not verify:
-        return folder / name
+    if not verify:  # still bounded and regular: np.load waited forever on a FIFO
+        return io.BytesIO(read_bounded(folder / name, MAX_FILE, "a readable file"))
     outputs = manifest.get("files", {}).get("outputs", {})
     return io.BytesIO(verified(folder, name, outputs, MISMATCH))
 
@@ -168,7 +172,9 @@ def load_dataset(
     """
     path = folder / "manifest.json"
     try:
-        raw = path.read_bytes()
+        if not path.exists():
+            raise FileNotFoundError(path)
+        raw = read_bounded(path, MAX_MANIFEST, "a dataset folder written by edh-codebook compile")
         manifest = json.loads(raw.decode("utf-8"))
     except OSError:
         raise DataError(

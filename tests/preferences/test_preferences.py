@@ -358,3 +358,23 @@ def test_agreement_bootstrap_is_bounded(run: Run) -> None:
     grades = sorted((REPO / "examples" / "grades").glob("*.csv"))
     code, _, err = run("agreement", *grades, "--bootstrap", 1_000_000_000)
     assert code == 2 and "expected a whole number from 1 to 100,000" in err
+
+
+@pytest.mark.parametrize("name", ["manifest.json", "scenarios.parquet"])
+def test_a_dataset_file_that_is_a_fifo_is_one_line(
+    dataset: Path, tmp_path: Path, run: Run, name: str
+) -> None:
+    # the refusal was found, then its line was looked up by reading the FIFO, which waited forever
+    import os
+    import shutil
+
+    data = tmp_path / "data"
+    shutil.copytree(dataset, data)
+    (data / name).unlink()
+    os.mkfifo(data / name)
+    out = tmp_path / "p.csv"
+    argv = ["simulate", data, "--raters", "paper-raters", "--pairs", "10", "--out", out]
+    code, _, err = run("preferences", *argv)
+    (problem,) = error_lines(err)
+    assert code == 2 and problem["file"] == str(data / name) and "not a file" in problem["rest"]
+    assert not out.exists()

@@ -335,3 +335,38 @@ def test_online_raters_from_a_binary_file_or_a_fifo_is_one_line(
         (problem,) = error_lines(capsys.readouterr().err)
         assert problem["file"] == str(pool) and wanted in problem["rest"]
         assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize(
+    ("name", "kind", "verify"),
+    [
+        ("manifest.json", "fifo", True),
+        ("states_train.npy", "fifo", True),
+        ("states_train.npy", "fifo", False),
+        ("states_train.npy", "devzero", True),
+        ("states_train.npy", "devzero", False),
+    ],
+)
+def test_a_dataset_file_that_is_a_fifo_or_a_device_is_one_line(
+    dataset: Path,
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    name: str,
+    kind: str,
+    verify: bool,
+) -> None:
+    # each waited forever on the FIFO, or read /dev/zero until memory ran out
+    import os
+
+    data = tmp_path / "data"
+    shutil.copytree(dataset, data)
+    (data / name).unlink()
+    if kind == "fifo":
+        os.mkfifo(data / name)
+    else:
+        (data / name).symlink_to("/dev/zero")
+    argv = ["run", "--data", str(data), "--mode", "direct", "--out", str(tmp_path / "r")]
+    assert main([*argv, *([] if verify else ["--no-verify"])]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(data / name) and "not a regular file" in problem["rest"]
+    assert not (tmp_path / "r").exists()
