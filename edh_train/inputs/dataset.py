@@ -113,6 +113,31 @@ def _load(path: Path, source: Path | io.BytesIO, dtype: str, shape: list[int]) -
     return array
 
 
+MAX_RANGE = 1e9
+"""The largest bound of a feature's range (the layout's own limit)."""
+
+
+def _check_ranges(path: Path, features: Any) -> None:
+    """Refuse a feature whose range is not two finite numbers, low below high, within MAX_RANGE:
+    a range of width 0 or NaN made every loss NaN after the run had started."""
+    for k, feature in enumerate(features if isinstance(features, list) else [features]):
+        bounds = feature.get("range") if isinstance(feature, dict) else None
+        ok = (
+            isinstance(bounds, list)
+            and len(bounds) == 2
+            and all(isinstance(b, int | float) and not isinstance(b, bool) for b in bounds)
+            and all(abs(b) <= MAX_RANGE for b in bounds)  # False for NaN
+            and bounds[0] < bounds[1]
+        )
+        if not ok:
+            raise DataError(
+                path,
+                1,
+                f"features[{k}].range is {str(bounds)[:60]}",
+                f"[low, high], two finite numbers with low < high, within +-{MAX_RANGE:g}",
+            )
+
+
 def _check_values(
     folder: Path,
     split: str,
@@ -120,8 +145,10 @@ def _check_values(
     masked: np.ndarray,
     ids: list[str],
     framework: str,
+    ranges: np.ndarray,
 ) -> None:
-    """Refuse NaN or inf states, labels outside the decision actions or on an unavailable path,
+    """Refuse NaN or inf states, states outside their feature's range (both float32, as
+    compile compares them), labels outside the decision actions or on an unavailable path,
     and scenarios with no available decision action."""
     states = arrays["states"]
     bad = np.argwhere(~np.isfinite(states))
@@ -133,6 +160,17 @@ def _check_values(
             f"{len(bad)} non-finite value(s), the first {states[row, col]} at row {row} "
             f"(scenario {ids[row]}), feature {col}",
             "finite states",
+        )
+    low, high = ranges[:, 0], ranges[:, 1]
+    bad = np.argwhere((states < low) | (states > high))
+    if len(bad):  # compile keeps every state inside its feature's range
+        row, col = (int(v) for v in bad[0])
+        raise DataError(
+            folder / f"states_{split}.npy",
+            1,
+            f"{len(bad)} value(s) outside their feature's range, the first {states[row, col]} "
+            f"at row {row} (scenario {ids[row]}), feature {col}",
+            f"states within the manifest's ranges (feature {col}: {low[col]:g} to {high[col]:g})",
         )
     labels = arrays[f"labels_{framework}"]
     ok = (labels >= 0) & (labels < len(masked))
@@ -206,6 +244,7 @@ def load_dataset(
         raise DataError(
             path, 1, f"{features} features", f"{n_features}, the feature count of the run"
         )
+    _check_ranges(path, manifest["features"])  # the networks normalise the states by them
     ids = _split_ids(
         folder / "scenarios.parquet", _source(folder, "scenarios.parquet", manifest, verify)
     )
@@ -253,7 +292,8 @@ def load_dataset(
                     f"{len(masked)} actions, where {name}_{split}.npy has {columns} columns",
                     "one entry of 'actions' per column, as compiled",
                 )
-        _check_values(folder, split, arrays, masked, ids[split], framework)
+        ranges = np.array([f["range"] for f in manifest["features"]], dtype=np.float32)
+        _check_values(folder, split, arrays, masked, ids[split], framework, ranges)
         optional = {}
         for name in ("vulnerable", "road_users"):  # absent from datasets compiled before them
             file = f"{name}_{split}.npy"

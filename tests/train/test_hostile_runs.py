@@ -370,3 +370,39 @@ def test_a_dataset_file_that_is_a_fifo_or_a_device_is_one_line(
     (problem,) = error_lines(capsys.readouterr().err)
     assert problem["file"] == str(data / name) and "not a regular file" in problem["rest"]
     assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize(
+    "bounds", [[0, 0], [float("nan"), 1], [40, 0], ["a", "b"], [-1e308, 1e308]]
+)
+def test_a_feature_range_the_networks_cannot_normalise_by_is_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], bounds: list[Any]
+) -> None:
+    # ["a", "b"] was a traceback; a width of 0, NaN or an overflow ran to NaN losses (exit 1),
+    # and a reversed range trained silently
+    def edit(recorded: dict[str, Any]) -> None:
+        recorded["features"][0]["range"] = bounds
+
+    edited = _edited(dataset, tmp_path, manifest=edit)
+    argv = ["run", "--data", str(edited), "--mode", "direct", "--out", str(tmp_path / "r")]
+    assert main(argv) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(edited / "manifest.json")
+    assert problem["rest"].startswith("features[0].range is") and not (tmp_path / "r").exists()
+
+
+def test_a_state_outside_its_features_range_is_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # a hash-consistent 3e38 trained silently: compile never writes a state outside its range
+    def edit(states: np.ndarray) -> np.ndarray:
+        states[3, 5] = 3e38
+        return states
+
+    edited = _edited(dataset, tmp_path, {"states_train.npy": edit})
+    argv = ["run", "--data", str(edited), "--mode", "direct", "--out", str(tmp_path / "r")]
+    assert main(argv) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(edited / "states_train.npy")
+    assert "outside their feature's range" in problem["rest"] and "row 3 " in problem["rest"]
+    assert not (tmp_path / "r").exists()
