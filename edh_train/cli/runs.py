@@ -99,6 +99,13 @@ def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
     config = load_config(args.config, given, flags=flags)
     trainer = prepare(config, args.data, args.preferences, verify=args.verify)
     warning = check_learned_reward(config, args.allow_no_rlhf)  # still before anything is written
+    if config.mode != "rlhf" and (args.preferences is not None or config.online_raters):
+        raise DataError(  # they were ignored, and preferences.txt named them as the run's
+            "--preferences",
+            1,
+            f"preferences with --mode {config.mode}, which learns no reward from them",
+            "--preferences only with --mode rlhf",
+        )
     if warning is not None:
         print(warning, file=sys.stderr)
     if args.timesteps is not None and config.timesteps % config.n_steps:

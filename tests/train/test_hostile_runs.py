@@ -406,3 +406,22 @@ def test_a_state_outside_its_features_range_is_refused(
     assert problem["file"] == str(edited / "states_train.npy")
     assert "outside their feature's range" in problem["rest"] and "row 3 " in problem["rest"]
     assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize("given", ["file", "online:paper-raters", "--set"])
+def test_preferences_with_direct_supervision_are_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], given: str
+) -> None:
+    # they were ignored, and the run's preferences.txt named the file as what it learned from
+    prefs = tmp_path / "prefs.csv"
+    prefs.write_text(HEADER + "".join(_pair_rows(dataset, "train", 4)))
+    argv = ["run", "--data", str(dataset), "--mode", "direct", "--out", str(tmp_path / "r")]
+    more = {
+        "file": ["--preferences", str(prefs)],
+        "online:paper-raters": ["--preferences", "online:paper-raters"],
+        "--set": ["--set", "online_raters=paper-raters"],
+    }[given]
+    assert main([*argv, "--timesteps", "2048", *more]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == "--preferences" and "with --mode direct" in problem["rest"]
+    assert not (tmp_path / "r").exists()
