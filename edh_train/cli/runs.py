@@ -64,6 +64,12 @@ def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
             f"the dataset of {args.resume} ({state['data']})",
         )
     restore(trainer, state)
+    done = trainer.iteration * config.n_steps
+    if trainer.total_iterations(config.timesteps) < trainer.iteration:
+        raise ConfigError(  # the run would stop at once, and config.yaml would record the lower
+            f"error: --timesteps:1: {config.timesteps} is below the {done} timesteps "
+            f"{args.resume} has run; expected --timesteps {done} or more"
+        )
     return trainer, args.resume
 
 

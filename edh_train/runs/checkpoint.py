@@ -8,6 +8,7 @@ checkpoint was taken: a resumed run ends with the same metrics as an uninterrupt
 from __future__ import annotations
 
 import io
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -52,7 +53,9 @@ def read_checkpoint(run: Path) -> dict[str, Any]:
     if not path.is_file():
         raise DataError(path, 1, "no checkpoint", "a run folder written by edh-train run")
     try:
-        state: dict[str, Any] = torch.load(path, weights_only=True)
+        with warnings.catch_warnings():  # torch warns (two lines) of a foreign pickle's protocol
+            warnings.simplefilter("ignore")
+            state: dict[str, Any] = torch.load(path, weights_only=True)
     except Exception as exc:  # a torn or foreign file: report it, never a traceback
         raise DataError(
             path,

@@ -425,3 +425,44 @@ def test_preferences_with_direct_supervision_are_refused(
     (problem,) = error_lines(capsys.readouterr().err)
     assert problem["file"] == "--preferences" and "with --mode direct" in problem["rest"]
     assert not (tmp_path / "r").exists()
+
+
+def test_resume_below_the_steps_run_is_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the run stopped at once and config.yaml recorded 2048 timesteps beside a result of 4096
+    out = tmp_path / "r"
+    argv = ["run", "--data", str(dataset), "--mode", "direct", "--timesteps", "4096"]
+    assert main([*argv, "--out", str(out)]) == 0
+    config = (out / "config.yaml").read_bytes()
+    capsys.readouterr()
+    assert main(["run", "--resume", str(out), "--timesteps", "2048"]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == "--timesteps" and "below the 4096 timesteps" in problem["rest"]
+    assert (out / "config.yaml").read_bytes() == config
+
+
+def test_a_checkpoint_of_a_foreign_pickle_is_one_line(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # torch's two-line UserWarning about the pickle protocol came before the error line
+    import pickle
+    import warnings
+
+    out = tmp_path / "r"
+    argv = ["run", "--data", str(dataset), "--mode", "direct", "--timesteps", "2048"]
+    assert main([*argv, "--out", str(out)]) == 0
+
+    class Foreign:
+        def __reduce__(self) -> tuple[Any, tuple[str]]:
+            return (print, ("never run",))
+
+    (out / "checkpoint.pt").write_bytes(pickle.dumps(Foreign(), protocol=4))
+    capsys.readouterr()
+    with warnings.catch_warnings(record=True) as caught:  # pytest would hide them from stderr
+        warnings.simplefilter("always")
+        assert main(["run", "--resume", str(out), "--timesteps", "4096"]) == 2
+    assert not caught, [str(w.message) for w in caught]
+    err = capsys.readouterr().err
+    (problem,) = error_lines(err)
+    assert problem["file"] == str(out / "checkpoint.pt") and len(err.splitlines()) == 1, err
