@@ -78,8 +78,17 @@ def _table(args: argparse.Namespace) -> int:
     if args.check and args.into is None:
         raise DataError("--check", 1, "--check without --into", "--into FILE --check")
     results = read_results(args.results)
+    try:  # an edited file: a field missing or of another type
+        table = results_markdown(results, args.level, args.conditions_only)
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError) as exc:
+        raise DataError(
+            args.results,
+            1,
+            f"not a reproduction's results ({type(exc).__name__}: {str(exc)[:80]})",
+            "the results.json edh-train reproduce writes",
+        ) from None
     if args.into is None:
-        print(results_markdown(results, args.level, args.conditions_only), end="")
+        print(table, end="")
         return 0
     raw = read_bounded(args.into, MAX_DOCUMENT, "a UTF-8 text file with a results block")
     try:  # bytes, so its newlines stay as the user wrote them (CRLF too)
@@ -87,7 +96,7 @@ def _table(args: argparse.Namespace) -> int:
     except UnicodeDecodeError as exc:
         line = raw[: exc.start].count(b"\n") + 1
         raise DataError(args.into, line, f"not UTF-8 ({exc.reason})", "a UTF-8 text file") from None
-    new = with_block(text, results_markdown(results, args.level, args.conditions_only), args.into)
+    new = with_block(text, table, args.into)
     if args.check:
         if new != text:
             print(
