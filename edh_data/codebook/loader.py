@@ -81,6 +81,27 @@ def _validate(model: type[M], path: Path) -> M:
         raise CodebookError(problems_from(exc, path, model)) from None
 
 
+def _validate_root(path: Path) -> CodebookFile:
+    """The root file as a CodebookFile; a dilemma-space root is one line, not thirty."""
+    data = read_document(path)
+    if isinstance(data, dict) and "outcomes" in data and "actions" not in data:
+        raise CodebookError(
+            [
+                Problem(
+                    path,
+                    (),
+                    "a dilemma-space codebook (it declares outcomes), not an EDH codebook",
+                    "an EDH codebook such as codebook/, with roads, paths and physics",
+                    1,
+                )
+            ]
+        )
+    try:
+        return CodebookFile.model_validate(data)
+    except ValidationError as exc:
+        raise CodebookError(problems_from(exc, path, CodebookFile)) from None
+
+
 def root_file(target: Path) -> Path:
     """The root file of a codebook given as a folder or as its root file."""
     return target / ROOT_NAME if target.is_dir() else target
@@ -89,7 +110,7 @@ def root_file(target: Path) -> Path:
 def load_root(target: Path) -> tuple[Path, CodebookFile]:
     """Read and check a codebook's root file alone (no layout, no scenarios)."""
     path = root_file(target)
-    root = _validate(CodebookFile, path)
+    root = _validate_root(path)
     unplaced = check_paths(root, path)
     if unplaced:
         raise CodebookError(unplaced)
@@ -220,7 +241,7 @@ def check_drawn(path: Path, root: CodebookFile, scenarios: list[Scenario]) -> li
 def load_codebook(target: Path) -> Codebook:
     """Load, validate, encode and label a codebook. Raises CodebookError with every problem."""
     path = root_file(target)
-    root = _validate(CodebookFile, path)
+    root = _validate_root(path)
     folder = path.parent
     unplaced = check_paths(root, path)
     if unplaced:

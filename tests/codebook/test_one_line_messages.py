@@ -74,3 +74,20 @@ def test_another_kind_of_file_is_one_line(run: Run, tmp_path: Path) -> None:
         (hit,) = error_lines(done.stderr)
         assert done.returncode == 2 and "another kind of file" in hit["rest"], done.stderr
         assert "'Name'" in hit["rest"]
+
+
+def test_a_dilemma_space_where_an_edh_codebook_is_read_is_one_line(
+    run: Run, tmp_path: Path
+) -> None:
+    # physics, certify, export and grading read it as an EDH root: 30 lines of missing fields
+    space = REPO / "codebooks" / "moral-machine"
+    for argv in (
+        ("physics", "sensitivity", space, "--points", "3"),
+        ("export", "commonroad", space, "--out", tmp_path / "cr"),
+        ("grading", "export-labelstudio", space, "--out", tmp_path / "t.json"),
+    ):
+        code, _, err = run(*argv)
+        (problem,) = error_lines(err)
+        assert code == 2 and problem["file"] == str(space / "codebook.yaml")
+        assert problem["rest"].startswith("a dilemma-space codebook")
+    assert list(tmp_path.iterdir()) == []
