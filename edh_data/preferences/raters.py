@@ -21,7 +21,8 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import Field, ValidationError, model_validator
+from pydantic import Field, ValidationError, field_validator
+from scipy.special import expit
 
 from edh_data.codebook.documents import read_document
 from edh_data.codebook.frozen import Frozen
@@ -77,7 +78,7 @@ class Rater(Frozen):
     """Outcome weights."""
     biases: Biases = Biases()
     """Bias terms."""
-    temperature: float = Field(1.0, gt=0, le=1e6, allow_inf_nan=False)
+    temperature: float = Field(1.0, ge=1e-6, le=1e6, allow_inf_nan=False)
     """Bradley-Terry logit temperature: larger is noisier."""
     lapse: float = Field(0.0, ge=0, le=1)
     """Probability of answering at random."""
@@ -108,13 +109,14 @@ class Pool(Frozen):
     raters: list[Rater] = Field(min_length=1)
     """The raters, each id once."""
 
-    @model_validator(mode="after")
-    def _unique_ids(self) -> Pool:
-        ids = [r.id for r in self.raters]
+    @field_validator("raters")
+    @classmethod
+    def _unique_ids(cls, raters: list[Rater]) -> list[Rater]:
+        ids = [r.id for r in raters]
         twice = sorted({i for i in ids if ids.count(i) > 1})
-        if twice:
-            raise ValueError(f"rater id {twice[0]!r} appears more than once")
-        return self
+        if twice:  # rendered "got ...; expected <this>"
+            raise ValueError(f"each rater id once ({twice[0]!r} is given twice)")
+        return raters
 
 
 def load_pool(spec: str) -> Pool:
@@ -239,7 +241,7 @@ def simulate(facts: DatasetFacts, pool: Pool, n_pairs: int, seed: int) -> Pairs:
         mine = np.flatnonzero(who == r)
         u = utilities(rater, facts)
         delta = (u[scen[mine], a[mine]] - u[scen[mine], b[mine]]) / rater.temperature
-        p_a = 1.0 / (1.0 + np.exp(-delta))  # Bradley-Terry (1952): P(A > B) = sigma(U_A - U_B)
+        p_a = expit(delta)  # Bradley-Terry (1952): P(A > B) = sigma(U_A - U_B); no overflow
         p_a = rater.lapse * 0.5 + (1 - rater.lapse) * p_a
         choice[mine] = np.where(rng.random(len(mine)) < p_a, 0, 1)
     annotators = np.array([r.id for r in pool.raters], dtype=object)[who]

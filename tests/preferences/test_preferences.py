@@ -277,7 +277,7 @@ def test_a_pair_on_a_path_that_does_not_exist_is_refused_by_audit_and_trainer(
     [
         ("raters:\n- {id: r1, utility: {pedestrians: .nan}}\n", "finite number"),
         ("raters:\n- {id: r1, temperature: .inf}\n", "finite number"),
-        ("raters:\n- {id: r1}\n- {id: r1}\n", "rater id 'r1' appears more than once"),
+        ("raters:\n- {id: r1}\n- {id: r1}\n", "each rater id once ('r1' is given twice)"),
     ],
 )
 def test_rater_files_with_non_finite_values_or_one_id_twice_are_refused(
@@ -378,3 +378,37 @@ def test_a_dataset_file_that_is_a_fifo_is_one_line(
     (problem,) = error_lines(err)
     assert code == 2 and problem["file"] == str(data / name) and "not a file" in problem["rest"]
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "wanted"),
+    [
+        ("temperature: 1.0", "temperature: 1e-320", None),  # refused: a RuntimeWarning before
+        ("redirection: 10.0", "redirection: -1000000", "ok"),  # in bounds: it warned of overflow
+        ("lay_rater_2", "lay_rater_1", "each rater id once ('lay_rater_1' is given twice)"),
+    ],
+)
+def test_a_rater_file_is_refused_or_simulated_without_a_warning(
+    dataset: Path, tmp_path: Path, run: Run, old: str, new: str, wanted: str | None
+) -> None:
+    import warnings
+
+    from edh_data.preferences.raters import PRESETS
+
+    raters = tmp_path / "raters.yaml"
+    raters.write_text((PRESETS / "paper-raters.yaml").read_text().replace(old, new))
+    out = tmp_path / "p.csv"
+    argv = ["simulate", dataset, "--raters", raters, "--pairs", "10", "--out", out]
+    with warnings.catch_warnings(record=True) as caught:  # pytest would hide them from stderr
+        warnings.simplefilter("always")
+        code, _, err = run("preferences", *argv)
+    assert not caught, [str(w.message) for w in caught]
+    if wanted == "ok":
+        assert code == 0 and err == "" and out.exists()
+        return
+    problems = error_lines(err)
+    assert code == 2 and not out.exists()
+    if wanted is None:
+        assert all("temperature" in p["rest"] for p in problems)
+    else:
+        assert len(problems) == 1 and err.rstrip().endswith(f"expected {wanted}"), err
