@@ -173,6 +173,22 @@ def audit_moral_machine(args: argparse.Namespace) -> int:
                         )
                     ]
                 )
+    for flag, given, needs in (  # each was ignored silently without the flag it qualifies
+        ("--min-respondents", args.min_respondents != 100 and args.by is None, "--by COLUMN"),
+        ("--linkage", args.linkage != "ward" and args.clusters is None, "--clusters K"),
+    ):
+        if given:
+            raise CodebookError(
+                [
+                    Problem(
+                        Path(flag),
+                        (),
+                        f"{flag} without {needs.split()[0]}",
+                        f"{needs} beside it",
+                        1,
+                    )
+                ]
+            )
     if args.by is not None:
         check_by(args.by, args.min_respondents)
     if args.weights is not None and args.by is not None:

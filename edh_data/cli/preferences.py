@@ -75,7 +75,16 @@ def _import_labelstudio(args: argparse.Namespace) -> int:
 def _audit(args: argparse.Namespace) -> int:
     if (args.dataset / "moral-machine.json").is_file():
         return moralmachine.audit_moral_machine(args)
-    for flag, value in (("--by", args.by), ("--weights", args.weights)):
+    for flag, value in (
+        ("--by", args.by),
+        ("--weights", args.weights),
+        ("--clusters", args.clusters),  # these were ignored silently
+        ("--characters", args.characters or None),
+        ("--variant", None if args.variant == "design-weighted" else args.variant),
+        ("--codebook", None if args.codebook == MM_CODEBOOK else args.codebook),
+        ("--min-respondents", None if args.min_respondents == 100 else args.min_respondents),
+        ("--linkage", None if args.linkage == "ward" else args.linkage),
+    ):
         if value is not None:
             raise CodebookError(
                 [Problem(Path(flag), (), f"'{value}'", "a Moral Machine import as --dataset", 1)]

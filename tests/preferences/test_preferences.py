@@ -412,3 +412,34 @@ def test_a_rater_file_is_refused_or_simulated_without_a_warning(
         assert all("temperature" in p["rest"] for p in problems)
     else:
         assert len(problems) == 1 and err.rstrip().endswith(f"expected {wanted}"), err
+
+
+@pytest.mark.parametrize(
+    "flag",
+    [
+        ["--clusters", "3"],
+        ["--characters"],
+        ["--variant", "unweighted"],
+        ["--min-respondents", "5"],
+        ["--linkage", "average"],
+    ],
+)
+def test_audit_refuses_moral_machine_flags_on_an_edh_dataset(
+    dataset: Path, tmp_path: Path, run: Run, flag: list[str]
+) -> None:
+    # each was ignored silently, as --min-respondents and --linkage are without --by, --clusters
+    prefs = tmp_path / "p.csv"
+    sim = ["simulate", dataset, "--raters", "paper-raters", "--pairs", "10", "--out", prefs]
+    assert run("preferences", *sim)[0] == 0
+    code, _, err = run("preferences", "audit", prefs, "--dataset", dataset, *flag)
+    (problem,) = error_lines(err)
+    assert code == 2 and problem["file"] == flag[0]
+    fixture = Path(__file__).parent / "fixtures" / "shared_responses.csv"
+    mm = tmp_path / "mm"
+    assert run("preferences", "import-moral-machine", fixture, "--out", mm)[0] == 0
+    for alone in (["--min-respondents", "5"], ["--linkage", "average"]):
+        code, _, err = run(
+            "preferences", "audit", mm / "preferences.parquet", "--dataset", mm, *alone
+        )
+        (problem,) = error_lines(err)
+        assert code == 2 and problem["file"] == alone[0] and "without" in problem["rest"]
