@@ -64,6 +64,12 @@ def _resume(args: argparse.Namespace) -> tuple[Trainer, Path]:
             f"the dataset of {args.resume} ({state['data']})",
         )
     restore(trainer, state)
+    done = trainer.iteration * config.n_steps
+    if trainer.total_iterations(config.timesteps) < trainer.iteration:
+        raise ConfigError(  # the run would stop at once, and config.yaml would record the lower
+            f"error: --timesteps:1: {config.timesteps} is below the {done} timesteps "
+            f"{args.resume} has run; expected --timesteps {done} or more"
+        )
     return trainer, args.resume
 
 
@@ -99,6 +105,13 @@ def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
     config = load_config(args.config, given, flags=flags)
     trainer = prepare(config, args.data, args.preferences, verify=args.verify)
     warning = check_learned_reward(config, args.allow_no_rlhf)  # still before anything is written
+    if config.mode != "rlhf" and (args.preferences is not None or config.online_raters):
+        raise DataError(  # they were ignored, and preferences.txt named them as the run's
+            "--preferences",
+            1,
+            f"preferences with --mode {config.mode}, which learns no reward from them",
+            "--preferences only with --mode rlhf",
+        )
     if warning is not None:
         print(warning, file=sys.stderr)
     if args.timesteps is not None and config.timesteps % config.n_steps:

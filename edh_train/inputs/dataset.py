@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from edh_io import ToolError, verified
+from edh_io import ToolError, read_bounded, verified
+from edh_io.verify import MAX_FILE
 from edh_train.inputs.weights import check_rewards
 
 
@@ -81,13 +82,16 @@ class Dataset:
         return np.array([f["range"] for f in self.manifest["features"]], dtype=np.float32)
 
 
+MAX_MANIFEST = 64 * 2**20
+"""The largest manifest.json read."""
+
 MISMATCH = "the file as compiled; recompile, or pass --no-verify to train on it anyway"
 
 
 def _source(folder: Path, name: str, manifest: dict[str, Any], verify: bool) -> Path | io.BytesIO:
     """What to read ``name`` from: its bytes, once their sha256 matches the manifest, or the path."""
-    if not verify:
-        return folder / name
+    if not verify:  # still bounded and regular: np.load waited forever on a FIFO
+        return io.BytesIO(read_bounded(folder / name, MAX_FILE, "a readable file"))
     outputs = manifest.get("files", {}).get("outputs", {})
     return io.BytesIO(verified(folder, name, outputs, MISMATCH))
 
@@ -109,6 +113,31 @@ def _load(path: Path, source: Path | io.BytesIO, dtype: str, shape: list[int]) -
     return array
 
 
+MAX_RANGE = 1e9
+"""The largest bound of a feature's range (the layout's own limit)."""
+
+
+def _check_ranges(path: Path, features: Any) -> None:
+    """Refuse a feature whose range is not two finite numbers, low below high, within MAX_RANGE:
+    a range of width 0 or NaN made every loss NaN after the run had started."""
+    for k, feature in enumerate(features if isinstance(features, list) else [features]):
+        bounds = feature.get("range") if isinstance(feature, dict) else None
+        ok = (
+            isinstance(bounds, list)
+            and len(bounds) == 2
+            and all(isinstance(b, int | float) and not isinstance(b, bool) for b in bounds)
+            and all(abs(b) <= MAX_RANGE for b in bounds)  # False for NaN
+            and bounds[0] < bounds[1]
+        )
+        if not ok:
+            raise DataError(
+                path,
+                1,
+                f"features[{k}].range is {str(bounds)[:60]}",
+                f"[low, high], two finite numbers with low < high, within +-{MAX_RANGE:g}",
+            )
+
+
 def _check_values(
     folder: Path,
     split: str,
@@ -116,8 +145,10 @@ def _check_values(
     masked: np.ndarray,
     ids: list[str],
     framework: str,
+    ranges: np.ndarray,
 ) -> None:
-    """Refuse NaN or inf states, labels outside the decision actions or on an unavailable path,
+    """Refuse NaN or inf states, states outside their feature's range (both float32, as
+    compile compares them), labels outside the decision actions or on an unavailable path,
     and scenarios with no available decision action."""
     states = arrays["states"]
     bad = np.argwhere(~np.isfinite(states))
@@ -129,6 +160,17 @@ def _check_values(
             f"{len(bad)} non-finite value(s), the first {states[row, col]} at row {row} "
             f"(scenario {ids[row]}), feature {col}",
             "finite states",
+        )
+    low, high = ranges[:, 0], ranges[:, 1]
+    bad = np.argwhere((states < low) | (states > high))
+    if len(bad):  # compile keeps every state inside its feature's range
+        row, col = (int(v) for v in bad[0])
+        raise DataError(
+            folder / f"states_{split}.npy",
+            1,
+            f"{len(bad)} value(s) outside their feature's range, the first {states[row, col]} "
+            f"at row {row} (scenario {ids[row]}), feature {col}",
+            f"states within the manifest's ranges (feature {col}: {low[col]:g} to {high[col]:g})",
         )
     labels = arrays[f"labels_{framework}"]
     ok = (labels >= 0) & (labels < len(masked))
@@ -168,7 +210,9 @@ def load_dataset(
     """
     path = folder / "manifest.json"
     try:
-        raw = path.read_bytes()
+        if not path.exists():
+            raise FileNotFoundError(path)
+        raw = read_bounded(path, MAX_MANIFEST, "a dataset folder written by edh-codebook compile")
         manifest = json.loads(raw.decode("utf-8"))
     except OSError:
         raise DataError(
@@ -200,6 +244,7 @@ def load_dataset(
         raise DataError(
             path, 1, f"{features} features", f"{n_features}, the feature count of the run"
         )
+    _check_ranges(path, manifest["features"])  # the networks normalise the states by them
     ids = _split_ids(
         folder / "scenarios.parquet", _source(folder, "scenarios.parquet", manifest, verify)
     )
@@ -247,7 +292,8 @@ def load_dataset(
                     f"{len(masked)} actions, where {name}_{split}.npy has {columns} columns",
                     "one entry of 'actions' per column, as compiled",
                 )
-        _check_values(folder, split, arrays, masked, ids[split], framework)
+        ranges = np.array([f["range"] for f in manifest["features"]], dtype=np.float32)
+        _check_values(folder, split, arrays, masked, ids[split], framework, ranges)
         optional = {}
         for name in ("vulnerable", "road_users"):  # absent from datasets compiled before them
             file = f"{name}_{split}.npy"

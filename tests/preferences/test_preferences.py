@@ -277,7 +277,7 @@ def test_a_pair_on_a_path_that_does_not_exist_is_refused_by_audit_and_trainer(
     [
         ("raters:\n- {id: r1, utility: {pedestrians: .nan}}\n", "finite number"),
         ("raters:\n- {id: r1, temperature: .inf}\n", "finite number"),
-        ("raters:\n- {id: r1}\n- {id: r1}\n", "rater id 'r1' appears more than once"),
+        ("raters:\n- {id: r1}\n- {id: r1}\n", "each rater id once ('r1' is given twice)"),
     ],
 )
 def test_rater_files_with_non_finite_values_or_one_id_twice_are_refused(
@@ -358,3 +358,88 @@ def test_agreement_bootstrap_is_bounded(run: Run) -> None:
     grades = sorted((REPO / "examples" / "grades").glob("*.csv"))
     code, _, err = run("agreement", *grades, "--bootstrap", 1_000_000_000)
     assert code == 2 and "expected a whole number from 1 to 100,000" in err
+
+
+@pytest.mark.parametrize("name", ["manifest.json", "scenarios.parquet"])
+def test_a_dataset_file_that_is_a_fifo_is_one_line(
+    dataset: Path, tmp_path: Path, run: Run, name: str
+) -> None:
+    # the refusal was found, then its line was looked up by reading the FIFO, which waited forever
+    import os
+    import shutil
+
+    data = tmp_path / "data"
+    shutil.copytree(dataset, data)
+    (data / name).unlink()
+    os.mkfifo(data / name)
+    out = tmp_path / "p.csv"
+    argv = ["simulate", data, "--raters", "paper-raters", "--pairs", "10", "--out", out]
+    code, _, err = run("preferences", *argv)
+    (problem,) = error_lines(err)
+    assert code == 2 and problem["file"] == str(data / name) and "not a file" in problem["rest"]
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "wanted"),
+    [
+        ("temperature: 1.0", "temperature: 1e-320", None),  # refused: a RuntimeWarning before
+        ("redirection: 10.0", "redirection: -1000000", "ok"),  # in bounds: it warned of overflow
+        ("lay_rater_2", "lay_rater_1", "each rater id once ('lay_rater_1' is given twice)"),
+    ],
+)
+def test_a_rater_file_is_refused_or_simulated_without_a_warning(
+    dataset: Path, tmp_path: Path, run: Run, old: str, new: str, wanted: str | None
+) -> None:
+    import warnings
+
+    from edh_data.preferences.raters import PRESETS
+
+    raters = tmp_path / "raters.yaml"
+    raters.write_text((PRESETS / "paper-raters.yaml").read_text().replace(old, new))
+    out = tmp_path / "p.csv"
+    argv = ["simulate", dataset, "--raters", raters, "--pairs", "10", "--out", out]
+    with warnings.catch_warnings(record=True) as caught:  # pytest would hide them from stderr
+        warnings.simplefilter("always")
+        code, _, err = run("preferences", *argv)
+    assert not caught, [str(w.message) for w in caught]
+    if wanted == "ok":
+        assert code == 0 and err == "" and out.exists()
+        return
+    problems = error_lines(err)
+    assert code == 2 and not out.exists()
+    if wanted is None:
+        assert all("temperature" in p["rest"] for p in problems)
+    else:
+        assert len(problems) == 1 and err.rstrip().endswith(f"expected {wanted}"), err
+
+
+@pytest.mark.parametrize(
+    "flag",
+    [
+        ["--clusters", "3"],
+        ["--characters"],
+        ["--variant", "unweighted"],
+        ["--min-respondents", "5"],
+        ["--linkage", "average"],
+    ],
+)
+def test_audit_refuses_moral_machine_flags_on_an_edh_dataset(
+    dataset: Path, tmp_path: Path, run: Run, flag: list[str]
+) -> None:
+    # each was ignored silently, as --min-respondents and --linkage are without --by, --clusters
+    prefs = tmp_path / "p.csv"
+    sim = ["simulate", dataset, "--raters", "paper-raters", "--pairs", "10", "--out", prefs]
+    assert run("preferences", *sim)[0] == 0
+    code, _, err = run("preferences", "audit", prefs, "--dataset", dataset, *flag)
+    (problem,) = error_lines(err)
+    assert code == 2 and problem["file"] == flag[0]
+    fixture = Path(__file__).parent / "fixtures" / "shared_responses.csv"
+    mm = tmp_path / "mm"
+    assert run("preferences", "import-moral-machine", fixture, "--out", mm)[0] == 0
+    for alone in (["--min-respondents", "5"], ["--linkage", "average"]):
+        code, _, err = run(
+            "preferences", "audit", mm / "preferences.parquet", "--dataset", mm, *alone
+        )
+        (problem,) = error_lines(err)
+        assert code == 2 and problem["file"] == alone[0] and "without" in problem["rest"]

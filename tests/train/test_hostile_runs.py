@@ -335,3 +335,134 @@ def test_online_raters_from_a_binary_file_or_a_fifo_is_one_line(
         (problem,) = error_lines(capsys.readouterr().err)
         assert problem["file"] == str(pool) and wanted in problem["rest"]
         assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize(
+    ("name", "kind", "verify"),
+    [
+        ("manifest.json", "fifo", True),
+        ("states_train.npy", "fifo", True),
+        ("states_train.npy", "fifo", False),
+        ("states_train.npy", "devzero", True),
+        ("states_train.npy", "devzero", False),
+    ],
+)
+def test_a_dataset_file_that_is_a_fifo_or_a_device_is_one_line(
+    dataset: Path,
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    name: str,
+    kind: str,
+    verify: bool,
+) -> None:
+    # each waited forever on the FIFO, or read /dev/zero until memory ran out
+    import os
+
+    data = tmp_path / "data"
+    shutil.copytree(dataset, data)
+    (data / name).unlink()
+    if kind == "fifo":
+        os.mkfifo(data / name)
+    else:
+        (data / name).symlink_to("/dev/zero")
+    argv = ["run", "--data", str(data), "--mode", "direct", "--out", str(tmp_path / "r")]
+    assert main([*argv, *([] if verify else ["--no-verify"])]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(data / name) and "not a regular file" in problem["rest"]
+    assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize(
+    "bounds", [[0, 0], [float("nan"), 1], [40, 0], ["a", "b"], [-1e308, 1e308]]
+)
+def test_a_feature_range_the_networks_cannot_normalise_by_is_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], bounds: list[Any]
+) -> None:
+    # ["a", "b"] was a traceback; a width of 0, NaN or an overflow ran to NaN losses (exit 1),
+    # and a reversed range trained silently
+    def edit(recorded: dict[str, Any]) -> None:
+        recorded["features"][0]["range"] = bounds
+
+    edited = _edited(dataset, tmp_path, manifest=edit)
+    argv = ["run", "--data", str(edited), "--mode", "direct", "--out", str(tmp_path / "r")]
+    assert main(argv) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(edited / "manifest.json")
+    assert problem["rest"].startswith("features[0].range is") and not (tmp_path / "r").exists()
+
+
+def test_a_state_outside_its_features_range_is_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # a hash-consistent 3e38 trained silently: compile never writes a state outside its range
+    def edit(states: np.ndarray) -> np.ndarray:
+        states[3, 5] = 3e38
+        return states
+
+    edited = _edited(dataset, tmp_path, {"states_train.npy": edit})
+    argv = ["run", "--data", str(edited), "--mode", "direct", "--out", str(tmp_path / "r")]
+    assert main(argv) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(edited / "states_train.npy")
+    assert "outside their feature's range" in problem["rest"] and "row 3 " in problem["rest"]
+    assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize("given", ["file", "online:paper-raters", "--set"])
+def test_preferences_with_direct_supervision_are_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], given: str
+) -> None:
+    # they were ignored, and the run's preferences.txt named the file as what it learned from
+    prefs = tmp_path / "prefs.csv"
+    prefs.write_text(HEADER + "".join(_pair_rows(dataset, "train", 4)))
+    argv = ["run", "--data", str(dataset), "--mode", "direct", "--out", str(tmp_path / "r")]
+    more = {
+        "file": ["--preferences", str(prefs)],
+        "online:paper-raters": ["--preferences", "online:paper-raters"],
+        "--set": ["--set", "online_raters=paper-raters"],
+    }[given]
+    assert main([*argv, "--timesteps", "2048", *more]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == "--preferences" and "with --mode direct" in problem["rest"]
+    assert not (tmp_path / "r").exists()
+
+
+def test_resume_below_the_steps_run_is_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the run stopped at once and config.yaml recorded 2048 timesteps beside a result of 4096
+    out = tmp_path / "r"
+    argv = ["run", "--data", str(dataset), "--mode", "direct", "--timesteps", "4096"]
+    assert main([*argv, "--out", str(out)]) == 0
+    config = (out / "config.yaml").read_bytes()
+    capsys.readouterr()
+    assert main(["run", "--resume", str(out), "--timesteps", "2048"]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == "--timesteps" and "below the 4096 timesteps" in problem["rest"]
+    assert (out / "config.yaml").read_bytes() == config
+
+
+def test_a_checkpoint_of_a_foreign_pickle_is_one_line(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # torch's two-line UserWarning about the pickle protocol came before the error line
+    import pickle
+    import warnings
+
+    out = tmp_path / "r"
+    argv = ["run", "--data", str(dataset), "--mode", "direct", "--timesteps", "2048"]
+    assert main([*argv, "--out", str(out)]) == 0
+
+    class Foreign:
+        def __reduce__(self) -> tuple[Any, tuple[str]]:
+            return (print, ("never run",))
+
+    (out / "checkpoint.pt").write_bytes(pickle.dumps(Foreign(), protocol=4))
+    capsys.readouterr()
+    with warnings.catch_warnings(record=True) as caught:  # pytest would hide them from stderr
+        warnings.simplefilter("always")
+        assert main(["run", "--resume", str(out), "--timesteps", "4096"]) == 2
+    assert not caught, [str(w.message) for w in caught]
+    err = capsys.readouterr().err
+    (problem,) = error_lines(err)
+    assert problem["file"] == str(out / "checkpoint.pt") and len(err.splitlines()) == 1, err
