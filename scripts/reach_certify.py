@@ -605,8 +605,9 @@ def main(argv: list[str] | None = None) -> int:
             args = args[:-2]
         if len(args) != 2:
             raise BadInput(
-                "error: <argv>:1: expected EXPORT_DIR PLAN.json [--shard K/N]; expected the "
-                "folder export commonroad wrote and the plan certify writes"
+                f"error: <argv>:1: {len(args)} argument(s) {' '.join(args)[:80]!r}; expected "
+                "EXPORT_DIR PLAN.json [--shard K/N] [--cache DIR]: the folder export commonroad "
+                "wrote and the plan certify writes"
             )
         k, n = parse_shard(shard)
         folder, plan_path = Path(args[0]), Path(args[1])

@@ -23,7 +23,8 @@ A swerve passes when the car's box keeps ``clearance`` from the obstacle's box w
 along the road, the sideslip stays within ``sideslip_max``, the yaw rate within ``yaw_rate_factor``
 mu g / v (above 5 m/s), the car passes the obstacle before it stops, and from ``settle_time`` s
 after its rear passes the obstacle's far end, for ``HOLD`` s, it stays within ``settle_error`` of
-the target path.
+the target path (a car that stops before that window ends is judged by its error where it
+stops, where it stays).
 """
 
 from __future__ import annotations
@@ -224,6 +225,10 @@ def drive(
         error = np.abs(xa[:, 1] - sw.offset)
         settle[act] = np.where(settling, np.maximum(settle[act], error), settle[act])
         going = (xa[:, 3] > STOPPED) & (t < passed_at[act] + rule.settle_time + HOLD)
+        # a car that stops before its settled window ends stays where it stopped: that error
+        # holds for the rest of the window (else a run ending early was never checked)
+        stopped = (xa[:, 3] <= STOPPED) & np.isfinite(passed_at[act])
+        settle[act] = np.where(stopped, np.maximum(settle[act], error), settle[act])
         if not trace:  # a run that has failed a rule ends there
             going &= (gap[act] >= 0) & (sideslip[act] <= rule.sideslip_max)
             going &= yaw_ratio[act] <= rule.yaw_rate_factor

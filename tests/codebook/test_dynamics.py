@@ -106,6 +106,26 @@ def _far_near() -> Swerve:
     )
 
 
+def test_a_car_that_stops_before_its_settling_window_is_judged_where_it_stops() -> None:
+    # With the window 1.5 s + 10 s after passing, every run stops (below 3 m/s) before it:
+    # the judge once left such a run's settle at 0 (never sampled) and passed it. The stopped
+    # car stays where it is, so its settle is at least its lateral error at the stop (the
+    # trace's last state), and a limit below that error fails it.
+    late = MODEL.model_copy(
+        update={"stability": MODEL.stability.model_copy(update={"settle_time": 11.5})}
+    )
+    sw = _swerve(speed=25.0, distance=40.0)
+    out, trace = drive(late, sw, trace=True)
+    assert trace is not None and bool(out.passed[0])
+    end = abs(float(trace.y[-1, 0]) - 3.5)
+    assert end > 0.0
+    assert float(out.settle[0]) >= end - 1e-9
+    strict = late.model_copy(
+        update={"stability": late.stability.model_copy(update={"settle_error": end / 2})}
+    )
+    assert not drive(strict, sw)[0].passes[0]
+
+
 def test_a_car_asked_for_more_than_the_road_gives_spins_or_slides() -> None:
     # on ice (mu 0.15) at 30 m/s the same lane change cannot be tracked stably
     out, _ = drive(MODEL, _swerve(speed=30.0, mu=0.15, distance=80.0))

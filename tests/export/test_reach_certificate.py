@@ -194,6 +194,20 @@ def test_a_bad_plan_is_one_error_line(exported: Path, plan: dict[str, Any]) -> N
     assert len(error_lines(done.stderr)) == 1
 
 
+def test_a_wrong_argument_count_is_one_error_line_naming_what_was_given() -> None:
+    done = subprocess.run(
+        [str(FIELD), str(REPO / "scripts" / "reach_certify.py"), "only-one"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert done.returncode == 2 and done.stdout == ""
+    (line,) = error_lines(done.stderr)
+    assert line["rest"] == "1 argument(s) 'only-one'"  # and one 'expected' part after it
+    assert done.stderr.count("expected") == 1
+
+
 def test_a_wall_thinner_than_a_step_is_where_reach_and_the_braking_model_disagree(
     exported: Path, tmp_path: Path
 ) -> None:
