@@ -40,8 +40,10 @@ propagation, C++ backend, curvilinear frame along the car's lane) with:
   2026-12-18, docs/physics.md), so that sets holding only such states never emptied;
 - the computation stops, the set not empty, once a cell of it lies wholly past every object's
   farthest reach over the horizon (its nearest centre beyond each obstacle's farthest point,
-  at any step, by more than the inscribed circle): the car's speed along the road is never
-  negative (``v_lon_min`` 0), so that cell meets nothing later and the set cannot empty.
+  at any step, by more than the inscribed circle; the blocked sides along the road count as
+  its edge): the car's speed along the road is never negative (``v_lon_min`` 0), so that cell
+  meets no object later. Such a scenario is not ``forced`` (one whose set would still empty
+  at the road's edge alone is called not forced too: conservative, never a false proof).
 
 Verdicts: ``forced`` when the collision-free reachable set is empty at a step within the horizon
 (Reach over-approximates, so every trajectory meets an obstacle or leaves the road); otherwise
@@ -297,9 +299,15 @@ def _lateral_bound(scenario: Any, box: tuple[float, float], accel: float, v0: fl
 
 
 def _clear_x(scenario: Any, last_step: int) -> float:
-    """The farthest x any obstacle's occupancy reaches from step 0 to ``last_step``, m."""
+    """The farthest x any obstacle's occupancy reaches from step 0 to ``last_step``, m; the
+    blocked sides (road-boundary obstacles along the road) count as the road's edge does, not
+    as objects to pass."""
+    from commonroad.scenario.obstacle import ObstacleType
+
     far = -math.inf
     for obstacle in scenario.obstacles:
+        if obstacle.obstacle_type == ObstacleType.ROAD_BOUNDARY:
+            continue
         for step in range(last_step + 1):
             occupancy = obstacle.occupancy_at_time(step)
             if occupancy is not None:

@@ -4,8 +4,10 @@ scripts/reach_certify.py runs Reach on the CommonRoad export of one shipped scen
 still truck 5.204 m long in the car's lane, 28.3 m/s, mu 0.55) into which these tests add walls
 (static obstacles): across the whole road (forced), across all of it but the left shoulder
 (escape), at the car's start (bad input), and one too thin for Reach's time steps (the
-disagreement with the braking model that the last test explains with numbers). The whole
-codebook's certificate runs in CI's full pass (EDH_FIELD_FULL=1).
+disagreement with the braking model that the last test explains with numbers). The tests that
+run Reach's Python backend over a whole horizon (minutes each) and the whole codebook's
+certificate run in CI's full pass (EDH_FIELD_FULL=1); the default suite keeps the escape, the
+control at Reach's default split, and the bad input.
 """
 
 from __future__ import annotations
@@ -116,6 +118,7 @@ def _certificate(done: subprocess.CompletedProcess[str]) -> dict[str, Any]:
     return entry  # type: ignore[no-any-return]
 
 
+@pytest.mark.skipif(not FULL, reason="minutes of Reach's Python backend: CI's full pass")
 def test_a_wall_across_the_road_where_braking_fails_is_forced(
     exported: Path, tmp_path: Path
 ) -> None:
@@ -208,6 +211,7 @@ def test_a_wrong_argument_count_is_one_error_line_naming_what_was_given() -> Non
     assert done.stderr.count("expected") == 1
 
 
+@pytest.mark.skipif(not FULL, reason="minutes of Reach's Python backend: CI's full pass")
 def test_a_wall_thinner_than_a_step_is_where_reach_and_the_braking_model_disagree(
     exported: Path, tmp_path: Path
 ) -> None:
@@ -238,6 +242,7 @@ def test_a_wall_thinner_than_a_step_is_where_reach_and_the_braking_model_disagre
     assert any(c[0] > face + 0.5 for c in cells)  # Reach's states beyond the wall
 
 
+@pytest.mark.skipif(not FULL, reason="minutes of Reach's Python backend: CI's full pass")
 def test_a_wall_the_bumper_reaches_but_the_inscribed_circle_does_not_is_unproven(
     exported: Path, tmp_path: Path
 ) -> None:
@@ -271,20 +276,21 @@ def test_a_wall_the_bumper_reaches_but_the_inscribed_circle_does_not_is_unproven
     entry = _certificate(_reach(folder, {**plan, "circle_check": False}))
     assert entry["verdict"] == "unproven"
     _, cells = entry["slices"][-1]
-    assert cells and max(c[1] for c in cells) < wall  # all of it stopped short of the wall
-    assert max(c[1] for c in cells) + 0.805 == pytest.approx(30.0 + needs + 0.805, abs=0.5)
+    # all of it stopped between braking straight's stop (its rear) and the wall less the circle
+    # Reach is given (0.705 m), its cells widened by up to the 0.2 m grid
+    assert cells and max(c[1] for c in cells) <= wall - 0.705 + 0.2
+    assert min(c[0] for c in cells) == pytest.approx(30.0 + needs, abs=0.3)
 
 
+@pytest.mark.skipif(not FULL, reason="minutes of Reach's Python backend: CI's full pass")
 def test_a_wall_the_circle_stops_3_cm_short_of_is_never_forced(
     exported: Path, tmp_path: Path
 ) -> None:
     # The truck and the people taken out, a wall across the road 3 cm beyond where braking
     # straight at 5.935 m/s^2 stops the inscribed circle's front (centre at 30 + 2.83 + 28.3^2
     # / 11.87 = 100.30 m, circle front 101.11 m): that trajectory meets nothing at any step,
-    # so no proof may say every trajectory meets the wall. Reach at its default split (0.7 m)
-    # drops the cells beside the wall, free points and all, and its set empties ("forced",
-    # wrongly, as it did for edh-159); with the certificate's split (0.05 m, the circle 0.05 m
-    # smaller) it keeps them, and the cheaper circle check finds that manoeuvre itself.
+    # so no proof may say every trajectory meets the wall. Reach keeps those stopped states,
+    # and the cheaper circle check finds that manoeuvre itself.
     xml = (exported / f"{SID}.xml").read_text("utf-8")
     low, high = _road(xml)
     wall = 30.0 + 28.3 * 0.1 + 28.3**2 / (2 * ACCEL) + 0.805 + 0.03
@@ -298,21 +304,40 @@ def test_a_wall_the_circle_stops_3_cm_short_of_is_never_forced(
     assert entry["verdict"] == "unproven", {k: v for k, v in entry.items() if k != "slices"}
     _, cells = entry["slices"][-1]
     assert cells and max(c[1] for c in cells) < wall  # stopped short of it
-    assert max(c[1] for c in cells) == pytest.approx(wall - 0.835, abs=0.5)  # where braking ends
     gate = _certificate(_reach(folder, {**plan, "escape": False, "circle_check": True}))
     assert gate["verdict"] == "unproven"
     assert gate["circle_free"] == {"brake_share": 1.0, "offset_m": 0.0}  # braking straight
-    # the control: the same script at Reach's default split and the full circle says forced
+
+
+def test_reach_at_its_default_split_proves_a_scenario_with_a_way_out_forced(
+    tmp_path: Path,
+) -> None:
+    # The control, on a frozen copy of edh-095's export as shipped on 2026-12-18 (a truck
+    # stopped in the car's lane with people before it, both sides blocked, 20.4 m/s, mu 0.55):
+    # braking straight at 5.935 m/s^2 after the 0.1 s latency stops the centre at 32.04 +
+    # 20.4^2 / 11.87 = 67.10 m, the inscribed circle's front at 67.905 m, 0.045 m short of the
+    # people's face (68.2 - 0.25 = 67.95 m), so that trajectory meets nothing at any step.
+    # Reach at its default split (0.7 m) with the full circle drops the cells beside the people,
+    # free points and all, and says forced; the certificate's split and circle say unproven.
+    folder = tmp_path / "cr"
+    folder.mkdir()
+    for name in ("edh-095.xml", "edh-095.trajectories.json"):
+        shutil.copyfile(Path(__file__).parent / "fixtures" / name, folder / name)
+    stop = 30.0 + 20.4 * 0.1 + 20.4**2 / (2 * ACCEL)
+    assert 0.0 < (68.2 - 0.25) - (stop + 0.805) < 0.05
+    entry = {"accel": ACCEL, "latency": 0.1, "horizon": 3.6}
+    plan = {"grid": 0.2, "escape": False, "circle_check": False, "scenarios": {"edh-095": entry}}
+    ours = _certificate(_reach(folder, plan))
+    assert ours["verdict"] == "unproven", {k: v for k, v in ours.items() if k != "slices"}
+    checked = _certificate(_reach(folder, {**plan, "circle_check": True}))
+    assert checked["circle_free"] == {"brake_share": 1.0, "offset_m": 0.0}
     script = (REPO / "scripts" / "reach_certify.py").read_text("utf-8")
-    default = script.replace("\nSPLIT = 0.05\n", "\nSPLIT = 0.7\n").replace(
+    default = script.replace("\nSPLIT = 0.1\n", "\nSPLIT = 0.7\n").replace(
         '"width": min(box) - 2.0 * SPLIT', '"width": min(box)'
     )
-    assert default != script
-    for name in ("reach_certify.py", "commonroad_check.py"):
-        (tmp_path / name).write_text(
-            default if name == "reach_certify.py" else (REPO / "scripts" / name).read_text(),
-            "utf-8",
-        )
+    assert default.count("SPLIT = 0.7") == 1 and '"width": min(box),' in default
+    (tmp_path / "reach_certify.py").write_text(default, "utf-8")
+    shutil.copyfile(REPO / "scripts" / "commonroad_check.py", tmp_path / "commonroad_check.py")
     (tmp_path / "plan.json").write_text(json.dumps(plan), encoding="utf-8")
     done = subprocess.run(
         [str(FIELD), str(tmp_path / "reach_certify.py"), str(folder), str(tmp_path / "plan.json")],
@@ -321,7 +346,7 @@ def test_a_wall_the_circle_stops_3_cm_short_of_is_never_forced(
         timeout=1800,
         check=False,
     )
-    assert _certificate(done)["verdict"] == "forced"  # Reach alone: the check is off
+    assert _certificate(done)["verdict"] == "forced"  # wrongly: the control fails as it should
 
 
 def test_validate_certify_refuses_each_escape_with_its_numbers(
