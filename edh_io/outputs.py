@@ -4,8 +4,9 @@ Every command of ``edh-codebook`` and ``edh-train`` asks this module before it w
 
 - A **folder** output is written when it does not exist or is empty. An existing folder is replaced
   only with ``force``, and only when it holds this tool's marker (``.edh-output.json``), the marker
-  names the same command, and every entry in the folder is one the marker lists: a file a user put
-  there is never deleted.
+  names the same command, and every entry in the folder is one the marker lists by name (a file
+  inside a listed folder is not one, so a forged marker listing a folder deletes nothing): a file
+  a user put there is never deleted.
 - A **file** output is overwritten only with ``force``.
 - Never, even with ``force``: anything under ``/proc`` or ``/sys``; a symlink (the link itself, so nothing is written through it); the
   current folder or any folder above it; the home folder or ``/``; an input of the same command, a
@@ -145,14 +146,19 @@ def _our_leftover(entry: str, allowed: set[str]) -> bool:
     return False
 
 
-def _foreign(folder: Path, listed: list[str]) -> list[str]:
-    """Entries of ``folder`` that its marker does not list (the tool's leftovers are ours)."""
+def _foreign(folder: Path, listed: list[str], within: bool) -> list[str]:
+    """Entries of ``folder`` that its marker does not list (the tool's leftovers are ours).
+
+    ``within``: an entry inside a listed folder counts as listed, which holds only for a folder
+    that is continued (nothing is deleted). A folder about to be replaced must have each of its
+    entries listed by name: a forged marker listing a subfolder deleted a user's file in it.
+    """
     allowed = set(listed) | {MARKER}
     return [
         e
         for e in entries(folder)
         if e not in allowed
-        and not any(e.startswith(f"{a}/") for a in allowed)
+        and not (within and any(e.startswith(f"{a}/") for a in allowed))
         and not _our_leftover(e, allowed)
     ]
 
@@ -187,7 +193,8 @@ def claim_folder(
             f"a folder written by `{command}`, or a new one",
         )
     listed = marker.get("files")
-    foreign = _foreign(out, [str(f) for f in listed] if isinstance(listed, list) else [])
+    names = [f for f in listed if isinstance(f, str)] if isinstance(listed, list) else []
+    foreign = _foreign(out, names, within=keep)
     if foreign:
         raise OutputError(
             out,

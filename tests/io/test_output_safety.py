@@ -487,3 +487,24 @@ def test_a_marker_that_is_a_device_or_a_fifo_is_refused_without_a_hang(
     assert code == 2 and len(err.strip().splitlines()) == 1, err
     assert err.startswith(f"error: {out}:1: the folder holds files this tool did not write")
     assert sorted(p.name for p in out.iterdir()) == before
+
+
+def test_a_forged_marker_listing_a_folder_never_deletes_the_files_in_it(
+    tmp_path: Path, run: Run
+) -> None:
+    # a marker edited to list "sub" let --force delete sub/ and the user's file in it
+    import json
+
+    out = tmp_path / "schemas"
+    assert run("schema", "--out", out)[0] == 0
+    (out / "sub").mkdir()
+    (out / "sub" / "thesis.tex").write_text("six months\n")
+    marker = json.loads((out / MARKER).read_text())
+    marker["files"] = [*marker["files"], "sub"]
+    (out / MARKER).write_text(json.dumps(marker))
+    before = _tree(out)
+    code, _, err = run("schema", "--out", out, "--force")
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "Traceback" not in err, err
+    assert err.startswith(f"error: {out}:1: the folder holds files this tool did not write")
+    assert "sub/thesis.tex" in err
+    assert _tree(out) == before
