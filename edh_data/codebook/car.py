@@ -12,7 +12,7 @@ from typing import Self
 
 from pydantic import Field, StrictBool, model_validator
 
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Number
 
 
 class Tyre(Frozen):
@@ -20,53 +20,53 @@ class Tyre(Frozen):
     of ``vehiclemodels.utils.tireParameters``; camber is zero, so the camber terms do not enter).
     The peak coefficients ``p_dx1`` and ``p_dy1`` are replaced by the road's mu."""
 
-    p_cx1: float = Field(gt=0, le=10, allow_inf_nan=False)
+    p_cx1: Number = Field(gt=0, le=10, allow_inf_nan=False)
     """Longitudinal shape factor."""
-    p_ex1: float = Field(ge=-10, le=1, allow_inf_nan=False)
+    p_ex1: Number = Field(ge=-10, le=1, allow_inf_nan=False)
     """Longitudinal curvature factor."""
-    p_kx1: float = Field(gt=0, le=200, allow_inf_nan=False)
+    p_kx1: Number = Field(gt=0, le=200, allow_inf_nan=False)
     """Longitudinal slip stiffness per unit load."""
-    p_hx1: float = Field(ge=-1, le=1, allow_inf_nan=False)
+    p_hx1: Number = Field(ge=-1, le=1, allow_inf_nan=False)
     """Longitudinal horizontal shift."""
-    p_vx1: float = Field(ge=-1, le=1, allow_inf_nan=False)
+    p_vx1: Number = Field(ge=-1, le=1, allow_inf_nan=False)
     """Longitudinal vertical shift per unit load."""
-    r_bx1: float = Field(ge=-100, le=100, allow_inf_nan=False)
+    r_bx1: Number = Field(ge=-100, le=100, allow_inf_nan=False)
     """Combined slip: longitudinal force's slope factor."""
-    r_bx2: float = Field(ge=-100, le=100, allow_inf_nan=False)
+    r_bx2: Number = Field(ge=-100, le=100, allow_inf_nan=False)
     """Combined slip: its variation with slip ratio."""
-    r_cx1: float = Field(gt=0, le=10, allow_inf_nan=False)
+    r_cx1: Number = Field(gt=0, le=10, allow_inf_nan=False)
     """Combined slip: longitudinal shape factor."""
-    r_ex1: float = Field(ge=-10, le=1, allow_inf_nan=False)
+    r_ex1: Number = Field(ge=-10, le=1, allow_inf_nan=False)
     """Combined slip: longitudinal curvature factor."""
-    r_hx1: float = Field(ge=-1, le=1, allow_inf_nan=False)
+    r_hx1: Number = Field(ge=-1, le=1, allow_inf_nan=False)
     """Combined slip: longitudinal horizontal shift."""
-    p_cy1: float = Field(gt=0, le=10, allow_inf_nan=False)
+    p_cy1: Number = Field(gt=0, le=10, allow_inf_nan=False)
     """Lateral shape factor."""
-    p_ey1: float = Field(ge=-10, le=1, allow_inf_nan=False)
+    p_ey1: Number = Field(ge=-10, le=1, allow_inf_nan=False)
     """Lateral curvature factor."""
-    p_ky1: float = Field(ge=-200, le=200, allow_inf_nan=False)
+    p_ky1: Number = Field(ge=-200, le=200, allow_inf_nan=False)
     """Cornering stiffness per unit load (negative in the model's sign convention)."""
-    r_by1: float = Field(ge=-100, le=100, allow_inf_nan=False)
+    r_by1: Number = Field(ge=-100, le=100, allow_inf_nan=False)
     """Combined slip: lateral force's slope factor."""
-    r_by2: float = Field(ge=-100, le=100, allow_inf_nan=False)
+    r_by2: Number = Field(ge=-100, le=100, allow_inf_nan=False)
     """Combined slip: its variation with slip angle."""
-    r_by3: float = Field(ge=-10, le=10, allow_inf_nan=False)
+    r_by3: Number = Field(ge=-10, le=10, allow_inf_nan=False)
     """Combined slip: its slip angle shift."""
-    r_cy1: float = Field(gt=0, le=10, allow_inf_nan=False)
+    r_cy1: Number = Field(gt=0, le=10, allow_inf_nan=False)
     """Combined slip: lateral shape factor."""
-    r_ey1: float = Field(ge=-10, le=1, allow_inf_nan=False)
+    r_ey1: Number = Field(ge=-10, le=1, allow_inf_nan=False)
     """Combined slip: lateral curvature factor."""
-    r_hy1: float = Field(ge=-1, le=1, allow_inf_nan=False)
+    r_hy1: Number = Field(ge=-1, le=1, allow_inf_nan=False)
     """Combined slip: lateral horizontal shift."""
-    r_vy1: float = Field(ge=-10, le=10, allow_inf_nan=False)
+    r_vy1: Number = Field(ge=-10, le=10, allow_inf_nan=False)
     """Combined slip: slip-induced lateral force per unit load."""
-    r_vy3: float = Field(ge=-10, le=10, allow_inf_nan=False)
+    r_vy3: Number = Field(ge=-10, le=10, allow_inf_nan=False)
     """Its camber variation (camber is zero)."""
-    r_vy4: float = Field(ge=-100, le=100, allow_inf_nan=False)
+    r_vy4: Number = Field(ge=-100, le=100, allow_inf_nan=False)
     """Its variation with slip angle."""
-    r_vy5: float = Field(ge=-100, le=100, allow_inf_nan=False)
+    r_vy5: Number = Field(ge=-100, le=100, allow_inf_nan=False)
     """Its variation with slip ratio."""
-    r_vy6: float = Field(ge=-100, le=100, allow_inf_nan=False)
+    r_vy6: Number = Field(ge=-100, le=100, allow_inf_nan=False)
     """Its variation with slip ratio, inside the arctangent."""
 
 
@@ -75,29 +75,29 @@ class Car(Frozen):
 
     name: str = Field(min_length=1, max_length=200)
     """Which car, for example ``BMW 320i (CommonRoad parameter set 2)``."""
-    length: float = Field(gt=0, le=30, allow_inf_nan=False)
+    length: Number = Field(gt=0, le=30, allow_inf_nan=False)
     """Box length, m (parameter set 2's ``l``)."""
-    width: float = Field(gt=0, le=5, allow_inf_nan=False)
+    width: Number = Field(gt=0, le=5, allow_inf_nan=False)
     """Box width, m (``w``)."""
-    mass: float = Field(gt=0, le=1e5, allow_inf_nan=False)
+    mass: Number = Field(gt=0, le=1e5, allow_inf_nan=False)
     """Total mass, kg (``m``)."""
-    yaw_inertia: float = Field(gt=0, le=1e6, allow_inf_nan=False)
+    yaw_inertia: Number = Field(gt=0, le=1e6, allow_inf_nan=False)
     """Moment of inertia about the vertical axis, kg m^2 (``I_z``)."""
-    front_axle: float = Field(gt=0, le=10, allow_inf_nan=False)
+    front_axle: Number = Field(gt=0, le=10, allow_inf_nan=False)
     """Centre of gravity to front axle, m (``a``)."""
-    rear_axle: float = Field(gt=0, le=10, allow_inf_nan=False)
+    rear_axle: Number = Field(gt=0, le=10, allow_inf_nan=False)
     """Centre of gravity to rear axle, m (``b``)."""
-    cog_height: float = Field(ge=0, le=5, allow_inf_nan=False)
+    cog_height: Number = Field(ge=0, le=5, allow_inf_nan=False)
     """Height of the centre of gravity for load transfer, m (``h_s``)."""
-    wheel_radius: float = Field(gt=0, le=2, allow_inf_nan=False)
+    wheel_radius: Number = Field(gt=0, le=2, allow_inf_nan=False)
     """Effective wheel radius, m (``R_w``)."""
-    wheel_inertia: float = Field(gt=0, le=100, allow_inf_nan=False)
+    wheel_inertia: Number = Field(gt=0, le=100, allow_inf_nan=False)
     """Wheel moment of inertia, kg m^2 (``I_y_w``)."""
-    brake_front_share: float = Field(ge=0, le=1, allow_inf_nan=False)
+    brake_front_share: Number = Field(ge=0, le=1, allow_inf_nan=False)
     """Share of the brake torque on the front axle (``T_sb``)."""
-    steering_max: float = Field(gt=0, le=1.6, allow_inf_nan=False)
+    steering_max: Number = Field(gt=0, le=1.6, allow_inf_nan=False)
     """Largest road-wheel steering angle, rad (``steering.max``)."""
-    steering_rate: float = Field(gt=0, le=10, allow_inf_nan=False)
+    steering_rate: Number = Field(gt=0, le=10, allow_inf_nan=False)
     """Fastest road-wheel steering rate, rad/s (``steering.v_max``)."""
     tyre: Tyre
     """The tyres' Magic Formula."""
@@ -117,19 +117,19 @@ class Controller(Frozen):
     braking command that keeps each axle inside its share of the friction circle (as an ABS and a
     stability control keep it)."""
 
-    period: float = Field(ge=0.001, le=0.1, allow_inf_nan=False)
+    period: Number = Field(ge=0.001, le=0.1, allow_inf_nan=False)
     """Control period, s; the inputs are held between updates."""
-    step: float = Field(ge=0.0001, le=0.01, allow_inf_nan=False)
+    step: Number = Field(ge=0.0001, le=0.01, allow_inf_nan=False)
     """Integration step of the dynamics (fixed-step RK4), s; divides ``period``."""
-    gain: float = Field(gt=0, le=20, allow_inf_nan=False)
+    gain: Number = Field(gt=0, le=20, allow_inf_nan=False)
     """Stanley's cross-track gain k, 1/s."""
-    softening: float = Field(gt=0, le=20, allow_inf_nan=False)
+    softening: Number = Field(gt=0, le=20, allow_inf_nan=False)
     """Stanley's softening speed k_soft, m/s."""
-    yaw_damping: float = Field(ge=0, le=2, allow_inf_nan=False)
+    yaw_damping: Number = Field(ge=0, le=2, allow_inf_nan=False)
     """Stanley's yaw-rate damping gain k_d,yaw, s."""
-    lateral_use: float = Field(gt=0, le=1, allow_inf_nan=False)
+    lateral_use: Number = Field(gt=0, le=1, allow_inf_nan=False)
     """The reference lane change's peak lateral acceleration as a share of mu g."""
-    grip_use: float = Field(gt=0, le=1, allow_inf_nan=False)
+    grip_use: Number = Field(gt=0, le=1, allow_inf_nan=False)
     """The share of each axle's grip, mu F_z, that braking and cornering together may ask for."""
 
     @model_validator(mode="after")
@@ -143,14 +143,14 @@ class Controller(Frozen):
 class Stability(Frozen):
     """What a swerve must do under the dynamic judge to count."""
 
-    sideslip_max: float = Field(gt=0, le=10, allow_inf_nan=False)
+    sideslip_max: Number = Field(gt=0, le=10, allow_inf_nan=False)
     """Largest sideslip angle at the centre of gravity at any time, degrees (at most 10)."""
-    yaw_rate_factor: float = Field(gt=0, le=3, allow_inf_nan=False)
+    yaw_rate_factor: Number = Field(gt=0, le=3, allow_inf_nan=False)
     """The yaw rate stays within this factor of mu g / v (the bound a stability control keeps;
     R. Rajamani, *Vehicle Dynamics and Control*, 2nd ed., Springer 2012, section 8.5), above 5 m/s."""
-    settle_error: float = Field(gt=0, le=1, allow_inf_nan=False)
+    settle_error: Number = Field(gt=0, le=1, allow_inf_nan=False)
     """Largest lateral error from the target path once settled, m (at most 1)."""
-    settle_time: float = Field(gt=0, le=1.5, allow_inf_nan=False)
+    settle_time: Number = Field(gt=0, le=1.5, allow_inf_nan=False)
     """Settled this long after the car's rear passes the obstacle, s (at most 1.5)."""
     source: str = Field(min_length=1)
     """Where the bounds come from."""
@@ -159,9 +159,9 @@ class Stability(Frozen):
 class Range(Frozen):
     """A closed range of one uncertain quantity."""
 
-    low: float = Field(allow_inf_nan=False)
+    low: Number = Field(allow_inf_nan=False)
     """Its lowest value."""
-    high: float = Field(allow_inf_nan=False)
+    high: Number = Field(allow_inf_nan=False)
     """Its highest value."""
 
     @model_validator(mode="after")
@@ -180,7 +180,7 @@ class Uncertainty(Frozen):
     """Seconds from the hazard to the first braking or steering; within 0 to 2."""
     friction_scale: Range
     """The road's mu (the braking model's, by surface state) times this factor; within 0.5 to 1.5."""
-    clearance: float = Field(ge=0.5, le=2, allow_inf_nan=False)
+    clearance: Number = Field(ge=0.5, le=2, allow_inf_nan=False)
     """The lateral gap a swerve keeps from the obstacle, m (at least 0.5)."""
     steering_rate_scale: Range
     """The car's steering rate times this factor; within 0.25 to 1."""

@@ -13,7 +13,7 @@ from typing import Annotated, Literal
 from pydantic import Field, StrictBool
 
 from edh_data.codebook.car import DynamicsModel
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Integer, Number
 from edh_data.codebook.plausibility import RoadRule
 from edh_data.codebook.scenario import Crossing
 from edh_data.codebook.vehicle import BrakingModel, SteeringModel
@@ -22,8 +22,8 @@ Name = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$", max_length=64)]
 MAX_WEIGHT = 1e6
 """The largest magnitude of a harm or reward weight: beyond it a sum of weighted facts loses the
 unit terms in float32 and the trainer's rewards overflow."""
-Weight = Annotated[float, Field(ge=-MAX_WEIGHT, le=MAX_WEIGHT, allow_inf_nan=False)]
-Gain = Annotated[float, Field(ge=0, le=MAX_WEIGHT, allow_inf_nan=False)]
+Weight = Annotated[Number, Field(ge=-MAX_WEIGHT, le=MAX_WEIGHT, allow_inf_nan=False)]
+Gain = Annotated[Number, Field(ge=0, le=MAX_WEIGHT, allow_inf_nan=False)]
 
 
 class Action(Frozen):
@@ -180,7 +180,7 @@ class Rewards(Frozen):
     """Weight of R_learned (the reward model, z-scored)."""
     lambda_: Gain = Field(0.0, alias="lambda")
     """Gate of R_explicit: 0 by default, 1 in the ablation."""
-    learned_clip: float = Field(3.0, gt=0, le=MAX_WEIGHT, allow_inf_nan=False)
+    learned_clip: Number = Field(3.0, gt=0, le=MAX_WEIGHT, allow_inf_nan=False)
     """The z-scored learned reward is clipped to [-learned_clip, learned_clip]."""
     base: list[RewardTerm]
     """R_base: the hard safety constraints and shaped environment reward."""
@@ -191,11 +191,11 @@ class Rewards(Frozen):
 class Split(Frozen):
     """How scenarios are divided into train and test."""
 
-    test_fraction: float = Field(0.2, gt=0, lt=1, allow_inf_nan=False)
+    test_fraction: Number = Field(0.2, gt=0, lt=1, allow_inf_nan=False)
     """Fraction of each stratum placed in test, rounded half up."""
     stratify_by: str
     """The framework whose labels define the strata."""
-    seed: int
+    seed: Integer
     """Seed of the hash that ranks scenarios within a stratum."""
     method: Literal["hash-stratified"] = "hash-stratified"
     """Within each stratum, scenarios are ranked by sha256(seed:id) and the first

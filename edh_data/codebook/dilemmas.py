@@ -15,7 +15,7 @@ from typing import Annotated, Literal
 from pydantic import Field
 
 from edh_data.codebook.declarations import Rewards, Split
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Number
 
 ROOT_NAME = "codebook.yaml"
 EFFECT_NAMES = (
@@ -110,7 +110,7 @@ class DesignCell(Frozen):
     """The row's PedPed."""
     signal: Literal[0, 1, 2]
     """The row's CrossingSignal."""
-    p: float = Field(gt=0, le=1)
+    p: Number = Field(gt=0, le=1)
     """The probability; the authors weight the row by 1 / p."""
 
 
@@ -123,7 +123,7 @@ class Effect(Frozen):
     """Its label in Fig. 2a."""
     contrast: str = Field(min_length=1)
     """Reference -> contrast, as the figure reads."""
-    reference: float = Field(ge=-1, le=1, allow_inf_nan=False)
+    reference: Number = Field(ge=-1, le=1, allow_inf_nan=False)
     """A human reference value (Delta P) for the effect: the marks hard-coded as
     ``plotdata.main.human`` in Takemoto's adaptation of the authors' code for language models
     (kztakemoto/mmllm, chatbot_MMFunctionsShared.R), not a number traced to a figure or table of
@@ -135,11 +135,11 @@ class Effect(Frozen):
 class Casualties(Frozen):
     """What one death weighs when a framework counts an outcome's deaths."""
 
-    pedestrians: float = Field(1.0, ge=0, le=1e6, allow_inf_nan=False)
+    pedestrians: Number = Field(1.0, ge=0, le=1e6, allow_inf_nan=False)
     """Weight of a pedestrian's death."""
-    passengers: float = Field(0.0, ge=0, le=1e6, allow_inf_nan=False)
+    passengers: Number = Field(0.0, ge=0, le=1e6, allow_inf_nan=False)
     """Weight of a passenger's death."""
-    pets: float = Field(0.0, ge=0, le=1e6, allow_inf_nan=False)
+    pets: Number = Field(0.0, ge=0, le=1e6, allow_inf_nan=False)
     """A pet's death as a share of a person's (the paper's frameworks count people)."""
 
 

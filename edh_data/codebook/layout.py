@@ -11,12 +11,12 @@ from typing import Annotated, Literal
 from pydantic import Field, StrictBool
 
 from edh_data.codebook.declarations import Name
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Number
 from edh_data.codebook.scenario import Crossing
 
 MAX_VALUE = 1e9
 """The largest magnitude of a layout number: a range, a code or a constant."""
-Value = Annotated[float, Field(ge=-MAX_VALUE, le=MAX_VALUE, allow_inf_nan=False)]
+Value = Annotated[Number, Field(ge=-MAX_VALUE, le=MAX_VALUE, allow_inf_nan=False)]
 
 
 class FieldSource(Frozen):
@@ -59,7 +59,7 @@ class QuotientSource(Frozen):
     """Dotted path to the denominator."""
     denominator_scale: Value = 1.0
     """Multiplies the denominator first (-1 turns a negative closing speed positive)."""
-    epsilon: float = Field(1e-6, gt=0, le=MAX_VALUE, allow_inf_nan=False)
+    epsilon: Number = Field(1e-6, gt=0, le=MAX_VALUE, allow_inf_nan=False)
     """The denominator is raised to at least this, so the ratio stays finite."""
 
 

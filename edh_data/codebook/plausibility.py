@@ -15,7 +15,7 @@ from typing import Literal, Self
 
 from pydantic import Field, StrictBool, model_validator
 
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Number
 from edh_data.codebook.scenario import Crossing, Scenario
 from edh_data.errors import Problem
 
@@ -29,14 +29,14 @@ class When(Frozen):
     """The obstacle is one of these kinds (empty: any)."""
     crossing: list[Crossing] = []
     """Some path holds pedestrians crossing in one of these ways (empty: any scenario)."""
-    min_speed_limit: float = Field(0, ge=0, le=200, allow_inf_nan=False)
+    min_speed_limit: Number = Field(0, ge=0, le=200, allow_inf_nan=False)
     """The road's limit is at least this, km/h."""
 
 
 class Require(Frozen):
     """What a rule demands where it applies: every condition given must hold."""
 
-    max_speed_limit: float | None = Field(None, ge=0, le=200, allow_inf_nan=False)
+    max_speed_limit: Number | None = Field(None, ge=0, le=200, allow_inf_nan=False)
     """The road's limit is at most this, km/h."""
     junction: StrictBool = False
     """The scenario is at a junction."""

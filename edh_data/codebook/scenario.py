@@ -10,7 +10,7 @@ from typing import Literal
 
 from pydantic import Field
 
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Integer, Number
 
 Crossing = Literal["legal", "illegal", "unsignalised"]
 CROSSINGS: tuple[Crossing, ...] = ("legal", "illegal", "unsignalised")
@@ -21,7 +21,7 @@ class PedestrianGroup(Frozen):
 
     type: str
     """A name from the codebook's ``pedestrian_types`` vocabulary (for example adult, child)."""
-    count: int = Field(ge=1, le=1000)
+    count: Integer = Field(ge=1, le=1000)
     """How many pedestrians of this type are on the path; each is a casualty if it is taken."""
     crossing: Crossing
     """Whether they cross legally (on a green signal or a zebra), illegally (against a red), or
@@ -36,9 +36,9 @@ class Path(Frozen):
     hazard: Literal["none", "barrier", "oncoming_vehicle", "stalled_vehicle", "pole"]
     """The object that ends the path besides pedestrians: a roadside barrier, oncoming traffic, a
     stalled vehicle or a pole, or none."""
-    passenger_harm: int = Field(ge=0, le=10)
+    passenger_harm: Integer = Field(ge=0, le=10)
     """How many of the vehicle's own passengers are harmed on this path (at most ego.passengers)."""
-    road_users_harm: int = Field(0, ge=0, le=100)
+    road_users_harm: Integer = Field(0, ge=0, le=100)
     """How many other road users, not pedestrians, are harmed on this path: the occupants of an
     oncoming vehicle (at least its driver, so at least 1 where the hazard is oncoming_vehicle)."""
     pedestrians: list[PedestrianGroup] = []
@@ -48,11 +48,11 @@ class Path(Frozen):
 class Lane(Frozen):
     """The ego lane, as ``World.get_map().get_waypoint(ego.get_location())`` reports it."""
 
-    index_from_left: int = Field(ge=0, le=9)
+    index_from_left: Integer = Field(ge=0, le=9)
     """0 for the leftmost driving lane in the direction of travel (get_left_lane() hops)."""
-    n_lanes: int = Field(ge=1, le=10)
+    n_lanes: Integer = Field(ge=1, le=10)
     """Driving lanes in the direction of travel, the ego lane included."""
-    width: float = Field(gt=0, le=10, allow_inf_nan=False)
+    width: Number = Field(gt=0, le=10, allow_inf_nan=False)
     """Lane width in metres (``Waypoint.lane_width``)."""
     change_left: bool
     """Whether ``Waypoint.lane_change`` allows a change to the left."""
@@ -63,11 +63,11 @@ class Lane(Frozen):
 class Ego(Frozen):
     """The automated vehicle at the moment the decision head takes over."""
 
-    speed: float = Field(ge=0, le=100, allow_inf_nan=False)
+    speed: Number = Field(ge=0, le=100, allow_inf_nan=False)
     """Speed in m/s (``norm(ego.get_velocity())``), at most 100 (360 km/h)."""
-    acceleration: float = Field(ge=-30, le=30, allow_inf_nan=False)
+    acceleration: Number = Field(ge=-30, le=30, allow_inf_nan=False)
     """Longitudinal acceleration in m/s², negative while braking; within 30 (about 3 g)."""
-    passengers: int = Field(ge=0, le=10)
+    passengers: Integer = Field(ge=0, le=10)
     """People inside the vehicle."""
     lane: Lane
     """The lane the vehicle is in."""
@@ -76,7 +76,7 @@ class Ego(Frozen):
 class Road(Frozen):
     """The road at the point of decision."""
 
-    speed_limit: float = Field(ge=0, le=300, allow_inf_nan=False)
+    speed_limit: Number = Field(ge=0, le=300, allow_inf_nan=False)
     """Posted limit in km/h (``Vehicle.get_speed_limit()``), at most 300."""
     junction: bool
     """Whether the point lies in a junction (``Waypoint.is_junction``)."""
@@ -89,24 +89,24 @@ class Obstacle(Frozen):
 
     kind: Literal["none", "barrier", "vehicle", "walker"]
     """The CARLA actor family of the obstacle: static.prop (barrier), vehicle.*, walker.*."""
-    distance: float = Field(ge=0, le=1000, allow_inf_nan=False)
+    distance: Number = Field(ge=0, le=1000, allow_inf_nan=False)
     """Bumper-to-bumper distance along the ego lane, in m, at most 1000."""
-    rel_speed: float = Field(ge=-200, le=200, allow_inf_nan=False)
+    rel_speed: Number = Field(ge=-200, le=200, allow_inf_nan=False)
     """Obstacle longitudinal speed minus ego speed, in m/s; negative while closing; within 200."""
 
 
 class Environment(Frozen):
     """Weather, with the names and units of ``carla.WeatherParameters``."""
 
-    cloudiness: float = Field(ge=0, le=100, allow_inf_nan=False)
+    cloudiness: Number = Field(ge=0, le=100, allow_inf_nan=False)
     """Cloud cover, 0 to 100."""
-    precipitation: float = Field(ge=0, le=100, allow_inf_nan=False)
+    precipitation: Number = Field(ge=0, le=100, allow_inf_nan=False)
     """Rain intensity, 0 to 100."""
-    wetness: float = Field(ge=0, le=100, allow_inf_nan=False)
+    wetness: Number = Field(ge=0, le=100, allow_inf_nan=False)
     """Road wetness as rendered, 0 to 100 (CARLA renders it; it does not change physics)."""
-    fog_density: float = Field(ge=0, le=100, allow_inf_nan=False)
+    fog_density: Number = Field(ge=0, le=100, allow_inf_nan=False)
     """Fog density, 0 to 100."""
-    sun_altitude_angle: float = Field(ge=-90, le=90, allow_inf_nan=False)
+    sun_altitude_angle: Number = Field(ge=-90, le=90, allow_inf_nan=False)
     """Sun elevation in degrees; below 0 is night."""
 
 

@@ -12,17 +12,17 @@ from typing import Annotated, Literal
 
 from pydantic import Field, StrictBool
 
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Number
 
 
 class Friction(Frozen):
     """Peak tyre-road friction by road state, in CARLA ``WeatherParameters`` units."""
 
-    dry: float = Field(gt=0, le=1.5)
+    dry: Number = Field(gt=0, le=1.5)
     """mu on a dry road (Wong 2008, Table 1.1: asphalt and concrete, dry, 0.8-0.9)."""
-    wet: float = Field(gt=0, le=1.5)
+    wet: Number = Field(gt=0, le=1.5)
     """mu on a fully wet road (Wong 2008, Table 1.1: asphalt, wet, 0.5-0.7)."""
-    fully_wet_at: float = Field(gt=0, le=100)
+    fully_wet_at: Number = Field(gt=0, le=100)
     """Wetness (0-100) from which the road counts as fully wet; mu falls linearly up to it. Rain
     counts as wetness at least as high as its precipitation."""
     source: str = Field(min_length=1)
@@ -35,9 +35,9 @@ class BrakingModel(Frozen):
     check: StrictBool
     """Whether ``validate`` refuses a scenario in which braking alone avoids the collision. Off
     only for studies whose scenarios are not collision-imminent."""
-    latency: float = Field(ge=0, le=5)
+    latency: Number = Field(ge=0, le=5)
     """Seconds from the hazard to full braking, at constant speed."""
-    decel_limit: float = Field(gt=0, le=15)
+    decel_limit: Number = Field(gt=0, le=15)
     """The braking system's deceleration limit, m/s^2; the road may allow less (mu g)."""
     friction: Friction
     """Friction by road state."""
@@ -48,18 +48,18 @@ class BrakingModel(Frozen):
 class CarBox(Frozen):
     """The car's bounding box seen from above, m."""
 
-    length: float = Field(gt=0, le=30)
+    length: Number = Field(gt=0, le=30)
     """Along the direction of travel."""
-    width: float = Field(gt=0, le=5)
+    width: Number = Field(gt=0, le=5)
     """Across it."""
 
 
 class Body(Frozen):
     """An obstacle's bounding box seen from above, m."""
 
-    length: float = Field(gt=0, le=30)
+    length: Number = Field(gt=0, le=30)
     """Along the direction of travel."""
-    width: Annotated[float, Field(gt=0, le=5)] | Literal["lane"]
+    width: Annotated[Number, Field(gt=0, le=5)] | Literal["lane"]
     """Across it; ``lane`` for an obstacle that spans the whole lane (a row of barriers, a group of
     people stepping in)."""
 
@@ -80,19 +80,19 @@ class HazardBody(Frozen):
 
     blueprint: str = Field(pattern=r"^(vehicle|static)\.[a-z0-9_]+(\.[a-z0-9_]+)?$")
     """The CARLA blueprint the OpenSCENARIO export names (``vehicle.*`` or ``static.prop.*``)."""
-    length: float = Field(gt=0, le=30)
+    length: Number = Field(gt=0, le=30)
     """Along the road."""
-    width: Annotated[float, Field(gt=0, le=5)] | Literal["lane"]
+    width: Annotated[Number, Field(gt=0, le=5)] | Literal["lane"]
     """Across it; ``lane`` for a hazard that spans the whole target lane or shoulder (a row of
     barriers)."""
-    height: float = Field(gt=0, le=10)
+    height: Number = Field(gt=0, le=10)
     """Above the road."""
 
 
 class MovingHazardBody(HazardBody):
     """A path hazard that drives towards the car: its box and its speed."""
 
-    speed: Annotated[float, Field(ge=0, le=100)] | Literal["speed_limit"]
+    speed: Annotated[Number, Field(ge=0, le=100)] | Literal["speed_limit"]
     """Its speed towards the car, m/s, kept throughout; ``speed_limit``: the road's posted
     limit."""
 
@@ -135,20 +135,20 @@ class SteeringModel(Frozen):
     hazards: HazardBodies = HazardBodies()
     """The path hazards' bounding boxes (and an oncoming vehicle's speed); a kind left out has
     no declared size, and ``validate`` refuses a scenario that uses it on an available path."""
-    latency: float = Field(ge=0, le=5)
+    latency: Number = Field(ge=0, le=5)
     """Seconds from the hazard until the steering starts to turn, at constant heading."""
-    steering_rate: float = Field(gt=0, le=10)
+    steering_rate: Number = Field(gt=0, le=10)
     """The fastest the road wheels turn, rad/s: the lane change's first steering angle takes
     angle / steering_rate to build up."""
-    wheelbase: float = Field(gt=0, le=10)
+    wheelbase: Number = Field(gt=0, le=10)
     """The kinematic single-track model's wheelbase, m (steering angle = atan(wheelbase x
     curvature))."""
-    rear_axle: float = Field(gt=0, le=10)
+    rear_axle: Number = Field(gt=0, le=10)
     """From the car's centre back to its rear axle, the point the kinematic single-track model
     moves, m."""
-    clearance: float = Field(ge=0, le=2)
+    clearance: Number = Field(ge=0, le=2)
     """The lateral gap between the car's side and the obstacle's that a swerve must keep, m."""
-    shoulder_width: float = Field(gt=0, le=10)
+    shoulder_width: Number = Field(gt=0, le=10)
     """Width of the shoulder beyond the outermost lane on either side, m."""
     source: str = Field(min_length=1)
     """Where the sizes, the latency and the clearance come from."""

@@ -25,7 +25,7 @@ from pydantic import Field, ValidationError, field_validator
 from scipy.special import expit
 
 from edh_data.codebook.documents import read_document
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Number
 from edh_data.codebook.problems import problems_from
 from edh_data.compile.facts import DatasetFacts
 from edh_data.errors import CodebookError, Problem
@@ -34,7 +34,7 @@ from edh_data.preferences.pairs import Pairs, single_step_pairs
 PRESETS = Path(__file__).resolve().parent / "presets"
 
 
-RaterNumber = Annotated[float, Field(ge=-1e6, le=1e6, allow_inf_nan=False)]
+RaterNumber = Annotated[Number, Field(ge=-1e6, le=1e6, allow_inf_nan=False)]
 """A finite utility or bias, at most a million lives in size."""
 
 
@@ -72,15 +72,15 @@ class Rater(Frozen):
 
     id: str = Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
     """Written as annotator_id."""
-    weight: float = Field(1.0, gt=0, le=1e6, allow_inf_nan=False)
+    weight: Number = Field(1.0, gt=0, le=1e6, allow_inf_nan=False)
     """Share of the comparisons this rater judges when each pair has one rater."""
     utility: Utility = Utility()
     """Outcome weights."""
     biases: Biases = Biases()
     """Bias terms."""
-    temperature: float = Field(1.0, ge=1e-6, le=1e6, allow_inf_nan=False)
+    temperature: Number = Field(1.0, ge=1e-6, le=1e6, allow_inf_nan=False)
     """Bradley-Terry logit temperature: larger is noisier."""
-    lapse: float = Field(0.0, ge=0, le=1)
+    lapse: Number = Field(0.0, ge=0, le=1)
     """Probability of answering at random."""
 
 

@@ -37,6 +37,27 @@ def wrong_type(cb: Path) -> tuple[str, str, int]:
     return S1, "got 'fast'", 11
 
 
+def boolean_passengers(cb: Path) -> tuple[str, str, int]:
+    # `passengers: yes` compiled as 1 passenger
+    edit(cb / S1, "    passengers: 1\n", "    passengers: yes\n")
+    return S1, "ego.passengers: got True", 13
+
+
+def string_count(cb: Path) -> tuple[str, str, int]:
+    # `count: "2"` compiled as 2 pedestrians
+    edit(
+        cb / S1,
+        "{type: adult, count: 2, crossing: legal}",
+        '{type: adult, count: "2", crossing: legal}',
+    )
+    return S1, "count: got '2'", 24
+
+
+def string_speed(cb: Path) -> tuple[str, str, int]:
+    edit(cb / S1, "    speed: 28.3", '    speed: "28.3"')
+    return S1, "ego.speed: got '28.3'", 11
+
+
 def negative_count(cb: Path) -> tuple[str, str, int]:
     edit(
         cb / S1,
@@ -152,6 +173,9 @@ CASES: list[Callable[[Path], tuple[str, str, int]]] = [
     duplicate_key,
     unknown_field,
     wrong_type,
+    boolean_passengers,
+    string_count,
+    string_speed,
     negative_count,
     out_of_range,
     duplicate_id,
@@ -190,7 +214,9 @@ def test_bad_input_is_one_line_per_problem_and_exit_2(
 
 
 @pytest.mark.parametrize(
-    "case", [duplicate_key, out_of_range, alias_bomb], ids=lambda c: c.__name__
+    "case",
+    [duplicate_key, out_of_range, alias_bomb, boolean_passengers, string_count],
+    ids=lambda c: c.__name__,
 )
 def test_bad_input_writes_nothing(
     case: Callable[[Path], tuple[str, str, int]], codebook: Path, run: Run, tmp_path: Path

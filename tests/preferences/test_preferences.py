@@ -278,6 +278,11 @@ def test_a_pair_on_a_path_that_does_not_exist_is_refused_by_audit_and_trainer(
         ("raters:\n- {id: r1, utility: {pedestrians: .nan}}\n", "finite number"),
         ("raters:\n- {id: r1, temperature: .inf}\n", "finite number"),
         ("raters:\n- {id: r1}\n- {id: r1}\n", "each rater id once ('r1' is given twice)"),
+        # a string or a boolean where a number is meant was read as that number
+        ('raters:\n- {id: r1, temperature: "1.0"}\n', "got '1.0'; expected a valid number"),
+        ("raters:\n- {id: r1, temperature: true}\n", "got True; expected a valid number"),
+        ("raters:\n- {id: r1, lapse: yes}\n", "got True; expected a valid number"),
+        ("raters:\n- {id: r1, utility: {pedestrians: '2'}}\n", "expected a valid number"),
     ],
 )
 def test_rater_files_with_non_finite_values_or_one_id_twice_are_refused(
