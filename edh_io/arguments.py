@@ -9,9 +9,11 @@ argparse answers a bad argument with its usage block and a line of its own form 
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 from typing import NoReturn
 
 _TYPES = {"int": "a whole number", "float": "a number"}
@@ -80,7 +82,32 @@ class Parser(argparse.ArgumentParser):
                     "expected it once"
                 )
             seen[id(action)] = arg.split("=", 1)[0]
-        return super().parse_known_args(given, namespace)
+        parsed, extra = super().parse_known_args(given, namespace)
+        self._refuse_repeated_paths(parsed)
+        return parsed, extra
+
+    def _refuse_repeated_paths(self, parsed: argparse.Namespace) -> None:
+        """Refuse a path given twice to an argument that takes several (``agreement r1.csv
+        r1.csv`` reported a delta of 0, ``plot RUN RUN`` drew the run twice): the same resolved
+        path, however spelled."""
+        for action in self._actions:
+            if action.nargs not in ("+", "*") or action.type is not Path:
+                continue
+            values = getattr(parsed, action.dest, None)
+            if not isinstance(values, list):
+                continue
+            first: dict[Path, Path] = {}
+            for value in values:
+                key = Path(os.path.abspath(value)).resolve()
+                if key in first:
+                    again = "" if str(first[key]) == str(value) else f" (also as {first[key]})"
+                    name = action.option_strings[-1] if action.option_strings else f"`{self.prog}`"
+                    self.exit(
+                        2,
+                        f"error: {value}:1: the same path is given twice to {name}{again}; "
+                        "expected each path once\n",
+                    )
+                first[key] = value
 
     def _subcommands(self) -> set[str]:
         return {

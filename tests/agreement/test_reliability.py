@@ -245,3 +245,18 @@ def test_framework_and_order_refused_in_one_line(run: Run) -> None:
     (hit,) = error_lines(err)
     assert (code, out, hit["file"]) == (2, "", "--order")
     assert "leaves out 2 label(s) the rounds use ('swerve_left', 'swerve_right')" in hit["rest"]
+
+
+def test_the_same_round_given_twice_is_refused(
+    run: Run, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # `agreement round1.csv round1.csv` compared the round with itself: a delta of 0
+    out = tmp_path / "rel"
+    again = GRADES[0].parent / ".." / "grades" / GRADES[0].name
+    with pytest.raises(SystemExit) as stop:  # the parser's refusal, as argparse's own end
+        run("agreement", GRADES[0], again, "--out", out)
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert stop.value.code == 2 and not out.exists()
+    assert problem["file"] == str(again)
+    assert problem["rest"].startswith("the same path is given twice to `edh-codebook agreement`")
+    assert f"(also as {GRADES[0]})" in problem["rest"]

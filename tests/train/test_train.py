@@ -537,3 +537,18 @@ def test_resume_refuses_no_verify_and_a_bad_timesteps(
     err = capsys.readouterr().err
     [line] = error_lines(err)
     assert "Traceback" not in err and "timesteps" in line.group(0)
+
+
+def test_plot_refuses_a_run_given_twice(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # `edh-train plot RUN RUN` drew the run twice
+    run = tmp_path / "run"
+    run.mkdir()
+    with pytest.raises(SystemExit) as stop:  # the parser's refusal, as argparse's own end
+        train("plot", run, f"{run}/", "--out", tmp_path / "plots")
+    err = capsys.readouterr().err
+    assert stop.value.code == 2
+    assert err == (
+        f"error: {run}:1: the same path is given twice to `edh-train plot`; "
+        "expected each path once\n"
+    )
+    assert not (tmp_path / "plots").exists()
