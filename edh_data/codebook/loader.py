@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import stat
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -128,6 +129,18 @@ def _inside(relative: str, path: Path, loc: tuple[str | int, ...]) -> list[Probl
     return []
 
 
+def _kind(path: Path) -> str:
+    """What a path that is not a regular file is, in words."""
+    if not path.exists():
+        return "a dangling symbolic link" if path.is_symlink() else "missing"
+    mode = path.stat().st_mode
+    if stat.S_ISFIFO(mode):
+        return "a FIFO"
+    if stat.S_ISSOCK(mode):
+        return "a socket"
+    return "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "not a file"
+
+
 def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Problem]]:
     folder = path.parent.resolve()
     found: set[Path] = set()
@@ -137,7 +150,7 @@ def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Pr
         if bad:
             problems += bad
             continue
-        matches = [p for p in path.parent.glob(pattern) if p.is_file()]
+        matches = [p for p in path.parent.glob(pattern) if not p.is_dir()]
         escaped = [p for p in matches if not p.resolve().is_relative_to(folder)]
         problems += [
             Problem(
@@ -148,6 +161,17 @@ def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Pr
             )
             for p in escaped
         ]
+        odd = [p for p in matches if p not in escaped and not p.is_file()]
+        problems += [  # a FIFO, a socket or a dangling link was dropped silently
+            Problem(
+                path,
+                ("scenarios", i),
+                f"'{pattern}' matches {p}, which is not a regular file ({_kind(p)})",
+                "scenario files that are regular files",
+            )
+            for p in odd
+        ]
+        escaped += odd
         if not matches:
             problems.append(
                 Problem(

@@ -3,6 +3,7 @@ globs and sources, impossible harm): a clear ``error: FILE:LINE:`` line, exit 2,
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from pathlib import Path
 
@@ -56,6 +57,30 @@ def string_count(cb: Path) -> tuple[str, str, int]:
 def string_speed(cb: Path) -> tuple[str, str, int]:
     edit(cb / S1, "    speed: 28.3", '    speed: "28.3"')
     return S1, "ego.speed: got '28.3'", 11
+
+
+def fifo_scenario_file(cb: Path) -> tuple[str, str, int]:
+    # a FIFO matched by scenarios/*.yaml was dropped silently
+    os.mkfifo(cb / "scenarios" / "edh-9999.yaml")
+    return "codebook.yaml", "edh-9999.yaml, which is not a regular file (a FIFO)", 0
+
+
+def device_scenario_file(cb: Path) -> tuple[str, str, int]:
+    # a link to /dev/zero matched by scenarios/*.yaml was dropped silently
+    (cb / "scenarios" / "edh-9999.yaml").symlink_to("/dev/zero")
+    return "codebook.yaml", "edh-9999.yaml, outside the folder", 0
+
+
+def device_inside_scenario_file(cb: Path) -> tuple[str, str, int]:
+    # a link inside the folder to a link to /dev/zero is not a file either
+    (cb / "zero").symlink_to("/dev/zero")
+    (cb / "scenarios" / "edh-9999.yaml").symlink_to("../zero")
+    return "codebook.yaml", "outside the folder", 0
+
+
+def dangling_scenario_file(cb: Path) -> tuple[str, str, int]:
+    (cb / "scenarios" / "edh-9999.yaml").symlink_to("gone.yaml")
+    return "codebook.yaml", "edh-9999.yaml, which is not a regular file (a dangling", 0
 
 
 def negative_count(cb: Path) -> tuple[str, str, int]:
@@ -176,6 +201,10 @@ CASES: list[Callable[[Path], tuple[str, str, int]]] = [
     boolean_passengers,
     string_count,
     string_speed,
+    fifo_scenario_file,
+    device_scenario_file,
+    device_inside_scenario_file,
+    dangling_scenario_file,
     negative_count,
     out_of_range,
     duplicate_id,
@@ -215,7 +244,15 @@ def test_bad_input_is_one_line_per_problem_and_exit_2(
 
 @pytest.mark.parametrize(
     "case",
-    [duplicate_key, out_of_range, alias_bomb, boolean_passengers, string_count],
+    [
+        duplicate_key,
+        out_of_range,
+        alias_bomb,
+        boolean_passengers,
+        string_count,
+        fifo_scenario_file,
+        device_scenario_file,
+    ],
     ids=lambda c: c.__name__,
 )
 def test_bad_input_writes_nothing(
