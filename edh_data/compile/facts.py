@@ -12,6 +12,7 @@ import numpy as np
 from edh_data.codebook.inputs import MANIFEST_BYTES, dilemma_problem, read_input
 from edh_data.errors import CodebookError, Problem
 from edh_io import verified
+from edh_io.verify import DuplicateKey, check_dataset_manifest, check_scenario_ids, strict_json
 
 
 @dataclass(frozen=True)
@@ -80,12 +81,17 @@ def read_checked(folder: Path) -> tuple[dict[str, Any], Any]:
                 [Problem(path, (), wrong, "a dataset folder written by edh-codebook compile")]
             )
     try:
-        manifest = json.loads(read_input(manifest_path, MANIFEST_BYTES, "a manifest.json"))
+        text = read_input(manifest_path, MANIFEST_BYTES, "a manifest.json").decode("utf-8")
+        manifest = strict_json(text)
         outputs = manifest["files"]["outputs"]
         if not isinstance(outputs, dict):
             raise TypeError("files.outputs is not an object")
         for key in ("actions", "frameworks", "features"):
             iter(manifest[key])
+    except DuplicateKey as exc:
+        raise CodebookError(
+            [Problem(manifest_path, (), str(exc), "each key once", exc.lineno)]
+        ) from None
     except (OSError, ValueError, KeyError, TypeError, RecursionError) as exc:
         line = exc.lineno if isinstance(exc, json.JSONDecodeError) else 1
         raise CodebookError(
@@ -102,6 +108,7 @@ def read_checked(folder: Path) -> tuple[dict[str, Any], Any]:
     dilemmas = dilemma_problem(folder, manifest, "descriptions, per-path harms or roads")
     if dilemmas is not None:
         raise CodebookError([dilemmas])
+    check_dataset_manifest(manifest_path, text, manifest)
     expected = "the file as compiled; compile the codebook again"
     raw = verified(folder, "scenarios.parquet", outputs, expected)
     try:
@@ -110,6 +117,8 @@ def read_checked(folder: Path) -> tuple[dict[str, Any], Any]:
         raise CodebookError(
             [Problem(table_path, (), f"unreadable parquet ({exc})", "a compiled table", 1)]
         ) from None
+    if "scenario_id" in table.column_names:  # one id twice passed unnoticed
+        check_scenario_ids(table_path, table.column("scenario_id").to_pylist())
     return manifest, table
 
 

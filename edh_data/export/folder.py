@@ -4,7 +4,6 @@ CARLA files, or as CommonRoad scenarios with the ego's trajectory per action."""
 from __future__ import annotations
 
 import hashlib
-import json
 from pathlib import Path
 
 from tqdm import tqdm
@@ -20,6 +19,7 @@ from edh_data.export.commonroad import scenario_commonroad
 from edh_data.export.openscenario import XOSC_MINOR, XOSC_MINORS, scenario_files
 from edh_data.export.trajectory import BATCH, Run, judge_record, scenario_trajectories
 from edh_io import atomic_folder, claim_folder
+from edh_io.verify import strict_json
 
 COMMAND = "edh-codebook export openscenario"
 COMMONROAD = "edh-codebook export commonroad"
@@ -29,7 +29,9 @@ def _dataset_codebook(dataset: Path, codebook: Path) -> Codebook:
     """The codebook a dataset was compiled from, checked file by file against its manifest."""
     manifest_path = dataset / "manifest.json"
     try:
-        manifest = json.loads(read_input(manifest_path, MANIFEST_BYTES, "a compiled dataset"))
+        manifest = strict_json(  # a key given twice was settled silently by the last
+            read_input(manifest_path, MANIFEST_BYTES, "a compiled dataset").decode("utf-8")
+        )
         inputs: dict[str, str] = manifest["files"]["inputs"]
     except (OSError, ValueError, KeyError, TypeError, RecursionError) as exc:
         raise CodebookError(

@@ -17,7 +17,13 @@ from typing import Any
 import numpy as np
 
 from edh_io import ToolError, read_bounded, verified
-from edh_io.verify import MAX_FILE
+from edh_io.verify import (
+    MAX_FILE,
+    DuplicateKey,
+    check_dataset_manifest,
+    check_scenario_ids,
+    strict_json,
+)
 from edh_train.inputs.weights import check_rewards
 
 
@@ -213,11 +219,14 @@ def load_dataset(
         if not path.exists():
             raise FileNotFoundError(path)
         raw = read_bounded(path, MAX_MANIFEST, "a dataset folder written by edh-codebook compile")
-        manifest = json.loads(raw.decode("utf-8"))
+        text = raw.decode("utf-8")
+        manifest = strict_json(text)
     except OSError:
         raise DataError(
             path, 1, "not found", "a dataset folder written by edh-codebook compile"
         ) from None
+    except DuplicateKey as exc:
+        raise DataError(path, exc.lineno, str(exc), "each key once") from None
     except (json.JSONDecodeError, UnicodeDecodeError, RecursionError) as exc:
         line = exc.lineno if isinstance(exc, json.JSONDecodeError) else 1
         raise DataError(
@@ -233,6 +242,10 @@ def load_dataset(
             raise DataError(path, 1, f"no '{key}' in the manifest", "an edh-dataset/1 manifest")
     if manifest["format"] != "edh-dataset/1":
         raise DataError(path, 1, f"format {manifest['format']!r}", "'edh-dataset/1'")
+    if verify:  # an outputs entry naming ../../etc/passwd passed
+        check_dataset_manifest(path, text, manifest)
+    else:
+        check_dataset_manifest(path, text, {**manifest, "files": {}})  # the splits, still
     check_rewards(path, manifest["rewards"])  # before a run multiplies by them
     names = [f["name"] for f in manifest["frameworks"]]
     if framework not in names:
@@ -338,6 +351,7 @@ def _split_ids(path: Path, source: Path | io.BytesIO) -> dict[str, list[str]]:
         raise DataError(
             path, 1, f"unreadable parquet ({exc})", "the scenarios.parquet edh-codebook writes"
         ) from None
+    check_scenario_ids(path, table["scenario_id"])  # one id twice passed, trained on twice
     out: dict[str, list[str]] = {"train": [], "test": []}
     for row, (sid, split) in enumerate(zip(table["scenario_id"], table["split"], strict=True)):
         if split not in out:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import shutil
 from pathlib import Path
 
 import jsonschema
@@ -14,7 +15,7 @@ import pytest
 
 from edh_data.compile import dataset as dataset_module
 from edh_data.compile.dataset import compile_dataset
-from tests.conftest import CODEBOOK, REPO, Run, edit
+from tests.conftest import CODEBOOK, REPO, Run, edit, error_lines
 
 
 def _tree(folder: Path) -> dict[str, bytes]:
@@ -243,3 +244,60 @@ def test_grades_are_taken_in_natural_round_order(tmp_path: Path) -> None:
         (tmp_path / f"round{k}.csv").write_text("scenario_id,grader,label\n")
     files = grade_files(str(tmp_path / "*.csv"))
     assert [f.name for f in files] == [f"round{k}.csv" for k in range(1, 11)]
+
+
+def _forged(dataset: Path, tmp_path: Path, case: str) -> tuple[Path, Path, str]:
+    """A copy of ``dataset`` with its manifest or table edited as a hostile pass did (hashes kept
+    consistent); returns the copy, the file to blame and the message."""
+    import hashlib
+
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    copy = tmp_path / case
+    shutil.copytree(dataset, copy)
+    path = copy / "manifest.json"
+    manifest = json.loads(path.read_text())
+    if case == "duplicate-key":
+        text = json.dumps(manifest, indent=2).replace(
+            '"format": "edh-dataset/1",', '"format": "edh-dataset/1",\n  "format": "other",', 1
+        )
+        path.write_text(text)
+        return copy, path, "the key 'format' is given twice in one object"
+    if case == "splits":
+        manifest["splits"]["train"] -= 10
+        message = "splits gives train 150 rows, where available_train.npy has 160"
+    elif case == "outputs":
+        manifest["files"]["outputs"]["../../etc/passwd"] = "0" * 64
+        message = "files.outputs lists '../../etc/passwd', not a file of the dataset"
+    else:
+        table = pq.read_table(copy / "scenarios.parquet")
+        ids = table.column("scenario_id").to_pylist()
+        ids[1] = ids[0]
+        at = table.column_names.index("scenario_id")
+        pq.write_table(
+            table.set_column(at, "scenario_id", pa.array(ids)), copy / "scenarios.parquet"
+        )
+        digest = hashlib.sha256((copy / "scenarios.parquet").read_bytes()).hexdigest()
+        manifest["files"]["outputs"]["scenarios.parquet"] = digest
+        path.write_text(json.dumps(manifest, indent=2))
+        return copy, copy / "scenarios.parquet", f"scenario id '{ids[0]}' in row 2 is given already"
+    path.write_text(json.dumps(manifest, indent=2))
+    return copy, path, message
+
+
+@pytest.mark.parametrize("case", ["duplicate-key", "splits", "outputs", "duplicate-id"])
+def test_an_edited_manifest_or_table_is_refused_by_the_readers(
+    dataset: Path, tmp_path: Path, run: Run, case: str
+) -> None:
+    # each passed (exit 0): a key given twice, splits counts contradicting the arrays, an extra
+    # files.outputs entry such as ../../etc/passwd, one scenario id twice in scenarios.parquet
+    forged, blamed, message = _forged(dataset, tmp_path, case)
+    out = tmp_path / "prefs.csv"
+    simulate = ["preferences", "simulate", forged, "--raters", "paper-raters", "--pairs", "10"]
+    code, _, err = run(*simulate, "--out", out)
+    (problem,) = error_lines(err)
+    assert code == 2 and not out.exists()
+    assert problem["file"] == str(blamed) and problem["rest"].startswith(message), problem[0]
+    code, _, err = run("report", forged, "--out", tmp_path / "report")
+    assert code == 2 and message in err and not (tmp_path / "report").exists()

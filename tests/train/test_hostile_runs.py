@@ -466,3 +466,58 @@ def test_a_checkpoint_of_a_foreign_pickle_is_one_line(
     err = capsys.readouterr().err
     (problem,) = error_lines(err)
     assert problem["file"] == str(out / "checkpoint.pt") and len(err.splitlines()) == 1, err
+
+
+def _forged(dataset: Path, tmp_path: Path, case: str) -> tuple[Path, Path, str]:
+    """A copy of ``dataset`` with its manifest or table edited as a hostile pass did (hashes kept
+    consistent); returns the copy, the file to blame and the message."""
+    import hashlib
+
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    copy = tmp_path / case
+    shutil.copytree(dataset, copy)
+    path = copy / "manifest.json"
+    manifest = json.loads(path.read_text())
+    if case == "duplicate-key":
+        text = json.dumps(manifest, indent=2).replace(
+            '"format": "edh-dataset/1",', '"format": "edh-dataset/1",\n  "format": "other",', 1
+        )
+        path.write_text(text)
+        return copy, path, "the key 'format' is given twice in one object"
+    if case == "splits":
+        manifest["splits"]["train"] -= 10
+        message = "splits gives train 150 rows, where available_train.npy has 160"
+    elif case == "outputs":
+        manifest["files"]["outputs"]["../../etc/passwd"] = "0" * 64
+        message = "files.outputs lists '../../etc/passwd', not a file of the dataset"
+    else:
+        table = pq.read_table(copy / "scenarios.parquet")
+        ids = table.column("scenario_id").to_pylist()
+        ids[1] = ids[0]
+        at = table.column_names.index("scenario_id")
+        pq.write_table(
+            table.set_column(at, "scenario_id", pa.array(ids)), copy / "scenarios.parquet"
+        )
+        digest = hashlib.sha256((copy / "scenarios.parquet").read_bytes()).hexdigest()
+        manifest["files"]["outputs"]["scenarios.parquet"] = digest
+        path.write_text(json.dumps(manifest, indent=2))
+        return copy, copy / "scenarios.parquet", f"scenario id '{ids[0]}' in row 2 is given already"
+    path.write_text(json.dumps(manifest, indent=2))
+    return copy, path, message
+
+
+@pytest.mark.parametrize("case", ["duplicate-key", "splits", "outputs", "duplicate-id"])
+def test_an_edited_manifest_or_table_is_refused_by_the_reader(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], case: str
+) -> None:
+    # each trained (exit 0): a key given twice, splits counts contradicting the arrays, an extra
+    # files.outputs entry such as ../../etc/passwd, one scenario id twice in scenarios.parquet
+    forged, blamed, message = _forged(dataset, tmp_path, case)
+    out = tmp_path / "r"
+    argv = ["run", "--data", str(forged), "--mode", "direct", "--timesteps", "2048"]
+    assert main([*argv, "--out", str(out)]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(blamed) and problem["rest"].startswith(message), problem[0]
+    assert not out.exists()
