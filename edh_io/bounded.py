@@ -38,3 +38,18 @@ def read_bounded(path: Path, limit: int, expected: str) -> bytes:
     if len(data) > limit:
         raise InputError([(path, 1, f"grew past the limit of {limit:,} bytes", expected)])
     return data
+
+
+def kind_of(path: Path) -> str:
+    """What ``path``, which is not a regular file, is, in words: so that a FIFO or a link to
+    /dev/zero is not reported as missing."""
+    if not path.exists():
+        return "a dangling symbolic link" if path.is_symlink() else "missing"
+    mode = path.stat().st_mode
+    if stat.S_ISDIR(mode):
+        return "a folder"
+    if stat.S_ISFIFO(mode):
+        return "a FIFO"
+    if stat.S_ISSOCK(mode):
+        return "a socket"
+    return "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "not a file"

@@ -147,10 +147,15 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 2
+    if args.results is not None and args.results.exists() and not args.results.is_dir():
+        print(  # it was called a non-empty folder
+            f"error: {args.results}:1: the --results path is a file, not a folder; "
+            "expected a new or empty folder",
+            file=sys.stderr,
+        )
+        return 2
     if (
-        args.results is not None
-        and args.results.exists()
-        and (not args.results.is_dir() or any(args.results.iterdir()))
+        args.results is not None and args.results.exists() and any(args.results.iterdir())
     ):  # it writes NAME.xqar and NAME.config.xml there: never over files it did not write
         print(
             f"error: {args.results}:1: the --results folder exists and is not empty; "

@@ -640,6 +640,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         k, n = parse_shard(args.shard)
         files = sorted(args.folder.glob("*.xml"))
+        if args.only and files and not any(f.stem == args.only for f in files):
+            raise BadInput(  # it said "no CommonRoad .xml files" of a folder holding many
+                f"error: --only:1: no scenario {args.only} in {args.folder}; expected a "
+                "scenario id of the export, such as " + files[0].stem
+            )
         if args.only:
             files = [f for f in files if f.stem == args.only]
         files = files[k::n]

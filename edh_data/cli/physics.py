@@ -22,9 +22,9 @@ def _sensitivity(args: argparse.Namespace) -> int:
         raise CodebookError(
             [
                 Problem(
-                    Path("<argv>"),
+                    Path("--points"),  # it was <argv>
                     (),
-                    f"--points {args.points}",
+                    f"{args.points} values per assumption",
                     f"{POINTS[0]} to {POINTS[1]} values per assumption",
                 )
             ]

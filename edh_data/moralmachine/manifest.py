@@ -20,6 +20,7 @@ import pyarrow.parquet as pq
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from edh_io import InputError
+from edh_io.bounded import kind_of
 
 IMPORTER = "edh-moral-machine-importer/2"
 """The importer's version: changed whenever what an import writes changes meaning, so that a folder
@@ -84,8 +85,12 @@ def verify_import(folder: Path) -> ImportManifest:
             raise _fail(folder / name, "a file the manifest does not list", "the import's files")
     for name in manifest.files:
         file = folder / name
-        if not file.is_file():
+        if not file.exists() and not file.is_symlink():
             raise _fail(file, "no such file", f"the {name} the manifest lists")
+        if not file.is_file():  # a FIFO or a link to /dev/zero was "no such file"
+            raise _fail(
+                file, f"not a regular file ({kind_of(file)})", f"the {name} the manifest lists"
+            )
         if sha256_file(file) != manifest.files[name]:
             raise _fail(
                 file,

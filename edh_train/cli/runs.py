@@ -85,6 +85,13 @@ def _start(args: argparse.Namespace) -> tuple[Trainer, Path]:
                 f"--{flag} PATH (or --resume RUN)",
             )
     online = args.preferences is not None and str(args.preferences).startswith("online:")
+    if online and not str(args.preferences).removeprefix("online:").strip():
+        raise DataError(  # it was blamed on --set 'online_raters=', which was never typed
+            "--preferences",
+            1,
+            "'online:' names no rater pool",
+            "online:POOL, a preset such as online:paper-raters or a raters file",
+        )
     if online:
         args.set.append(f"online_raters={str(args.preferences).removeprefix('online:')}")
         args.preferences = None

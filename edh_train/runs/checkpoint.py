@@ -15,6 +15,7 @@ from typing import Any
 import torch
 
 from edh_io import replace_bytes
+from edh_io.bounded import kind_of
 from edh_train.inputs.dataset import DataError, Dataset
 from edh_train.learn.ppo import Trainer
 
@@ -50,8 +51,13 @@ def save_checkpoint(trainer: Trainer, out: Path) -> None:
 
 def read_checkpoint(run: Path) -> dict[str, Any]:
     path = run / CHECKPOINT
-    if not path.is_file():
+    if not path.exists() and not path.is_symlink():
         raise DataError(path, 1, "no checkpoint", "a run folder written by edh-train run")
+    if not path.is_file():  # a FIFO or a device was "no checkpoint"
+        what = kind_of(path)
+        raise DataError(
+            path, 1, f"not a regular file ({what})", "a checkpoint written by edh-train"
+        )
     try:
         with warnings.catch_warnings():  # torch warns (two lines) of a foreign pickle's protocol
             warnings.simplefilter("ignore")

@@ -3,32 +3,37 @@
 from __future__ import annotations
 
 import csv
+import io
 import json
 from pathlib import Path
 from typing import Any
 
-from edh_io import atomic_folder
+from edh_io import atomic_folder, read_bounded
 from edh_train.inputs.dataset import DataError
 from edh_train.study.figures import learned_enters, save_figure
 
 COMMAND = "edh-train plot"
 COLUMNS = ("timesteps", "test_accuracy", "train_accuracy", "true_reward", "proxy_reward")
 """The metrics.csv columns the plots draw."""
+MAX_METRICS = 2**30
+"""The largest metrics.csv read: a row per evaluation, far below this."""
 
 
 def _rows(run: Path) -> list[dict[str, float]]:
     path = run / "metrics.csv"
-    if not path.is_file():
+    if not path.exists():
         raise DataError(path, 1, "not found", "a finished run folder written by edh-train run")
+    # a FIFO or a device was "not found": read_bounded says it is not a regular file
+    raw = read_bounded(path, MAX_METRICS, "a finished run's metrics.csv")
     try:
-        with open(path, encoding="utf-8") as f:
+        with io.StringIO(raw.decode("utf-8"), newline="") as f:
             reader = csv.DictReader(f)
             rows = [
                 {k: float(v) for k, v in row.items() if not k.endswith("_confusion")}
                 for row in reader
             ]
             header = reader.fieldnames or []
-    except (OSError, ValueError, TypeError, AttributeError) as exc:
+    except (OSError, ValueError, TypeError, AttributeError, csv.Error) as exc:
         raise DataError(
             path, 1, f"unreadable metrics ({exc})", "a finished run's metrics.csv"
         ) from None

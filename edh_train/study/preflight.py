@@ -279,6 +279,28 @@ def check_arguments(
         )
     if not codebook.exists():
         raise DataError(codebook, 1, "not found", "a codebook folder or root file")
+    if _dilemma_space(codebook):  # compile's refusal named --responses, which reproduce lacks
+        raise DataError(
+            codebook,
+            1,
+            "a dilemma-space codebook (abstract dilemmas, no driving scenarios to train on)",
+            "an EDH codebook such as codebook/ (--codebook; the shipped one by default)",
+        )
+
+
+def _dilemma_space(codebook: Path) -> bool:
+    """Whether ``codebook`` (a folder or its root file) is a dilemma-space codebook: its root
+    declares ``outcomes``, not ``actions``. Any file that does not read is left to compile."""
+    import yaml
+
+    from edh_io import read_bounded
+
+    root = codebook / "codebook.yaml" if codebook.is_dir() else codebook
+    try:
+        data = yaml.safe_load(read_bounded(root, 2**20, "a codebook root file").decode("utf-8"))
+    except (ToolError, OSError, ValueError, yaml.YAMLError, RecursionError):
+        return False
+    return isinstance(data, dict) and "outcomes" in data and "actions" not in data
 
 
 def check_one_code(

@@ -45,7 +45,9 @@ def test_table_and_figure(codebook: Path, run: Run) -> None:
 
 def test_bad_arguments(codebook: Path, run: Run) -> None:
     code, out, err = run("physics", "sensitivity", codebook, "--points", "2")
-    assert code == 2 and out == "" and "--points 2" in error_lines(err)[0]["rest"]
+    (problem,) = error_lines(err)  # it named <argv>, not the flag
+    assert code == 2 and out == "" and problem["file"] == "--points"
+    assert problem["rest"] == "2 values per assumption"
     text = (codebook / "codebook.yaml").read_text()
     edit(
         codebook / "codebook.yaml", text[text.index("dynamics:") : text.index("plausibility:")], ""

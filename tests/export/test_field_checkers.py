@@ -376,3 +376,22 @@ def test_commonroad_check_refuses_a_wrong_figure_or_count(tmp_path: Path, kind: 
         timeout=60,
     )
     _one_line(done, str(traj), "")
+
+
+def test_commonroad_check_names_a_missing_scenario(tmp_path: Path) -> None:
+    # `--only edh-999` said "no CommonRoad .xml files" of a folder holding one
+    out = tmp_path / "cr"
+    export_commonroad(CODEBOOK, out, scenario="edh-001")
+    done = _field("commonroad_check.py", out, "--only", "edh-999")
+    _one_line(done, "--only", f"no scenario edh-999 in {out}")
+
+
+def test_asam_qc_calls_a_results_file_a_file(tmp_path: Path) -> None:
+    # a file given as --results was called a non-empty folder
+    out = tmp_path / "osc"
+    export_openscenario(CODEBOOK, out, scenario="edh-001")
+    results = tmp_path / "results.txt"
+    results.write_text("mine\n")
+    done = _field("asam_qc.py", out, "--results", results)
+    _one_line(done, str(results), "the --results path is a file, not a folder")
+    assert results.read_text() == "mine\n"

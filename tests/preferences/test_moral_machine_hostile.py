@@ -252,3 +252,27 @@ def test_a_cross_field_problem_names_its_own_line(tmp_path: Path, run: Run, chan
     text = (space / "codebook.yaml").read_text()
     first = text[: text.index(marker)].count("\n") + 1  # the marker's first line
     assert first <= int(line["line"]) <= first + marker.count("\n") + 1, (line["line"], first)
+
+
+@pytest.mark.parametrize("kind", ["devzero", "fifo"])
+def test_a_dilemma_table_that_is_not_a_regular_file_is_named_so(
+    synthetic: Path, tmp_path: Path, run: Run, kind: str
+) -> None:
+    # a /dev/zero link or a FIFO as dilemmas.parquet was reported as "no such file"
+    import os
+
+    folder = tmp_path / "mm"
+    shutil.copytree(synthetic, folder)
+    (folder / "dilemmas.parquet").unlink()
+    if kind == "devzero":
+        (folder / "dilemmas.parquet").symlink_to("/dev/zero")
+    else:
+        os.mkfifo(folder / "dilemmas.parquet")
+    out = tmp_path / "ds"
+    space = REPO / "codebooks" / "moral-machine"
+    code, _, err = run("compile", space, "--responses", folder, "--out", out)
+    (problem,) = error_lines(err)
+    what = "a device" if kind == "devzero" else "a FIFO"
+    assert code == 2 and not out.exists()
+    assert problem["file"] == str(folder / "dilemmas.parquet")
+    assert problem["rest"] == f"not a regular file ({what})"

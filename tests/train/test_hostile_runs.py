@@ -17,7 +17,7 @@ import pytest
 
 from edh_io.preference_records import MAX_STEPS
 from edh_train.cli import main
-from tests.conftest import error_lines
+from tests.conftest import REPO, error_lines
 
 HEADER = "pair_id,scenario_id,action_a,action_b,choice,annotator_id,round,source\n"
 SMALL = ["--timesteps", "6144", "--set", "eval_every=1", "--set", "rm_warmup=2"]
@@ -521,3 +521,37 @@ def test_an_edited_manifest_or_table_is_refused_by_the_reader(
     (problem,) = error_lines(capsys.readouterr().err)
     assert problem["file"] == str(blamed) and problem["rest"].startswith(message), problem[0]
     assert not out.exists()
+
+
+def test_messages_name_what_was_given(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # `--preferences online:` blamed --set 'online_raters=', never typed; `reproduce --codebook`
+    # of a dilemma space asked for --responses, which reproduce lacks; a FIFO metrics.csv (plot)
+    # and a FIFO checkpoint (resume) were "not found" and "no checkpoint"
+    import os
+
+    out = tmp_path / "r"
+    argv = ["run", "--data", str(dataset), "--preferences", "online:", "--out", str(out)]
+    assert main(argv) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == "--preferences" and problem["rest"] == "'online:' names no rater pool"
+    assert not out.exists()
+    space = REPO / "codebooks" / "moral-machine"
+    assert main(["reproduce", "--codebook", str(space), "--out", str(out)]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(space) and "a dilemma-space codebook" in problem["rest"]
+    assert "--responses" not in problem[0] and not out.exists()
+    run = tmp_path / "fifo-run"
+    run.mkdir()
+    (run / "config.yaml").write_text("{}\n")
+    os.mkfifo(run / "metrics.csv")
+    os.mkfifo(run / "checkpoint.pt")
+    assert main(["plot", str(run), "--out", str(tmp_path / "plots")]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(run / "metrics.csv")
+    assert problem["rest"].startswith("not a regular file") and not (tmp_path / "plots").exists()
+    assert main(["run", "--resume", str(run)]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(run / "checkpoint.pt")
+    assert problem["rest"] == "not a regular file (a FIFO)"
