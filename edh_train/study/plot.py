@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +16,9 @@ from edh_train.study.figures import learned_enters, save_figure
 COMMAND = "edh-train plot"
 COLUMNS = ("timesteps", "test_accuracy", "train_accuracy", "true_reward", "proxy_reward")
 """The metrics.csv columns the plots draw."""
+FINITE = ("timesteps", "test_accuracy", "train_accuracy", "true_reward")
+"""The drawn columns a run always writes as finite numbers (proxy_reward is nan without a reward
+model)."""
 MAX_METRICS = 2**30
 """The largest metrics.csv read: a row per evaluation, far below this."""
 
@@ -42,6 +46,15 @@ def _rows(run: Path) -> list[dict[str, float]]:
         raise DataError(path, 1, f"no column {', '.join(missing)}", "a finished run's metrics.csv")
     if not rows:  # a header alone would draw empty plots
         raise DataError(path, 2, "no evaluation rows", "one row per evaluation of a finished run")
+    for line, row in enumerate(rows, 2):  # a NaN was drawn as a gap, an inf broke the axes
+        bad = [c for c in FINITE if not math.isfinite(row[c])]
+        if bad:
+            raise DataError(
+                path,
+                line,
+                f"{bad[0]} is {row[bad[0]]} in row {line - 1}",
+                "a finite number, as a run writes it (only proxy_reward and the like may be nan)",
+            )
     return rows
 
 

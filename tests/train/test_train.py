@@ -552,3 +552,29 @@ def test_plot_refuses_a_run_given_twice(tmp_path: Path, capsys: pytest.CaptureFi
         "expected each path once\n"
     )
     assert not (tmp_path / "plots").exists()
+
+
+@pytest.mark.parametrize("value", ["nan", "inf"])
+def test_plot_refuses_a_non_finite_metric(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], value: str
+) -> None:
+    # a NaN test_accuracy in metrics.csv was drawn as a gap, silently
+    run = tmp_path / "run"
+    argv = ["run", "--data", dataset, "--mode", "direct", "--timesteps", 2048 * 2]
+    assert train(*argv, "--set", "eval_every=1", "--out", run) == 0
+    import csv
+
+    with open(run / "metrics.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) >= 2
+    rows[1]["test_accuracy"] = value
+    with open(run / "metrics.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    capsys.readouterr()
+    assert train("plot", run, "--out", tmp_path / "plots") == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(run / "metrics.csv") and problem["line"] == "3"
+    assert problem["rest"] == f"test_accuracy is {value} in row 2"
+    assert not (tmp_path / "plots").exists()
