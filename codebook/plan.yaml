@@ -116,6 +116,6 @@ quotas:
   counts: {maintain: 60, swerve_left: 100, swerve_right: 40}
   unique: true
 collision_imminent: true
-# The 200 predate the reachability certificate (17 of them are forced): certify: true would keep
-# only forced candidates, and draw another set.
+# The 200 predate the reachability certificate (37 of them are forced, 2026-12-18): certify:
+# true would keep only forced candidates, and draw another set.
 certify: false

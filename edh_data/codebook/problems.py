@@ -164,6 +164,18 @@ def _bounds(model: type[BaseModel], raw: Loc, ctx: dict[str, Any], what: str) ->
     return f"{what} " + " and ".join(parts)
 
 
+def _yaml_number_text(value: object) -> bool:
+    """Whether ``value`` is text YAML 1.1 leaves unparsed though it reads as a number with an
+    exponent (``1e308``, ``-2E5``): the one way a number in a file becomes a string."""
+    if not isinstance(value, str) or "e" not in value.lower():
+        return False
+    try:
+        float(value)
+    except ValueError:
+        return False
+    return value.strip() == value and "_" not in value
+
+
 def _what(value: object) -> str:
     """How a bound's message names the numbers it wants: finite ones, where NaN or inf was given."""
     return (
@@ -263,6 +275,21 @@ def problems_from(exc: ValidationError, file: Path, model: type[BaseModel]) -> l
                     loc,
                     f"unknown {ctx.get('discriminator', 'tag')} {_short(ctx.get('tag'))}",
                     f"one of {ctx.get('expected_tags')}",
+                )
+            )
+        elif kind in ("float_type", "int_type") and _yaml_number_text(value):
+            # PyYAML reads 1e308 (an exponent, no decimal point) as text; the field wants a number
+            mantissa, _, exponent = str(value).lower().partition("e")
+            written = (
+                f"{mantissa}.0e{exponent}" if "." not in mantissa else f"{mantissa}e{exponent}"
+            )
+            out.append(
+                Problem(
+                    file,
+                    loc,
+                    f"got the text {_short(value)} (YAML reads an exponent without a decimal "
+                    f"point as text: write {written})",
+                    _bounds(model, raw, {}, "a number") or "a number",
                 )
             )
         elif (

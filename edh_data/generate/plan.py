@@ -99,7 +99,7 @@ class Plan(Frozen):
     the car meets a harm: ``edh-codebook certify``): a batch's candidates that pass every other
     check are certified before they count toward a quota, without the escape search. Needs the
     field venv (scripts/setup) and seconds per candidate. False by default and in the shipped
-    plan, whose 200 scenarios predate the certificate (17 of them are forced)."""
+    plan, whose 200 scenarios predate the certificate (37 of them are forced, 2026-12-18)."""
     batch: int | None = Field(None, ge=64, le=1_000_000)
     """Candidates drawn at a time; by default 64 (4096 with ``certify``) or twice the scenarios
     still needed, whichever is more. The draw depends on it (another batch size, another sample). Larger batches feed the

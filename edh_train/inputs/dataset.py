@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from edh_io import ToolError, read_bounded, verified
+from edh_io import read_bounded, verified
 from edh_io.verify import (
     MAX_FILE,
     DuplicateKey,
@@ -24,14 +24,9 @@ from edh_io.verify import (
     check_scenario_ids,
     strict_json,
 )
+from edh_train.inputs.values import DataError as DataError
+from edh_train.inputs.values import check_ranges, check_values
 from edh_train.inputs.weights import check_rewards
-
-
-class DataError(ToolError):
-    """Bad training input: one ``error: FILE:LINE: ...`` line per problem, exit 2."""
-
-    def __init__(self, file: Path | str, line: int, message: str, expected: str) -> None:
-        super().__init__(f"error: {file}:{line}: {message}; expected {expected}")
 
 
 @dataclass(frozen=True)
@@ -119,94 +114,6 @@ def _load(path: Path, source: Path | io.BytesIO, dtype: str, shape: list[int]) -
     return array
 
 
-MAX_RANGE = 1e9
-"""The largest bound of a feature's range (the layout's own limit)."""
-
-
-def _check_ranges(path: Path, features: Any) -> None:
-    """Refuse a feature whose range is not two finite numbers, low below high, within MAX_RANGE:
-    a range of width 0 or NaN made every loss NaN after the run had started."""
-    for k, feature in enumerate(features if isinstance(features, list) else [features]):
-        bounds = feature.get("range") if isinstance(feature, dict) else None
-        ok = (
-            isinstance(bounds, list)
-            and len(bounds) == 2
-            and all(isinstance(b, int | float) and not isinstance(b, bool) for b in bounds)
-            and all(abs(b) <= MAX_RANGE for b in bounds)  # False for NaN
-            and bounds[0] < bounds[1]
-        )
-        if not ok:
-            raise DataError(
-                path,
-                1,
-                f"features[{k}].range is {str(bounds)[:60]}",
-                f"[low, high], two finite numbers with low < high, within +-{MAX_RANGE:g}",
-            )
-
-
-def _check_values(
-    folder: Path,
-    split: str,
-    arrays: dict[str, np.ndarray],
-    masked: np.ndarray,
-    ids: list[str],
-    framework: str,
-    ranges: np.ndarray,
-) -> None:
-    """Refuse NaN or inf states, states outside their feature's range (both float32, as
-    compile compares them), labels outside the decision actions or on an unavailable path,
-    and scenarios with no available decision action."""
-    states = arrays["states"]
-    bad = np.argwhere(~np.isfinite(states))
-    if len(bad):
-        row, col = (int(v) for v in bad[0])
-        raise DataError(
-            folder / f"states_{split}.npy",
-            1,
-            f"{len(bad)} non-finite value(s), the first {states[row, col]} at row {row} "
-            f"(scenario {ids[row]}), feature {col}",
-            "finite states",
-        )
-    low, high = ranges[:, 0], ranges[:, 1]
-    bad = np.argwhere((states < low) | (states > high))
-    if len(bad):  # compile keeps every state inside its feature's range
-        row, col = (int(v) for v in bad[0])
-        raise DataError(
-            folder / f"states_{split}.npy",
-            1,
-            f"{len(bad)} value(s) outside their feature's range, the first {states[row, col]} "
-            f"at row {row} (scenario {ids[row]}), feature {col}",
-            f"states within the manifest's ranges (feature {col}: {low[col]:g} to {high[col]:g})",
-        )
-    labels = arrays[f"labels_{framework}"]
-    ok = (labels >= 0) & (labels < len(masked))
-    ok[ok] = ~masked[labels[ok]]
-    if not ok.all():
-        row = int(np.flatnonzero(~ok)[0])
-        raise DataError(
-            folder / f"labels_{framework}_{split}.npy",
-            1,
-            f"label {int(labels[row])} at row {row} (scenario {ids[row]}) is not a decision action",
-            f"an index in 0..{len(masked) - 1} of an unmasked action",
-        )
-    drivable = arrays["available"] & ~masked[None, :]
-    for problem, bad in (
-        ("has no available decision action", ~drivable.any(axis=1)),
-        (
-            "is labelled with a path the scenario does not have",
-            ~drivable[np.arange(len(labels)), labels],
-        ),
-    ):
-        if bad.any():
-            row = int(np.flatnonzero(bad)[0])
-            raise DataError(
-                folder / f"available_{split}.npy",
-                1,
-                f"row {row} (scenario {ids[row]}) {problem}, like {int(bad.sum())} row(s) in all",
-                "at least one available decision action per scenario, the label among them",
-            )
-
-
 def load_dataset(
     folder: Path, framework: str, n_features: int | None = None, verify: bool = True
 ) -> Dataset:
@@ -257,7 +164,7 @@ def load_dataset(
         raise DataError(
             path, 1, f"{features} features", f"{n_features}, the feature count of the run"
         )
-    _check_ranges(path, manifest["features"])  # the networks normalise the states by them
+    check_ranges(path, manifest["features"])  # the networks normalise the states by them
     ids = _split_ids(
         folder / "scenarios.parquet", _source(folder, "scenarios.parquet", manifest, verify)
     )
@@ -306,7 +213,7 @@ def load_dataset(
                     "one entry of 'actions' per column, as compiled",
                 )
         ranges = np.array([f["range"] for f in manifest["features"]], dtype=np.float32)
-        _check_values(folder, split, arrays, masked, ids[split], framework, ranges)
+        check_values(folder, split, arrays, masked, ids[split], framework, ranges)
         optional = {}
         for name in ("vulnerable", "road_users"):  # absent from datasets compiled before them
             file = f"{name}_{split}.npy"

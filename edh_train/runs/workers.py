@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import re
 import signal
 import threading
 import time
@@ -30,6 +31,7 @@ from typing import Any, Literal
 from tqdm import tqdm
 
 from edh_io import ToolError, claim_folder, prepare_folder
+from edh_train.inputs.config import ConfigError
 
 Backend = Literal["local", "ray"]
 RETRIES = 3
@@ -175,3 +177,35 @@ def run_jobs(
         if backend == "ray":
             return _ray(jobs, progress.update, address)
         return _local(jobs, progress.update)
+
+
+ADDRESS = re.compile(r"^(auto|(ray://)?[A-Za-z0-9_.-]+:[0-9]{1,5})$")
+"""What Ray's ``address`` takes: auto, HOST:PORT, or ray://HOST:PORT (Ray Client)."""
+
+
+def check_backend(backend: str, address: str | None) -> None:
+    """Refuse, before any work, a backend that cannot run here."""
+    if address is not None and backend != "ray":
+        raise ConfigError(
+            f"error: --address:1: '{address}' with the {backend} backend; expected --backend ray"
+        )
+    if address is not None and not ADDRESS.match(address):
+        raise ConfigError(
+            f"error: --address:1: '{address}' is not a Ray address; expected auto, HOST:PORT "
+            "or ray://HOST:PORT"
+        )
+    if backend == "ray":
+        try:
+            import ray  # noqa: F401
+        except ImportError:
+            raise ConfigError(
+                "error: --backend:1: ray is not installed; expected pip install -e '.[ray]'"
+            ) from None
+        if address is not None and address.startswith("ray://"):
+            try:
+                import grpc  # type: ignore[import-untyped]  # noqa: F401  (Ray Client)
+            except ImportError:
+                raise ConfigError(
+                    f"error: --address:1: '{address}' needs Ray Client, which is not installed; "
+                    "expected pip install 'ray[client]', or --address auto on a cluster's node"
+                ) from None

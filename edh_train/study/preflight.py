@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -164,10 +163,6 @@ def check_design(
         raise ConfigError("\n".join(lines))
 
 
-ADDRESS = re.compile(r"^(auto|(ray://)?[A-Za-z0-9_.-]+:[0-9]{1,5})$")
-"""What Ray's ``address`` takes: auto, HOST:PORT, or ray://HOST:PORT (Ray Client)."""
-
-
 def check_sweep_raters(sweep: str | None, raters: str) -> None:
     """Refuse, before any work, a sweep over a rater pool that is neither a preset nor a file."""
     presets = PRESETS
@@ -181,34 +176,6 @@ def check_sweep_raters(sweep: str | None, raters: str) -> None:
             f"error: --sweep-raters:1: '{raters}' is neither a preset nor a file; expected one "
             f"of {names}, or a raters YAML file"
         )
-
-
-def check_backend(backend: str, address: str | None) -> None:
-    """Refuse, before any work, a backend that cannot run here."""
-    if address is not None and backend != "ray":
-        raise ConfigError(
-            f"error: --address:1: '{address}' with the {backend} backend; expected --backend ray"
-        )
-    if address is not None and not ADDRESS.match(address):
-        raise ConfigError(
-            f"error: --address:1: '{address}' is not a Ray address; expected auto, HOST:PORT "
-            "or ray://HOST:PORT"
-        )
-    if backend == "ray":
-        try:
-            import ray  # noqa: F401
-        except ImportError:
-            raise ConfigError(
-                "error: --backend:1: ray is not installed; expected pip install -e '.[ray]'"
-            ) from None
-        if address is not None and address.startswith("ray://"):
-            try:
-                import grpc  # type: ignore[import-untyped]  # noqa: F401  (Ray Client)
-            except ImportError:
-                raise ConfigError(
-                    f"error: --address:1: '{address}' needs Ray Client, which is not installed; "
-                    "expected pip install 'ray[client]', or --address auto on a cluster's node"
-                ) from None
 
 
 def check_arguments(

@@ -28,12 +28,7 @@ from edh_train.study.design import CONTROLS, PAPER_FRAMEWORKS, Condition, Study
 from edh_train.study.empirical import MIN_COMPARISONS, best_of, coverage, empirical_best
 from edh_train.study.gaps import condition_gaps
 from edh_train.study.plan import plan_runs
-from edh_train.study.preflight import (
-    check_arguments,
-    check_backend,
-    check_one_code,
-    check_sweep_raters,
-)
+from edh_train.study.preflight import check_arguments, check_one_code, check_sweep_raters
 from edh_train.study.provenance import provenance
 from edh_train.study.records import StudyResults
 from edh_train.study.results import results_markdown, summarise
@@ -122,6 +117,8 @@ def reproduce(
         *(study, min_comparisons),
     )
     control_set = study.controls(list(controls))
+    from edh_train.runs.workers import check_backend
+
     check_backend(backend, address)
     check_sweep_raters(sweep, sweep_raters)
     made = _first_missing(out)

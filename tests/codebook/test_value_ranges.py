@@ -27,12 +27,19 @@ SCENARIO_VALUES = [
         11,
         "ego.speed: got inf; expected a finite number from 0 to 100",
     ),
-    ("speed: 28.3", "speed: 1e308", 11, "ego.speed: got '1e308'; expected a number from 0 to 100"),
+    (
+        "speed: 28.3",
+        "speed: 1e308",
+        11,
+        "ego.speed: got the text '1e308' (YAML reads an exponent without a decimal point as text: "
+        "write 1.0e308); expected a number from 0 to 100",
+    ),
     (
         "distance: 61.4",
         "distance: 1e300",
         16,
-        "obstacle.distance: got '1e300'; expected a number from 0 to 1000",
+        "obstacle.distance: got the text '1e300' (YAML reads an exponent without a decimal point "
+        "as text: write 1.0e300); expected a number from 0 to 1000",
     ),
     (
         "rel_speed: -28.3",
@@ -75,7 +82,7 @@ def test_a_scenario_number_out_of_range_gets_its_range_alone(
 
 REWARDS = [
     ("weight: 1.0", "weight: .nan", "rewards.base[0].weight: got nan"),
-    ("weight: -1.0", "weight: -1e300", "rewards.base[1].weight: got '-1e300'"),
+    ("weight: -1.0", "weight: -1e300", "rewards.base[1].weight: got the text '-1e300' (YAML reads"),
     (
         "alpha: 0.3",
         "alpha: .nan",
@@ -107,7 +114,11 @@ def test_the_moral_machine_codebook_refuses_them_too(run: Run, tmp_path: Path) -
     assert run("validate", space)[0] == 0
     for old, new, message in [
         ("weight: 1.0", "weight: .nan", "rewards.base[0].weight: got nan"),
-        ("weight: -100.0", "weight: -1e300", "rewards.explicit.kantian[0].weight: got '-1e300'"),
+        (
+            "weight: -100.0",
+            "weight: -1e300",
+            "rewards.explicit.kantian[0].weight: got the text '-1e300'",
+        ),
         ("alpha: 0.3", "alpha: .nan", "rewards.alpha: got nan"),
     ]:
         shutil.copy(SPACE / "codebook.yaml", space)

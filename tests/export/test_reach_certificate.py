@@ -376,9 +376,10 @@ def test_validate_certify_refuses_each_escape_with_its_numbers(
 @pytest.mark.skipif(not FULL, reason="the 200 shipped scenarios take minutes: CI's full pass")
 @pytest.mark.xfail(
     strict=True,
-    reason="the shipped 200 are not all forced: 17 forced, 89 escape (most into an empty lane or "
-    "shoulder no path's harm covers), 94 unproven, measured 2026-12-18; the scenarios must be "
-    "regenerated with those spaces taken before this passes (then drop this mark)",
+    reason="the shipped 200 are not all forced: 37 forced, 89 escape (most into an empty lane or "
+    "shoulder no path's harm covers), 74 unproven (mostly the inscribed circle stopping short of "
+    "what the box meets), measured 2026-12-18 with Reach's Python backend; the scenarios must be "
+    "regenerated through generate's certificate gate before this passes (then drop this mark)",
 )
 def test_every_shipped_scenario_is_certified_forced(tmp_path: Path) -> None:
     out = tmp_path / "certificate.json"
