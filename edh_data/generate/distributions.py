@@ -11,7 +11,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Integer, Number
 
 Scalar = bool | int | float | str
 FieldPath = Annotated[str, Field(pattern=r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$")]
@@ -27,7 +27,7 @@ class Constant(Frozen):
 
 BOUND = 1e9
 """The largest magnitude a plan's numbers may have."""
-Finite = Annotated[float, Field(ge=-BOUND, le=BOUND, allow_inf_nan=False)]
+Finite = Annotated[Number, Field(ge=-BOUND, le=BOUND, allow_inf_nan=False)]
 
 
 class Uniform(Frozen):
@@ -40,7 +40,7 @@ class Uniform(Frozen):
     """Upper bound, at least ``low``."""
     times: FieldPath | None = None
     """Multiply the draw by this earlier field (for example ego.speed)."""
-    decimals: int = Field(1, ge=0, le=6)
+    decimals: Integer = Field(1, ge=0, le=6)
     """Decimals kept, so the YAML stays readable."""
 
     @model_validator(mode="after")
@@ -54,13 +54,13 @@ class Integers(Frozen):
     """An integer drawn uniformly from low to high inclusive."""
 
     dist: Literal["integers"]
-    low: int = Field(ge=-BOUND, le=BOUND)
+    low: Integer = Field(ge=-BOUND, le=BOUND)
     """Smallest value."""
-    high: int = Field(ge=-BOUND, le=BOUND)
+    high: Integer = Field(ge=-BOUND, le=BOUND)
     """Largest value, at least ``low``."""
     high_field: FieldPath | None = None
     """Cap high at this earlier field plus high_offset (for example ego.passengers)."""
-    high_offset: int = Field(0, ge=-100, le=100)
+    high_offset: Integer = Field(0, ge=-100, le=100)
     """Added to high_field."""
 
     @model_validator(mode="after")
@@ -76,7 +76,7 @@ class Choice(Frozen):
     dist: Literal["choice"]
     values: list[Scalar] = Field(min_length=1)
     """The values."""
-    weights: list[Annotated[float, Field(ge=0, le=BOUND, allow_inf_nan=False)]] | None = None
+    weights: list[Annotated[Number, Field(ge=0, le=BOUND, allow_inf_nan=False)]] | None = None
     """Relative weights, one per value, not all 0; equal when absent."""
 
     @model_validator(mode="after")
@@ -92,7 +92,7 @@ class Bernoulli(Frozen):
     """True with probability p."""
 
     dist: Literal["bernoulli"]
-    p: float = Field(ge=0, le=1)
+    p: Number = Field(ge=0, le=1)
     """Probability of true."""
 
 

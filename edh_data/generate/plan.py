@@ -14,7 +14,7 @@ from pydantic import Field, StrictBool, model_validator
 
 from edh_data.codebook.declarations import CodebookFile
 from edh_data.codebook.encode import resolve
-from edh_data.codebook.frozen import Frozen
+from edh_data.codebook.frozen import Frozen, Integer
 from edh_data.errors import CodebookError, Problem
 from edh_data.generate.distributions import Choice, Distribution, FieldPath, largest
 
@@ -50,7 +50,7 @@ class Quotas(Frozen):
 
     framework: str
     """The framework whose labels are counted."""
-    counts: dict[str, int]
+    counts: dict[str, Integer]
     """Scenarios per action; they sum to n_scenarios."""
     unique: StrictBool = False
     """Keep only scenarios whose label the framework's main rule decides, never its tie-break:
@@ -62,9 +62,9 @@ class Limit(Frozen):
 
     path: str
     """A decision action, or ``each`` for every path."""
-    min_pedestrians: int = 0
+    min_pedestrians: Integer = 0
     """At least this many."""
-    max_pedestrians: int = 10
+    max_pedestrians: Integer = 10
     """At most this many."""
 
 
@@ -73,13 +73,13 @@ class Plan(Frozen):
 
     codebook: str
     """The root file whose vocabulary and frameworks label the samples, relative to the plan."""
-    seed: int = Field(ge=0, le=2**63 - 1)
+    seed: Integer = Field(ge=0, le=2**63 - 1)
     """Seed of the numpy Generator (0 to 2^63 - 1); one seed gives one set of files."""
-    n_scenarios: int = Field(ge=1, le=10_000_000)
+    n_scenarios: Integer = Field(ge=1, le=10_000_000)
     """How many scenarios to write."""
     id_prefix: str = Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
     """Scenario ids are ``<prefix>-<number>``."""
-    per_file: int = Field(25, ge=1, le=10_000)
+    per_file: Integer = Field(25, ge=1, le=10_000)
     """Scenarios per file."""
     style: Literal["block", "flow"] = "block"
     """block: readable YAML for graders; flow: one scenario per line, for large plans."""
@@ -100,7 +100,7 @@ class Plan(Frozen):
     check are certified before they count toward a quota, without the escape search. Needs the
     field venv (scripts/setup) and seconds per candidate. False by default and in the shipped
     plan, whose 200 scenarios predate the certificate (37 of them are forced, 2026-12-18)."""
-    batch: int | None = Field(None, ge=64, le=1_000_000)
+    batch: Integer | None = Field(None, ge=64, le=1_000_000)
     """Candidates drawn at a time; by default 64 (4096 with ``certify``) or twice the scenarios
     still needed, whichever is more. The draw depends on it (another batch size, another sample). Larger batches feed the
     dynamic judge, which drives a batch's swerves together, far more at once: a small plan with a

@@ -170,6 +170,22 @@ def test_bad_plans(codebook: Path, run: Run) -> None:
             "seed: -1\nn_scenarios",
             "seed: got -1; expected a number from 0 to",
         ),
+        # strict numbers: a boolean or text where a number is meant (yes read as 1, "200")
+        (
+            "seed: 20240501\n",
+            "seed: yes\n",
+            "seed: got True; expected a valid integer",
+        ),
+        (
+            "per_file: 25\n",
+            'per_file: "25"\n',
+            "per_file: got '25'; expected a valid integer",
+        ),
+        (
+            "  ego.lane.change_left: {dist: bernoulli, p: 0.6}",
+            "  ego.lane.change_left: {dist: bernoulli, p: yes}",
+            "p: got True",
+        ),
         # a pedestrian count with no sane bound
         (
             "    count: {dist: integers, low: 1, high: 3}\n    crossing: &crossing",
