@@ -24,6 +24,7 @@ import torch
 import yaml
 
 from edh_io import read_bounded
+from edh_train.inputs.config import DuplicateKey, load_yaml
 from edh_train.inputs.dataset import DataError, Dataset
 
 PRESETS = Path(__file__).resolve().parents[2] / "edh_data" / "preferences" / "presets"
@@ -40,7 +41,14 @@ def read_pool(spec: str) -> dict[str, Any]:
         path = Path(spec)
     raw = read_bounded(path, MAX_POOL, "a preset name or a raters YAML file")  # no FIFO, device
     try:
-        pool = yaml.safe_load(raw.decode("utf-8"))
+        pool = load_yaml(raw.decode("utf-8"))
+    except DuplicateKey as exc:
+        raise DataError(
+            path,
+            exc.line,
+            f"duplicate key {exc.key!r} (first at line {exc.first})",
+            "each key once",
+        ) from None
     except (UnicodeDecodeError, yaml.YAMLError) as exc:
         raise DataError(
             spec,

@@ -18,6 +18,7 @@ from edh_io import replace_bytes
 from edh_train.inputs.config import ConfigError, TrainConfig, dump_config
 from edh_train.inputs.dataset import DataError, Dataset, load_dataset
 from edh_train.inputs.folds import refold
+from edh_train.inputs.holdout import validation_rows
 from edh_train.inputs.preferences import load_preferences
 from edh_train.learn.ppo import Trainer
 from edh_train.runs.checkpoint import check_fits, save_checkpoint
@@ -81,6 +82,15 @@ def prepare(
         check_fits(state, dataset)
     if config.folds or config.fold:  # cross-validation: fold ``fold`` is the test split
         dataset = refold(dataset, config.folds, config.fold)
+    held = validation_rows(dataset.train.ids, dataset.train.labels, config.validation_fraction)
+    if held.all():  # a rollout would draw from no state
+        raise DataError(
+            "--set",
+            1,
+            f"validation_fraction {config.validation_fraction} holds out all {held.size} train "
+            "scenarios, which leaves none to train on",
+            "a validation_fraction that leaves train scenarios to roll out, such as 0.1",
+        )
     if config.mode == "rlhf" and preferences is None and config.online_raters is None:
         raise DataError(
             "--preferences",

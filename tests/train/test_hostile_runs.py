@@ -555,3 +555,39 @@ def test_messages_name_what_was_given(
     (problem,) = error_lines(capsys.readouterr().err)
     assert problem["file"] == str(run / "checkpoint.pt")
     assert problem["rest"] == "not a regular file (a FIFO)"
+
+
+def test_a_validation_slice_of_every_train_scenario_and_a_key_given_twice_are_refused(
+    dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # validation_fraction=0.999999 (inside its bound, < 1) held out every train scenario: the
+    # first rollout raised a RuntimeError traceback after config.yaml was written; a config file
+    # or an online rater pool with a key given twice trained silently on the last value
+    out = tmp_path / "r"
+    base = ["run", "--data", str(dataset), "--mode", "direct", "--out", str(out)]
+    assert main([*base, "--set", "validation_fraction=0.999999"]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == "--set" and "holds out all" in problem["rest"]
+    assert not out.exists()
+    config = tmp_path / "config.yaml"
+    config.write_text("timesteps: 2048\nseed: 1\ntimesteps: 4096\n")
+    assert main([*base, "--config", str(config)]) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert (problem["file"], problem["line"]) == (str(config), "3")
+    assert problem["rest"] == "duplicate key 'timesteps' (first at line 1)"
+    assert not out.exists()
+    pool = tmp_path / "pool.yaml"
+    preset = REPO / "edh_data" / "preferences" / "presets" / "paper-raters.yaml"
+    pool.write_text(
+        preset.read_text().replace(
+            "temperature: 1.0\n", "temperature: 1.0\n    temperature: 50\n", 1
+        )
+    )
+    online = ["--mode", "rlhf", "--preferences", f"online:{pool}", "--set", "rm_warmup=0"]
+    argv = ["run", "--data", str(dataset), *online, "--timesteps", "2048", "--out", str(out)]
+    assert main(argv) == 2
+    (problem,) = error_lines(capsys.readouterr().err)
+    assert problem["file"] == str(pool) and problem["rest"].startswith(
+        "duplicate key 'temperature'"
+    )
+    assert not out.exists()
