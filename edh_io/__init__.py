@@ -7,7 +7,7 @@ It imports neither ``edh_data`` nor ``edh_train``, so the trainer stays independ
 
 from edh_io.atomic import atomic_file, atomic_folder, replace_bytes, writing
 from edh_io.bounded import read_bounded
-from edh_io.errors import InputError, OutputError, ToolError
+from edh_io.errors import InputError, OutputError, ToolError, name_too_long
 from edh_io.outputs import (
     MARKER,
     claim_file,
@@ -28,6 +28,7 @@ __all__ = [
     "claim_file",
     "claim_folder",
     "clean_leftovers",
+    "name_too_long",
     "prepare_folder",
     "read_bounded",
     "read_marker",

@@ -50,3 +50,19 @@ class InputError(ToolError):
 
     def lines(self) -> list[str]:
         return str(self).splitlines()
+
+
+def name_too_long(exc: OSError) -> str | None:
+    """The ``error:`` line for a path the file system cannot name (ENAMETOOLONG: a part past
+    NAME_MAX, 255 bytes on most, or the whole past PATH_MAX), or None for any other OSError.
+
+    Any check of such a path raises it (``Path.exists`` too), so both command lines turn it into
+    one line at the top; it is raised while the inputs are read, before anything is written."""
+    import errno
+
+    if exc.errno != errno.ENAMETOOLONG:
+        return None
+    return (
+        f"error: {exc.filename}:1: the name is longer than the file system allows; expected a "
+        "path of at most 4096 bytes whose parts are at most 255 bytes each"
+    )

@@ -19,6 +19,7 @@ Paths are resolved first, so ``build/../build`` and ``$PWD`` are seen for what t
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import re
@@ -65,8 +66,27 @@ def _writable_parent(out: Path) -> None:
         )
 
 
+def _name_fits(out: Path) -> None:
+    """Refuse a path the file system cannot name: a part longer than its NAME_MAX (255 bytes on
+    most), or the whole past PATH_MAX (every check of it ended in an OSError traceback)."""
+    try:
+        os.lstat(out)
+    except OSError as exc:
+        if exc.errno != errno.ENAMETOOLONG:
+            return  # not there yet, or the checks below name the problem
+        longest = max(len(os.fsencode(part)) for part in out.parts)
+        size = len(os.fsencode(os.path.abspath(out)))
+        raise OutputError(
+            out,
+            f"the name is longer than the file system allows (its longest part {longest} bytes, "
+            f"the whole path {size} bytes)",
+            "a path of at most 4096 bytes whose parts are at most 255 bytes each",
+        ) from None
+
+
 def _refuse_protected(out: Path, inputs: Iterable[Path]) -> Path:
     """The checks that hold with or without ``force``; returns the resolved path."""
+    _name_fits(out)
     _writable_parent(out)
     if out.is_symlink():
         raise OutputError(

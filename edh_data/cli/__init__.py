@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from edh_data import __version__
 from edh_data.cli import certify, codebook, export, grading, physics, preferences
 from edh_data.errors import CodebookError
-from edh_io import InputError, OutputError
+from edh_io import InputError, OutputError, name_too_long
 from edh_io.arguments import Parser
 from edh_io.streams import exit_with
 
@@ -56,6 +56,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("error: interrupted; nothing was written", file=sys.stderr)
         return 130
+    except OSError as exc:
+        line = name_too_long(exc)
+        if line is None:
+            raise
+        print(line, file=sys.stderr)
+        return 2
     return code
 
 

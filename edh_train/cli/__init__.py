@@ -16,7 +16,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from edh_io import InputError, OutputError
+from edh_io import InputError, OutputError, name_too_long
 from edh_io.arguments import Parser
 from edh_io.streams import exit_with
 from edh_train import __version__
@@ -48,6 +48,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         code: int = args.handler(args)
     except (DataError, ConfigError, OutputError, InputError) as exc:
         print(str(exc), file=sys.stderr)
+        return 2
+    except OSError as exc:
+        line = name_too_long(exc)
+        if line is None:
+            raise
+        print(line, file=sys.stderr)
         return 2
     return code
 

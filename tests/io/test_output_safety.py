@@ -508,3 +508,34 @@ def test_a_forged_marker_listing_a_folder_never_deletes_the_files_in_it(
     assert err.startswith(f"error: {out}:1: the folder holds files this tool did not write")
     assert "sub/thesis.tex" in err
     assert _tree(out) == before
+
+
+def test_a_name_longer_than_the_file_system_allows_is_one_line(
+    tmp_path: Path, dataset: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # a part of 300 bytes (past NAME_MAX) as an output, a codebook, a dataset or a run: every check
+    # of it raised OSError ENAMETOOLONG, a traceback
+    from tests.conftest import error_lines
+
+    long = tmp_path / ("q" * 300)
+    cases = [
+        (codebook_main, ["compile", str(CODEBOOK), "--out", str(long)], str(long)),
+        (codebook_main, ["validate", str(long)], str(long)),
+        (
+            codebook_main,
+            ["report", str(long), "--out", str(tmp_path / "r")],
+            f"{long}/manifest.json",
+        ),
+        (train_main, ["run", "--resume", str(long)], f"{long}/checkpoint.pt"),
+        (
+            train_main,
+            ["run", "--data", str(dataset), "--timesteps", "2048", "--out", str(long)],
+            str(long),
+        ),
+    ]
+    for main, argv, named in cases:
+        assert main(argv) == 2, argv
+        (problem,) = error_lines(capsys.readouterr().err)
+        assert problem["file"] == named
+        assert problem["rest"].startswith("the name is longer than the file system allows")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
