@@ -120,10 +120,16 @@ def plan_runs(
     groups = study.cross_validated(controls, folds) if folds else []
     if folds:  # every scenario tested once per seed; comparisons cover them all
         from edh_train.inputs.dataset import load_dataset
-        from edh_train.inputs.folds import check_folds
+        from edh_train.inputs.folds import check_folds, refold
 
         split = load_dataset(data, study.primary, verify=False)
         check_folds(folds, np.concatenate([split.train.labels, split.test.labels]), "--folds")
+        for k in range(folds):  # each fold's run holds out its validation slice of the rest
+            check_validation(refold(split, folds, k), overrides)
+    else:
+        from edh_train.inputs.dataset import load_dataset
+
+        check_validation(load_dataset(data, study.primary, verify=False), overrides)
         for group in groups:
             for cond in group:
                 pool = cond.preferences  # a real file: each fold's run drops its test scenarios'
@@ -222,3 +228,19 @@ def plan_runs(
                 }
             )
     return Plan(data, cells, seeds_of, sweep_rows, jobs, groups)
+
+
+def check_validation(dataset: Any, overrides: dict[str, Any]) -> None:
+    """Refuse, before any run, a ``--set validation_fraction`` that holds out every train
+    scenario (each run would refuse it, after the reproduction's folder was written)."""
+    from edh_train.inputs.config import load_config
+    from edh_train.inputs.holdout import validation_rows
+
+    fraction = load_config(None, dict(overrides)).validation_fraction
+    held = validation_rows(dataset.train.ids, dataset.train.labels, fraction)
+    if held.all():
+        raise ConfigError(
+            f"error: --set:1: validation_fraction {fraction} holds out all {held.size} train "
+            "scenarios, which leaves none to train on; expected a validation_fraction that "
+            "leaves train scenarios to roll out, such as 0.1"
+        )

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Any
 
 import yaml
 
 from edh_train.inputs.config import ConfigError
-from edh_train.study.design import PRESETS
 
 ALIASES = {
     "omission_bias": "biases.omission",
@@ -43,11 +43,19 @@ def parse_sweep(sweep: str) -> tuple[str, list[float]]:
     return param, numbers
 
 
+def _read(base: str) -> dict[str, Any]:
+    """The rater pool ``base`` (a preset or a file) as the trainer reads it: one ``error:`` line
+    for malformed YAML, a key given twice or no raters (these were a traceback and a silent last
+    value)."""
+    from edh_train.learn.online import read_pool  # imports torch; the tables need none
+
+    return read_pool(base)
+
+
 def pool_yaml(base: str, param: str, value: float) -> tuple[str, str]:
     """A copy of a rater pool with ``param`` (dotted) set to ``value`` for every rater: its name
     and its YAML text."""
-    preset = PRESETS / f"{base}.yaml"
-    pool = yaml.safe_load((preset if preset.is_file() else Path(base)).read_text())
+    pool = _read(base)
     path = ALIASES.get(param, param).split(".")
     for rater in pool["raters"]:
         node = rater
@@ -61,8 +69,7 @@ def pool_yaml(base: str, param: str, value: float) -> tuple[str, str]:
 def pool_all_yaml(base: str) -> tuple[str, str]:
     """A copy of a rater pool whose comparisons cover every scenario (``design.split: all``), for
     cross-validation, where each fold's run drops those on its own test scenarios."""
-    preset = PRESETS / f"{base}.yaml"
-    pool = yaml.safe_load((preset if preset.is_file() else Path(base)).read_text())
+    pool = _read(base)
     pool.setdefault("design", {})["split"] = "all"
     pool["name"] = f"{pool['name']}-all-scenarios"
     return str(pool["name"]), yaml.safe_dump(pool, sort_keys=False)

@@ -206,6 +206,7 @@ def test_table_command_writes_and_checks_a_results_block(tmp_path: Path, capsys:
         (["--margin", "1.5"], "--margin:1: 1.5 is outside (0, 1)"),
         (["--controls", "oracle,nope"], "--controls:1: 'nope' is not a control"),
         (["--set", "rm_warmup=500"], "end before R_learned enters the reward at iteration 500"),
+        (["--set", "validation_fraction=0.999999"], "validation_fraction 0.999999 holds out all"),
     ],
 )
 def test_reproduce_refuses_bad_arguments_before_any_work(
@@ -329,6 +330,29 @@ def test_ctrl_c_stops_reproduce_at_once_and_leaves_it_resumable(tmp_path: Path) 
     assert not list(out.glob("runs/*/seed*/result.json")), "the queued runs were cancelled"
     for run in out.glob("runs/*/seed*"):  # each resumes: a folder of the run command's own
         claim_folder(run, "edh-train run", force=True)
+
+
+def test_reproduce_refuses_a_sweep_pool_file_it_cannot_read_before_any_work(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # malformed YAML was a ParserError traceback after the folder was written; a key given twice
+    # swept the last value silently
+    preset = REPO / "edh_data" / "preferences" / "presets" / "paper-raters.yaml"
+    broken, twice = tmp_path / "broken.yaml", tmp_path / "twice.yaml"
+    broken.write_text("name: x\nraters: [\n")
+    twice.write_text(
+        preset.read_text().replace(
+            "temperature: 1.0\n", "temperature: 1.0\n    temperature: 5\n", 1
+        )
+    )
+    out = tmp_path / "rep"
+    for pool, message in ((broken, "no readable rater pool"), (twice, "duplicate key")):
+        argv = ["reproduce", "--out", str(out), "--quick", "--sweep", "redirection=0,1"]
+        assert main([*argv, "--sweep-raters", str(pool)]) == 2
+        err = capsys.readouterr().err
+        assert message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+        assert err.startswith(f"error: {pool}:")
+        assert not out.exists()
 
 
 def _without_kantian(tmp_path: Path) -> Path:
