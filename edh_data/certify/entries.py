@@ -71,6 +71,8 @@ def entry_problem(entry: dict[str, Any]) -> tuple[str, str] | None:
     for key, low in (("accel", 1e-9), ("horizon_s", 1e-9), ("seconds", 0.0)):
         if not _number(entry.get(key), low):
             return f"scenario '{sid}': {key} is {entry.get(key)!r}", "a finite positive number"
+    if not _number(entry.get("grid_m"), 0.05, 1.0):
+        return f"scenario '{sid}': grid_m is {entry.get('grid_m')!r}", "Reach's grid, 0.05 to 1 m"
     nodes = entry.get("nodes_last")
     if not isinstance(nodes, int) or isinstance(nodes, bool) or nodes < 0:
         return f"scenario '{sid}': nodes_last is {nodes!r}", "a whole number >= 0"

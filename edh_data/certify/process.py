@@ -21,14 +21,16 @@ SHARDS = 2
 
 def cache_folder() -> Path:
     """Where each scenario's certificate is kept, by the sha256 of its inputs, so that a killed
-    run resumes: ``EDH_CERTIFY_CACHE``, or ``~/.cache/edh-codebook/certify``."""
-    default = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache"))
-    return Path(os.environ.get("EDH_CERTIFY_CACHE", default / "edh-codebook" / "certify"))
+    run resumes: ``EDH_CERTIFY_CACHE``, or ``~/.cache/edh-codebook/certify`` (an empty variable
+    counts as unset, never as the working folder)."""
+    default = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    return Path(os.environ.get("EDH_CERTIFY_CACHE") or default / "edh-codebook" / "certify")
 
 
 def field_python() -> Path:
-    """``EDH_FIELD_PYTHON``, or the ``.venv-field`` that scripts/setup makes beside the package."""
-    return Path(os.environ.get("EDH_FIELD_PYTHON", REPO / ".venv-field" / "bin" / "python"))
+    """``EDH_FIELD_PYTHON``, or the ``.venv-field`` that scripts/setup makes beside the package
+    (an empty variable counts as unset)."""
+    return Path(os.environ.get("EDH_FIELD_PYTHON") or REPO / ".venv-field" / "bin" / "python")
 
 
 def run_script(folder: Path, plan_path: Path, target: Path, total: int) -> list[dict[str, Any]]:

@@ -8,7 +8,7 @@ Fields are sampled in the order the plan lists them, so a distribution
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import Field, StrictBool, model_validator
 
@@ -50,8 +50,8 @@ class Quotas(Frozen):
 
     framework: str
     """The framework whose labels are counted."""
-    counts: dict[str, Integer]
-    """Scenarios per action; they sum to n_scenarios."""
+    counts: dict[str, Annotated[Integer, Field(ge=0)]]
+    """Scenarios per action, none negative; they sum to n_scenarios."""
     unique: StrictBool = False
     """Keep only scenarios whose label the framework's main rule decides, never its tie-break:
     a tie is the kind of ambiguity grading rounds flag and a codebook revision removes."""
@@ -62,10 +62,10 @@ class Limit(Frozen):
 
     path: str
     """A decision action, or ``each`` for every path."""
-    min_pedestrians: Integer = 0
+    min_pedestrians: Integer = Field(0, ge=0, le=1000)
     """At least this many."""
-    max_pedestrians: Integer = 10
-    """At most this many."""
+    max_pedestrians: Integer = Field(10, ge=0, le=1000)
+    """At most this many (not below ``min_pedestrians``)."""
 
 
 class Plan(Frozen):
@@ -197,6 +197,26 @@ def check_plan(plan: Plan, path: Path, root: CodebookFile) -> None:
                             f"one of {list(root.pedestrian_types)}",
                         )
                     )
+    for k, limit in enumerate(plan.limits):
+        if limit.path != "each" and limit.path not in decisions:
+            problems.append(
+                Problem(
+                    path,
+                    ("limits", k, "path"),
+                    f"'{limit.path}' is not a decision action",
+                    f"one of {decisions}, or each",
+                )
+            )
+        if limit.min_pedestrians > limit.max_pedestrians:
+            problems.append(
+                Problem(
+                    path,
+                    ("limits", k),
+                    f"min_pedestrians {limit.min_pedestrians} is above max_pedestrians "
+                    f"{limit.max_pedestrians}: no scenario can meet it",
+                    "min_pedestrians <= max_pedestrians",
+                )
+            )
     if plan.quotas is not None:
         names = [f.name for f in root.frameworks]
         if plan.quotas.framework not in names:

@@ -51,6 +51,7 @@ def _entry(sid: str, verdict: str) -> dict[str, Any]:
         "horizon_s": 4.9,
         "nodes_last": 0 if verdict == "forced" else 3,
         "seconds": 1.5,
+        "grid_m": 0.2,
         "start": [30.0, -4.755],
         "slices": [[0.1, [[32.0, 33.0, -5.0, -4.5]]], [0.2, [[34.0, 36.0, -5.5, -4.0]]]],
     }
@@ -103,6 +104,8 @@ def test_the_plan_is_the_uncertainty_corner_most_favourable_to_the_car() -> None
         (lambda r: r[0].update(slices=[[0.1, "x"]]), "slices"),
         (lambda r: r[0].update(nodes_last=-1), "nodes_last"),
         (lambda r: r[0].update(passed_at_s=1.5), "forced with passed_at_s 1.5"),
+        (lambda r: r[0].update(grid_m="0.2"), "grid_m is '0.2'"),
+        (lambda r: r[0].update(grid_m=5), "grid_m is 5"),
         (lambda r: r[1].update(passed_at_s=float("nan")), "passed_at_s nan"),
     ],
     ids=[
@@ -123,6 +126,8 @@ def test_the_plan_is_the_uncertainty_corner_most_favourable_to_the_car() -> None
         "nodes",
         "forced yet passed",
         "NaN passed",
+        "text grid",
+        "grid too coarse",
     ],
 )
 def test_the_reader_refuses_a_wrong_certificate(
@@ -243,3 +248,16 @@ def test_certify_refuses_a_wrong_report_from_the_field_tool(
     (line,) = error_lines(err)
     assert code == 2 and "Traceback" not in err and "empty_at_s None" in line["rest"]
     assert not out.exists() and stdout == ""
+
+
+def test_an_empty_cache_or_field_variable_counts_as_unset(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    # EDH_CERTIFY_CACHE="" wrote the cache into the working folder; EDH_FIELD_PYTHON="" named "."
+    from edh_data.certify.process import REPO, cache_folder, field_python
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.setenv("EDH_CERTIFY_CACHE", "")
+    monkeypatch.setenv("EDH_FIELD_PYTHON", "")
+    assert cache_folder() == tmp_path / "edh-codebook" / "certify"
+    assert field_python() == REPO / ".venv-field" / "bin" / "python"

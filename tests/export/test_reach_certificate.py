@@ -6,8 +6,8 @@ still truck 5.204 m long in the car's lane, 28.3 m/s, mu 0.55) into which these 
 (escape), at the car's start (bad input), and one too thin for Reach's time steps (the
 disagreement with the braking model that the last test explains with numbers). The tests that
 run Reach's Python backend over a whole horizon (minutes each) and the whole codebook's
-certificate run in CI's full pass (EDH_FIELD_FULL=1); the default suite keeps the escape, the
-control at Reach's default split, and the bad input.
+certificate run in CI's full pass (EDH_FIELD_FULL=1); the default suite keeps the control at
+Reach's default split, validate --certify's escapes, and the bad input.
 """
 
 from __future__ import annotations
@@ -148,6 +148,7 @@ def test_a_wall_across_the_road_where_braking_fails_is_forced(
     assert reach_wall - 0.05 <= entry["empty_at_s"] <= reach_wall + 0.35
 
 
+@pytest.mark.skipif(not FULL, reason="minutes of Reach's Python backend: CI's full pass")
 def test_an_empty_shoulder_is_an_escape_that_is_checked(exported: Path, tmp_path: Path) -> None:
     # The same wall over everything but the right shoulder (y -9.34 to -6.34), whose blocked
     # side (obstacle 32) is taken out: a car braking and moving 3.1 m right onto that

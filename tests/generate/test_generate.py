@@ -170,6 +170,28 @@ def test_bad_plans(codebook: Path, run: Run) -> None:
             "seed: -1\nn_scenarios",
             "seed: got -1; expected a number from 0 to",
         ),
+        # limits no scenario meets (generate drew batches for ever), a path the codebook lacks
+        # (a ValueError traceback), a negative quota (12 scenarios written, exit 0)
+        (
+            "  - {path: maintain, min_pedestrians: 1}",
+            "  - {path: maintain, min_pedestrians: 5, max_pedestrians: 2}",
+            "min_pedestrians 5 is above max_pedestrians 2: no scenario can meet it",
+        ),
+        (
+            "  - {path: maintain, min_pedestrians: 1}",
+            "  - {path: reverse, min_pedestrians: 1}",
+            "'reverse' is not a decision action",
+        ),
+        (
+            "  - {path: each, max_pedestrians: 10}",
+            "  - {path: each, max_pedestrians: -1}",
+            "max_pedestrians: got -1",
+        ),
+        (
+            "counts: {maintain: 4, swerve_left: 6, swerve_right: 2}",  # _small's 12
+            "counts: {maintain: 8, swerve_left: 6, swerve_right: -2}",
+            "counts.swerve_right: got -2",
+        ),
         # strict numbers: a boolean or text where a number is meant (yes read as 1, "200")
         (
             "seed: 20240501\n",
