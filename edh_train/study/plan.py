@@ -126,10 +126,6 @@ def plan_runs(
         check_folds(folds, np.concatenate([split.train.labels, split.test.labels]), "--folds")
         for k in range(folds):  # each fold's run holds out its validation slice of the rest
             check_validation(refold(split, folds, k), overrides)
-    else:
-        from edh_train.inputs.dataset import load_dataset
-
-        check_validation(load_dataset(data, study.primary, verify=False), overrides)
         for group in groups:
             for cond in group:
                 pool = cond.preferences  # a real file: each fold's run drops its test scenarios'
@@ -138,6 +134,10 @@ def plan_runs(
                     pool = str(out / "raters" / f"{name}.yaml")
                     pools[pool] = text.encode()
                 cells.append((cond.key, cond, pool))
+    if not folds:
+        from edh_train.inputs.dataset import load_dataset
+
+        check_validation(load_dataset(data, study.primary, verify=False), overrides)
     sweep_rows: list[tuple[float, str]] = []
     if sweep:
         param, values = parse_sweep(sweep)
