@@ -24,6 +24,8 @@ from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from edh_data.codebook.inputs import read_input
 from edh_data.errors import CodebookError, Loc, Problem
+from edh_io.documents import DuplicateKey as _DuplicateKey
+from edh_io.documents import UniqueKeyLoader as _Loader
 
 MAX_BYTES = 16 * 2**20
 """The largest file read, in bytes. A scenario file of 10,000 scenarios is about 7 MiB."""
@@ -36,29 +38,6 @@ _Parser: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 # reads as a string.
 _YAML_FLOAT = re.compile(r"[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+][0-9]+)?")
 _YAML_INT = re.compile(r"[-+]?(?:0|[1-9][0-9_]*)")
-
-
-class _DuplicateKey(Exception):
-    def __init__(self, key: object, line: int, first: int) -> None:
-        self.key, self.line, self.first = key, line, first
-
-
-class _Loader(_Parser):  # type: ignore[misc, valid-type]
-    """The safe loader, with duplicate mapping keys made an error."""
-
-    def construct_mapping(self, node: MappingNode, deep: bool = False) -> dict[Any, Any]:
-        seen: dict[Any, int] = {}
-        for key_node, _ in node.value:
-            if key_node.tag == "tag:yaml.org,2002:merge":
-                continue
-            key = self.construct_object(key_node, deep=True)
-            try:
-                if key in seen:
-                    raise _DuplicateKey(key, key_node.start_mark.line + 1, seen[key])
-            except TypeError:
-                continue  # an unhashable key: the base constructor reports it
-            seen[key] = key_node.start_mark.line + 1
-        return super().construct_mapping(node, deep=deep)
 
 
 def _json_number(text: str) -> Any:

@@ -15,7 +15,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from edh_io import ToolError, read_bounded
-from edh_train.inputs.documents import DuplicateKey, load_yaml
+from edh_io.documents import DuplicateKey, load_yaml
 
 MAX_THREADS = os.cpu_count() or 1
 MAX_WIDTH = 4096

@@ -24,8 +24,8 @@ import torch
 import yaml
 
 from edh_io import read_bounded
+from edh_io.documents import DuplicateKey, load_yaml
 from edh_train.inputs.dataset import DataError, Dataset
-from edh_train.inputs.documents import DuplicateKey, load_yaml
 
 PRESETS = Path(__file__).resolve().parents[2] / "edh_data" / "preferences" / "presets"
 

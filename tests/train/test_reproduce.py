@@ -151,6 +151,11 @@ def test_reproduce_writes_the_table_figures_and_resumes(
     assert {p: p.stat().st_mtime_ns for p in (out / "runs").rglob("result.json")} == stamp
 
 
+@pytest.mark.skipif(
+    os.environ.get("EDH_FIELD_FULL") != "1",
+    reason="about 95 s (the README walk-through runs --quick in the default suite): CI's full "
+    "pass (EDH_FIELD_FULL=1)",
+)
 def test_quick_reproduction_shows_the_controls(tmp_path: Path) -> None:
     # `--quick` (2 seeds x 200,000 steps, warm-up 50) as a smoke test of the whole pipeline. It asserts what the
     # pipeline measures robustly, not the paper's numbers: the Kantian Direct Supervision control is

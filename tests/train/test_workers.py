@@ -39,6 +39,10 @@ def _results(folder: Path) -> dict[str, Any]:
     return results
 
 
+@pytest.mark.skipif(
+    os.environ.get("EDH_FIELD_FULL") != "1",
+    reason="a reproduction on both backends, about 65 s: CI's full pass (EDH_FIELD_FULL=1)",
+)
 def test_ray_gives_the_local_results(local_ray: None, tmp_path: Path) -> None:
     local, remote = tmp_path / "local", tmp_path / "ray"
     assert main(["reproduce", "--out", str(local), *TINY]) == 0
