@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import stat
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,6 +25,7 @@ from edh_data.codebook.robustness import check_dynamics
 from edh_data.codebook.scenario import Scenario, ScenarioFile
 from edh_data.codebook.steering import Swerves, check_steering, scenario_swerves
 from edh_data.errors import CodebookError, Problem
+from edh_io.bounded import kind_of
 
 ROOT_NAME = "codebook.yaml"
 M = TypeVar("M", bound=BaseModel)
@@ -129,18 +129,6 @@ def _inside(relative: str, path: Path, loc: tuple[str | int, ...]) -> list[Probl
     return []
 
 
-def _kind(path: Path) -> str:
-    """What a path that is not a regular file is, in words."""
-    if not path.exists():
-        return "a dangling symbolic link" if path.is_symlink() else "missing"
-    mode = path.stat().st_mode
-    if stat.S_ISFIFO(mode):
-        return "a FIFO"
-    if stat.S_ISSOCK(mode):
-        return "a socket"
-    return "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "not a file"
-
-
 def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Problem]]:
     folder = path.parent.resolve()
     found: set[Path] = set()
@@ -166,7 +154,7 @@ def _scenario_files(path: Path, root: CodebookFile) -> tuple[list[Path], list[Pr
             Problem(
                 path,
                 ("scenarios", i),
-                f"'{pattern}' matches {p}, which is not a regular file ({_kind(p)})",
+                f"'{pattern}' matches {p}, which is not a regular file ({kind_of(p)})",
                 "scenario files that are regular files",
             )
             for p in odd
